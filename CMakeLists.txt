@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(tres VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# Every dependency is a Debian package (scripts/setup.sh installs them); none is optional.
+find_package(mujoco REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_library(LIBSVM_LIBRARY svm REQUIRED)
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+
+# Generic pieces: they know nothing of hexapods.
+add_subdirectory(src/core)
+add_subdirectory(src/stats)
+add_subdirectory(src/optimizer)
+add_subdirectory(src/regression)
+# The hexapod: it knows nothing of algorithms.
+add_subdirectory(src/hexapod)
+# The program on top: the command line and the experiment harness.
+add_subdirectory(src/app)
+
+# What tests and benchmarks link against.
+set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_hexapod tres_app)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

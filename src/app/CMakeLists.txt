@@ -1,0 +1,15 @@
+add_library(tres_app STATIC
+  controller_source.cpp
+  eval_command.cpp
+  model_command.cpp
+  validate_command.cpp
+  rollout_json.cpp
+)
+target_include_directories(tres_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tres_app PUBLIC tres_hexapod tres_stats CLI11::CLI11 fmt::fmt
+  nlohmann_json::nlohmann_json TBB::tbb)
+
+add_executable(tres main.cpp)
+target_link_libraries(tres PRIVATE tres_app)
+# The program sits at the top of the build tree: build/tres.
+set_target_properties(tres PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

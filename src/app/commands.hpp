@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand of the `tres` program registers itself on the top-level CLI11 app.
+#include <CLI/CLI.hpp>
+
+namespace tres::app {
+
+void add_eval_command(CLI::App& app);
+void add_model_command(CLI::App& app);
+void add_validate_command(CLI::App& app);
+
+}  // namespace tres::app

@@ -1,0 +1,28 @@
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tres: T-Resilience, fast damage recovery for legged robots (Koos et al. 2013)"};
+  app.require_subcommand(1);
+  tres::app::add_eval_command(app);
+  tres::app::add_model_command(app);
+  tres::app::add_validate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const tres::core::InputError& e) {
+    fmt::print(stderr, "tres: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "tres: failed: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

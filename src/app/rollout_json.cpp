@@ -1,0 +1,17 @@
+#include "app/rollout_json.hpp"
+
+namespace tres::app {
+
+nlohmann::json contacts_json(const hexapod::ContactMatrix& contacts) {
+  nlohmann::json legs = nlohmann::json::array();
+  for (const auto& leg : contacts) legs.push_back(std::vector<int>(leg.begin(), leg.end()));
+  return legs;
+}
+
+nlohmann::json trajectory_json(const hexapod::Rollout& rollout) {
+  nlohmann::json poses = nlohmann::json::array();
+  for (const hexapod::PlanarPose& p : rollout.trajectory) poses.push_back({p.x, p.y, p.yaw});
+  return poses;
+}
+
+}  // namespace tres::app

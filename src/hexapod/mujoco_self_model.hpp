@@ -1,0 +1,51 @@
+#pragma once
+// The hexapod in MuJoCo: the robot's self-model (undamaged), and the MJCF of any damaged
+// robot for MuJoCo's own viewer.
+#include <memory>
+#include <string>
+
+#include "hexapod/body_plan.hpp"
+#include "hexapod/controller.hpp"
+#include "hexapod/rollout.hpp"
+#include "hexapod/trial_runner.hpp"
+
+struct mjModel_;
+
+namespace tres::hexapod {
+
+struct MujocoSettings {
+  // Chosen by measurement (docs/self-model.md): at 5 ms the displacement of random
+  // controllers correlates >= 0.99 with a 0.5 ms step, at half the cost of 2.5 ms.
+  double timestep = 0.005;
+  // Servo velocity loop: torque = gain (v_target - qdot), bounded by the servo's torque.
+  // Explicit in time, so gain * timestep / armature must stay well below 2.
+  double servo_velocity_gain = 0.5;  // [N.m.s/rad]
+};
+
+// MJCF text of the robot described by `plan` (joints named legL_jJ, feet legL_foot).
+std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings);
+
+class MujocoHexapod {
+ public:
+  explicit MujocoHexapod(const RobotDescription& robot, const Damage& damage = {},
+                         MujocoSettings settings = {});
+  ~MujocoHexapod();
+  MujocoHexapod(const MujocoHexapod&) = delete;
+  MujocoHexapod& operator=(const MujocoHexapod&) = delete;
+
+  // One 3 s trial from rest. Thread-safe: the compiled model is shared read-only, each call
+  // has its own simulation state; the same controller gives the same bits in any thread.
+  RolloutOutcome simulate(const Controller& controller, const TrialSchedule& schedule = {}) const;
+
+  const std::string& mjcf() const { return mjcf_; }
+  const BodyPlan& plan() const { return plan_; }
+  const MujocoSettings& settings() const { return settings_; }
+
+ private:
+  BodyPlan plan_;
+  MujocoSettings settings_;
+  std::string mjcf_;
+  mjModel_* model_ = nullptr;
+};
+
+}  // namespace tres::hexapod

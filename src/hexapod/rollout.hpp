@@ -1,0 +1,46 @@
+#pragma once
+// What one 3 s trial did, in physical terms: the common output of both engines.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <variant>
+
+#include "hexapod/controller.hpp"
+
+namespace tres::hexapod {
+
+struct PlanarPose {
+  double x = 0, y = 0, yaw = 0;  // metres, metres, radians
+};
+
+// contacts[leg][step] is 1 when the leg's foot touches the floor at the end of control step
+// `step` (a lost leg never does).
+using ContactMatrix = std::array<std::array<std::uint8_t, kControlSteps>, kLegs>;
+
+struct Rollout {
+  PlanarPose start;  // world pose when the trial starts (after settling)
+  // Pose at the end of each control step, relative to the start position (x, y) and
+  // absolute in yaw.
+  std::array<PlanarPose, kControlSteps> trajectory{};
+  ContactMatrix contacts{};
+  double x_displacement = 0;  // forward displacement of the body centre over the 3 s [m]
+  double max_tilt = 0;        // largest angle between the body's up axis and vertical [rad]
+  bool body_touched_ground = false;
+  bool tipped_over = false;  // max_tilt exceeded kTippedOverTilt
+  bool fell() const { return body_touched_ground || tipped_over; }
+};
+
+inline constexpr double kTippedOverTilt = 1.0471975511965976;  // pi / 3
+
+// The physics blew up (non-finite state, or a body thrown off): there is no number to report.
+struct Divergence {
+  double time = 0;  // trial time when it was detected [s]
+  std::string reason;
+};
+
+using RolloutOutcome = std::variant<Rollout, Divergence>;
+
+// Fraction of control steps in which each leg's foot touches the floor.
+std::array<double, kLegs> duty_factors(const ContactMatrix& contacts);
+
+}  // namespace tres::hexapod

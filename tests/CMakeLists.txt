@@ -1,0 +1,6 @@
+include(GoogleTest)
+# One test binary: every *_test.cpp in this folder.
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(tres_tests ${test_sources})
+target_link_libraries(tres_tests PRIVATE ${TRES_LIBRARIES} GTest::gtest_main TBB::tbb)
+gtest_discover_tests(tres_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
