@@ -2,11 +2,15 @@
 // same run on 1 or 2 threads; population objectives replaced, not accumulated; invalid
 // individuals dominated; re-scoring re-sorts.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <optional>
+#include <set>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -45,8 +49,7 @@ TEST(NonDominatedSorting, SplitsSixPointsIntoThreeFronts) {
 TEST(NonDominatedSorting, DuplicatesShareAFrontAndAChainGivesOneFrontEach) {
   EXPECT_EQ(non_dominated_fronts({{1, 1}, {1, 1}}), (std::vector<Front>{{0, 1}}));
   // (3,3) > (2,2) > (1,1) on every objective: three fronts, in that order.
-  EXPECT_EQ(non_dominated_fronts({{1, 1}, {3, 3}, {2, 2}}),
-            (std::vector<Front>{{1}, {2}, {0}}));
+  EXPECT_EQ(non_dominated_fronts({{1, 1}, {3, 3}, {2, 2}}), (std::vector<Front>{{1}, {2}, {0}}));
   EXPECT_TRUE(non_dominated_fronts({}).empty());
 }
 
@@ -156,8 +159,8 @@ TEST(SbxPolynomialVariation, ChildrenStayInBounds) {
 }
 
 TEST(SbxPolynomialVariation, ZeroProbabilitiesChangeNothing) {
-  const SbxPolynomialVariation variation(
-      {0, 0}, {1, 1}, {.crossover_probability = 0, .mutation_probability = 0.0});
+  const SbxPolynomialVariation variation({0, 0}, {1, 1},
+                                         {.crossover_probability = 0, .mutation_probability = 0.0});
   core::Rng rng(5);
   auto [a, b] = variation.crossover({0.2, 0.3}, {0.7, 0.9}, rng);
   variation.mutate(a, rng);
@@ -190,30 +193,54 @@ Problem<DiscreteGenome> toy_problem(const DiscreteMutation& mutation) {
 
 using DiscreteNsga2 = Nsga2<DiscreteGenome, DiscreteMutation>;
 
-DiscreteNsga2::Population run_toy(std::uint64_t seed, int threads) {
+struct ToyRun {
+  DiscreteNsga2::Population population;
+  std::size_t evaluation_threads = 0;  // distinct threads that ran evaluate
+};
+
+ToyRun run_toy(std::uint64_t seed, int threads) {
   const DiscreteMutation mutation;
-  DiscreteNsga2 optimizer({.population_size = 40}, mutation, toy_problem(mutation), seed);
+  Problem<DiscreteGenome> problem = toy_problem(mutation);
+  std::mutex mutex;
+  std::set<std::thread::id> evaluation_threads;
+  // About 20 us of waiting per evaluation, so that a second thread finds work to steal (a
+  // cheap evaluation would run on one thread and prove nothing).
+  problem.evaluate = [toy = problem.evaluate, &mutex, &evaluation_threads](const auto& genome) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(20);
+    while (std::chrono::steady_clock::now() < until) {
+    }
+    std::lock_guard lock(mutex);
+    evaluation_threads.insert(std::this_thread::get_id());
+    return toy(genome);
+  };
+  DiscreteNsga2 optimizer({.population_size = 40}, mutation, problem, seed);
   tbb::task_arena arena(threads);
   arena.execute([&] {
     optimizer.initialize([&](core::Rng& rng) { return mutation.random(rng); });
     optimizer.run(30);
   });
-  return optimizer.population();
+  return {optimizer.population(), evaluation_threads.size()};
 }
 
 TEST(Nsga2, SameSeedSameRunOnOneOrTwoThreads) {
-  const auto one = run_toy(42, 1);
-  const auto two = run_toy(42, 2);
-  ASSERT_EQ(one.size(), two.size());
-  for (std::size_t i = 0; i < one.size(); ++i) {
-    EXPECT_EQ(one[i].genome, two[i].genome) << "individual " << i;
-    EXPECT_EQ(one[i].objectives, two[i].objectives) << "individual " << i;
-    EXPECT_EQ(one[i].valid, two[i].valid);
-    EXPECT_EQ(one[i].rank, two[i].rank);
+  const ToyRun one = run_toy(42, 1), two = run_toy(42, 2);
+  EXPECT_EQ(one.evaluation_threads, 1u);
+  if (std::thread::hardware_concurrency() >= 2) {
+    EXPECT_GE(two.evaluation_threads, 2u);
   }
-  const auto other_seed = run_toy(43, 2);
+  ASSERT_EQ(one.population.size(), two.population.size());
+  for (std::size_t i = 0; i < one.population.size(); ++i) {
+    const auto &a = one.population[i], &b = two.population[i];
+    EXPECT_EQ(a.genome, b.genome) << "individual " << i;
+    EXPECT_EQ(a.objectives, b.objectives) << "individual " << i;
+    EXPECT_EQ(a.valid, b.valid);
+    EXPECT_EQ(a.rank, b.rank);
+    EXPECT_EQ(a.crowding, b.crowding);
+  }
+  const ToyRun other_seed = run_toy(43, 2);
   bool differs = false;
-  for (std::size_t i = 0; i < one.size(); ++i) differs |= one[i].genome != other_seed[i].genome;
+  for (std::size_t i = 0; i < one.population.size(); ++i)
+    differs |= one.population[i].genome != other_seed.population[i].genome;
   EXPECT_TRUE(differs) << "another seed should give another run";
 }
 

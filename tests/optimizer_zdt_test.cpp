@@ -27,8 +27,8 @@ double final_hypervolume(ZdtFunction zdt, std::uint64_t seed) {
     const auto f = zdt(x);
     return ObjectiveVector{-f[0], -f[1]};  // the optimizer maximizes
   };
-  Nsga2<RealGenome, SbxPolynomialVariation> optimizer({.population_size = 100}, variation,
-                                                      problem, seed);
+  Nsga2<RealGenome, SbxPolynomialVariation> optimizer({.population_size = 100}, variation, problem,
+                                                      seed);
   optimizer.initialize([&](core::Rng& rng) { return variation.random(rng); });
   optimizer.run(250);
   std::vector<Point2> front;

@@ -29,18 +29,25 @@ struct ValidateOptions {
   std::vector<double> steps{0.010, 0.005, 0.0025, 0.001};
 };
 
-// Displacements of `count` random controllers; a diverged trial is an error, not a number.
+struct Sample {
+  std::vector<double> displacement;
+  std::vector<bool> fell;
+};
+
+// Trials of `count` random controllers; a diverged trial is an error, not a number.
 template <class Engine>
-std::vector<double> displacements(const Engine& engine, const ValidateOptions& o, double* seconds) {
-  std::vector<double> result(o.controllers);
+Sample displacements(const Engine& engine, const ValidateOptions& o, double* seconds) {
+  Sample result{std::vector<double>(o.controllers), std::vector<bool>(o.controllers)};
   std::vector<std::string> failures(o.controllers);
   const auto start = std::chrono::steady_clock::now();
   tbb::parallel_for(0, o.controllers, [&](int i) {
     const RolloutOutcome outcome = engine.simulate(random_controller(core::derive_seed(o.seed, i)));
     if (const auto* d = std::get_if<Divergence>(&outcome))
       failures[i] = d->reason;
-    else
-      result[i] = std::get<Rollout>(outcome).x_displacement;
+    else {
+      result.displacement[i] = std::get<Rollout>(outcome).x_displacement;
+      result.fell[i] = std::get<Rollout>(outcome).fell();
+    }
   });
   *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (int i = 0; i < o.controllers; ++i)
@@ -49,42 +56,64 @@ std::vector<double> displacements(const Engine& engine, const ValidateOptions& o
   return result;
 }
 
+// Correlation over all trials, and over those upright in both samples: a robot that tips
+// over is a chaotic event, which one step size may see and another not.
+struct Agreement {
+  double all = 0, upright = 0, mean_abs_diff = 0;
+  int fell_in_one = 0;
+};
+
+Agreement agreement(const Sample& a, const Sample& b) {
+  Agreement result;
+  std::vector<double> upright_a, upright_b;
+  for (std::size_t i = 0; i < a.displacement.size(); ++i) {
+    result.mean_abs_diff += std::abs(a.displacement[i] - b.displacement[i]) / a.displacement.size();
+    result.fell_in_one += a.fell[i] != b.fell[i];
+    if (a.fell[i] || b.fell[i]) continue;
+    upright_a.push_back(a.displacement[i]);
+    upright_b.push_back(b.displacement[i]);
+  }
+  result.all = stats::pearson(a.displacement, b.displacement);
+  result.upright = stats::pearson(upright_a, upright_b);
+  return result;
+}
+
 void validate_timestep(const ValidateOptions& o) {
   double seconds = 0;
   MujocoSettings fine;
   fine.timestep = o.reference_step;
-  const std::vector<double> reference = displacements(MujocoHexapod(paper_hexapod(), {}, fine), o, &seconds);
+  const Sample reference = displacements(MujocoHexapod(paper_hexapod(), {}, fine), o, &seconds);
   fmt::print("self-model time step against a {} ms reference, {} random controllers\n",
              o.reference_step * 1000, o.controllers);
-  fmt::print("{:>10} {:>12} {:>14} {:>12}\n", "step (ms)", "correlation", "mean |diff| m", "ms/trial");
-  fmt::print("{:>10} {:>12} {:>14} {:>12.2f}\n", o.reference_step * 1000, "1", "0",
-             1000 * seconds / o.controllers * std::max(1, o.threads));
+  fmt::print("{:>9} {:>11} {:>16} {:>14} {:>13} {:>13}\n", "step (ms)", "correlation",
+             "upright in both", "mean |diff| m", "fell in one", "ms/trial wall");
+  fmt::print("{:>9} {:>11} {:>16} {:>14} {:>13} {:>13.2f}\n", o.reference_step * 1000, "-", "-", "-",
+             "-", 1000 * seconds / o.controllers);
   for (double step : o.steps) {
     MujocoSettings s;
     s.timestep = step;
-    const std::vector<double> values = displacements(MujocoHexapod(paper_hexapod(), {}, s), o, &seconds);
-    double diff = 0;
-    for (int i = 0; i < o.controllers; ++i) diff += std::abs(values[i] - reference[i]);
-    fmt::print("{:>10} {:>12.4f} {:>14.4f} {:>12.2f}{}\n", step * 1000, stats::pearson(values, reference),
-               diff / o.controllers, 1000 * seconds / o.controllers * std::max(1, o.threads),
+    const Sample values = displacements(MujocoHexapod(paper_hexapod(), {}, s), o, &seconds);
+    const Agreement a = agreement(values, reference);
+    fmt::print("{:>9} {:>11.4f} {:>16.4f} {:>14.4f} {:>13} {:>13.2f}{}\n", step * 1000, a.all,
+               a.upright, a.mean_abs_diff, a.fell_in_one, 1000 * seconds / o.controllers,
                step == MujocoSettings{}.timestep ? "   <- default" : "");
   }
-  fmt::print("(ms/trial is wall time x threads when --threads is given; wall time otherwise)\n");
 }
 
 void validate_reality_gap(const ValidateOptions& o) {
   double self_seconds = 0, robot_seconds = 0;
-  const std::vector<double> self = displacements(MujocoHexapod(paper_hexapod()), o, &self_seconds);
-  const std::vector<double> robot = displacements(OdeHexapod(paper_hexapod(), {}), o, &robot_seconds);
-  double diff = 0;
-  for (int i = 0; i < o.controllers; ++i) diff += std::abs(self[i] - robot[i]);
+  const Sample self = displacements(MujocoHexapod(paper_hexapod()), o, &self_seconds);
+  const Sample robot = displacements(OdeHexapod(paper_hexapod(), {}), o, &robot_seconds);
+  const Agreement a = agreement(self, robot);
   fmt::print("reality gap: self-model (MuJoCo) against the undamaged robot (ODE, ground truth)\n");
-  fmt::print("  random controllers   {}\n", o.controllers);
-  fmt::print("  correlation          {:.4f}\n", stats::pearson(self, robot));
-  fmt::print("  mean |difference|    {:.4f} m\n", diff / o.controllers);
-  fmt::print("  mean displacement    self-model {:+.4f} m, robot {:+.4f} m\n", stats::mean(self),
-             stats::mean(robot));
-  fmt::print("  wall time            self-model {:.2f} s, robot {:.2f} s\n", self_seconds, robot_seconds);
+  fmt::print("  random controllers     {}\n", o.controllers);
+  fmt::print("  correlation            {:.4f}\n", a.all);
+  fmt::print("  upright in both        {:.4f}\n", a.upright);
+  fmt::print("  fell in one engine     {}\n", a.fell_in_one);
+  fmt::print("  mean |difference|      {:.4f} m\n", a.mean_abs_diff);
+  fmt::print("  mean displacement      self-model {:+.4f} m, robot {:+.4f} m\n",
+             stats::mean(self.displacement), stats::mean(robot.displacement));
+  fmt::print("  wall time              self-model {:.2f} s, robot {:.2f} s\n", self_seconds, robot_seconds);
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings) {
        authors' velocity loop around them every step (v = {gain} (q* - q), |v| <= {speed},
        torque = {kv} (v - qdot), |torque| <= {torque}). -->
   <compiler angle="radian" inertiafromgeom="true"/>
-  <option timestep="{dt}" integrator="Euler" jacobian="sparse" cone="pyramidal" iterations="10" tolerance="1e-6"/>
+  <option timestep="{dt}" integrator="Euler" jacobian="sparse" cone="pyramidal"/>
   <default>
     <geom contype="0" conaffinity="0" condim="3" friction="{mu} 0.005 0.0001" rgba="0.75 0.6 0.3 1"/>
     <joint type="hinge" limited="true" range="{lo} {hi}" armature="{armature}"/>

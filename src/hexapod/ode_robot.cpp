@@ -217,7 +217,7 @@ class OdePhysics {
 
 static_assert(HexapodPhysics<OdePhysics>);
 
-void check(const OdeSettings& s) {
+void check_settings(const OdeSettings& s) {
   const double steps = kControlPeriod / s.timestep;
   if (!(s.timestep > 0) || std::abs(steps - std::round(steps)) > 1e-9)
     throw core::InputError(
@@ -229,7 +229,7 @@ void check(const OdeSettings& s) {
 
 OdeHexapod::OdeHexapod(const RobotDescription& robot, const Damage& damage, OdeSettings settings)
     : plan_(plan_body(robot, damage)), settings_(settings) {
-  check(settings_);
+  check_settings(settings_);
 }
 
 RolloutOutcome OdeHexapod::simulate(const Controller& controller,

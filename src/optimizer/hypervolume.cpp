@@ -7,7 +7,8 @@
 namespace tres::optimizer {
 
 double hypervolume_2d(std::vector<Point2> points, Point2 reference) {
-  std::erase_if(points, [&](const Point2& p) { return p[0] <= reference[0] || p[1] <= reference[1]; });
+  std::erase_if(points,
+                [&](const Point2& p) { return p[0] <= reference[0] || p[1] <= reference[1]; });
   // Sweep from the largest first objective down: each point that raises the best second
   // objective seen so far adds the strip between the old and the new best.
   std::sort(points.begin(), points.end(), [](const Point2& a, const Point2& b) {

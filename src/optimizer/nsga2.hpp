@@ -66,13 +66,15 @@ struct Nsga2Params {
 };
 
 template <class Genome, class Variation>
-  requires VariationFor<Variation, Genome>
+requires VariationFor<Variation, Genome>
 class Nsga2 {
  public:
   using Population = std::vector<Individual<Genome>>;
 
   Nsga2(Nsga2Params params, Variation variation, Problem<Genome> problem, std::uint64_t seed)
-      : params_(params), variation_(std::move(variation)), problem_(std::move(problem)),
+      : params_(params),
+        variation_(std::move(variation)),
+        problem_(std::move(problem)),
         rng_(seed) {
     if (params_.population_size < 2)
       throw core::InputError("NSGA-II: population size must be at least 2, got " +
@@ -83,7 +85,8 @@ class Nsga2 {
   // Starts from population_size genomes drawn by `random_genome` (on the calling thread).
   void initialize(const std::function<Genome(core::Rng&)>& random_genome) {
     std::vector<Genome> genomes;
-    for (std::size_t i = 0; i < params_.population_size; ++i) genomes.push_back(random_genome(rng_));
+    for (std::size_t i = 0; i < params_.population_size; ++i)
+      genomes.push_back(random_genome(rng_));
     initialize(std::move(genomes));
   }
 

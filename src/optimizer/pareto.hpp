@@ -29,7 +29,6 @@ struct Ranking {
   std::vector<std::size_t> rank;                 // per point; 0 = non-dominated
   std::vector<double> crowding;                  // per point, within its own front
 };
-Ranking rank_population(const std::vector<ObjectiveVector>& points,
-                        const std::vector<bool>& valid);
+Ranking rank_population(const std::vector<ObjectiveVector>& points, const std::vector<bool>& valid);
 
 }  // namespace tres::optimizer

@@ -53,13 +53,13 @@ std::vector<double> DiscreteMutation::to_unit_interval(const DiscreteGenome& gen
   return values;
 }
 
-SbxPolynomialVariation::SbxPolynomialVariation(std::vector<double> lower,
-                                               std::vector<double> upper,
+SbxPolynomialVariation::SbxPolynomialVariation(std::vector<double> lower, std::vector<double> upper,
                                                SbxPolynomialParams params)
     : lower_(std::move(lower)),
       upper_(std::move(upper)),
       params_(params),
-      mutation_probability_(params.mutation_probability.value_or(1.0 / std::max<std::size_t>(lower_.size(), 1))) {
+      mutation_probability_(
+          params.mutation_probability.value_or(1.0 / std::max<std::size_t>(lower_.size(), 1))) {
   if (lower_.empty() || lower_.size() != upper_.size())
     throw core::InputError("real genome: need as many lower as upper bounds, and at least one");
   for (std::size_t i = 0; i < lower_.size(); ++i)
@@ -100,7 +100,8 @@ std::pair<double, double> SbxPolynomialVariation::cross_gene(double a, double b,
     return u <= 1.0 / alpha ? std::pow(u * alpha, exponent)
                             : std::pow(1.0 / (2.0 - u * alpha), exponent);
   };
-  const double low_child = 0.5 * ((y1 + y2) - spread(1.0 + 2.0 * (y1 - lo) / (y2 - y1)) * (y2 - y1));
+  const double low_child =
+      0.5 * ((y1 + y2) - spread(1.0 + 2.0 * (y1 - lo) / (y2 - y1)) * (y2 - y1));
   const double high_child =
       0.5 * ((y1 + y2) + spread(1.0 + 2.0 * (hi - y2) / (y2 - y1)) * (y2 - y1));
   const double c1 = std::clamp(low_child, lo, hi), c2 = std::clamp(high_child, lo, hi);

@@ -28,7 +28,7 @@ using DiscreteGenome = std::vector<int>;
 
 struct DiscreteMutationParams {
   std::size_t genes = 24;
-  int levels = 5;                   // e.g. {0, 0.25, 0.5, 0.75, 1}
+  int levels = 5;                  // e.g. {0, 0.25, 0.5, 0.75, 1}
   double gene_probability = 0.10;  // chance that each gene moves one level
 };
 
@@ -81,8 +81,7 @@ class SbxPolynomialVariation {
   RealGenome random(core::Rng& rng) const;
 
  private:
-  std::pair<double, double> cross_gene(double a, double b, std::size_t gene,
-                                       core::Rng& rng) const;
+  std::pair<double, double> cross_gene(double a, double b, std::size_t gene, core::Rng& rng) const;
   double mutate_gene(double value, std::size_t gene, core::Rng& rng) const;
   void check_size(const RealGenome& genome) const;
 

@@ -50,7 +50,7 @@ svm_parameter libsvm_parameter(const NuSvrParams& params, std::size_t features) 
   svm_parameter parameter{};
   parameter.svm_type = NU_SVR;
   parameter.kernel_type = LINEAR;
-  parameter.degree = 3;                                    // unused by a linear kernel
+  parameter.degree = 3;                                   // unused by a linear kernel
   parameter.gamma = 1.0 / static_cast<double>(features);  // unused by a linear kernel
   parameter.cache_size = params.cache_mb;
   parameter.eps = params.tolerance;
@@ -109,8 +109,7 @@ void LinearNuSvr::check_row(std::span<const double> row) const {
   if (!fitted()) throw std::logic_error("regression: predict() called before fit(); see fitted()");
   if (row.size() != weights_.size())
     throw core::InputError("regression: row has " + std::to_string(row.size()) +
-                           " features, the model was fitted on " +
-                           std::to_string(weights_.size()));
+                           " features, the model was fitted on " + std::to_string(weights_.size()));
 }
 
 double LinearNuSvr::predict(std::span<const double> row) const {

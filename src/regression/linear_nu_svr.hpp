@@ -13,11 +13,11 @@
 namespace tres::regression {
 
 struct NuSvrParams {
-  double nu = 0.5;           // bounds the fraction of support vectors (libsvm -n)
-  double c = 1.0;            // cost of errors (libsvm -c)
-  double tolerance = 1e-3;   // stopping criterion (libsvm -e)
-  double cache_mb = 8;       // kernel cache; libsvm's 100 MB is far more than a few rows need
-  bool shrinking = true;     // libsvm -h 1
+  double nu = 0.5;          // bounds the fraction of support vectors (libsvm -n)
+  double c = 1.0;           // cost of errors (libsvm -c)
+  double tolerance = 1e-3;  // stopping criterion (libsvm -e)
+  double cache_mb = 8;      // kernel cache; libsvm's 100 MB is far more than a few rows need
+  bool shrinking = true;    // libsvm -h 1
 };
 
 class LinearNuSvr final : public Regressor {
