@@ -188,17 +188,18 @@ class MujocoPhysics {
   bool body_contact_ = false;
 };
 
+// Refuses, before compiling anything, a step that does not divide the control period.
+const MujocoSettings& checked(const MujocoSettings& settings) {
+  substeps_per_control_period(settings.timestep);
+  return settings;
+}
+
 }  // namespace
 
 MujocoHexapod::MujocoHexapod(const RobotDescription& robot, const Damage& damage,
                              MujocoSettings settings)
-    : plan_(plan_body(robot, damage)), settings_(settings), mjcf_(hexapod_mjcf(plan_, settings_)),
-      model_(compile(mjcf_)) {
-  const double period_steps = kControlPeriod / settings_.timestep;
-  if (std::abs(period_steps - std::round(period_steps)) > 1e-9)
-    throw std::invalid_argument(
-        fmt::format("MuJoCo time step {} s does not divide the 30 ms control period", settings_.timestep));
-}
+    : plan_(plan_body(robot, damage)), settings_(checked(settings)), mjcf_(hexapod_mjcf(plan_, settings_)),
+      model_(compile(mjcf_)) {}
 
 MujocoHexapod::~MujocoHexapod() { mj_deleteModel(model_); }
 

@@ -14,9 +14,10 @@ struct mjModel_;
 namespace tres::hexapod {
 
 struct MujocoSettings {
-  // Chosen by measurement (docs/self-model.md): at 5 ms the displacement of random
-  // controllers correlates >= 0.99 with a 0.5 ms step, at half the cost of 2.5 ms.
-  double timestep = 0.005;
+  // Chosen by measurement (docs/self-model.md, `tres validate timestep`): at 6 ms the
+  // displacement of random controllers that stay upright correlates 0.998 with a 0.5 ms
+  // step, as at 5 ms, for 17% less work; at 10 ms it drops to 0.984.
+  double timestep = 0.006;
   // Servo velocity loop: torque = gain (v_target - qdot), bounded by the servo's torque.
   // Explicit in time, so gain * timestep / armature must stay well below 2.
   double servo_velocity_gain = 0.5;  // [N.m.s/rad]

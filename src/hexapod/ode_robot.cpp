@@ -217,19 +217,11 @@ class OdePhysics {
 
 static_assert(HexapodPhysics<OdePhysics>);
 
-void check_settings(const OdeSettings& s) {
-  const double steps = kControlPeriod / s.timestep;
-  if (!(s.timestep > 0) || std::abs(steps - std::round(steps)) > 1e-9)
-    throw core::InputError(
-        fmt::format("ODE timestep {} s is not allowed; it must be positive and divide {} s",
-                    s.timestep, kControlPeriod));
-}
-
 }  // namespace
 
 OdeHexapod::OdeHexapod(const RobotDescription& robot, const Damage& damage, OdeSettings settings)
     : plan_(plan_body(robot, damage)), settings_(settings) {
-  check_settings(settings_);
+  substeps_per_control_period(settings_.timestep);  // refuses a step that does not fit
 }
 
 RolloutOutcome OdeHexapod::simulate(const Controller& controller,

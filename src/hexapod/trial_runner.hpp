@@ -7,6 +7,8 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "core/error.hpp"
+
 #include "hexapod/body_plan.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/rollout.hpp"
@@ -37,6 +39,17 @@ struct TrialSchedule {
   double blocked_torque = 50.0;  // a blocked joint is held by a torque no servo could overcome
 };
 
+// Physics steps in one 30 ms control period; throws core::InputError unless the step
+// divides the period.
+inline int substeps_per_control_period(double timestep) {
+  const double steps = kControlPeriod / timestep;
+  if (!(timestep > 0) || std::abs(steps - std::round(steps)) > 1e-9)
+    throw core::InputError(fmt::format(
+        "time step {} s is not allowed: it must be positive and divide the {} s control period",
+        timestep, kControlPeriod));
+  return static_cast<int>(std::lround(steps));
+}
+
 // The authors' servo law: v = gain (target - q), bounded.
 inline double servo_velocity(const ServoSpec& servo, double target, double q) {
   return std::clamp(servo.position_gain * (target - q), -servo.max_speed, servo.max_speed);
@@ -46,7 +59,7 @@ template <HexapodPhysics P>
 RolloutOutcome run_trial(P& physics, const BodyPlan& plan, const Controller& controller,
                          const TrialSchedule& schedule = {}) {
   const ServoSpec& servo = plan.servo;
-  const int substeps = static_cast<int>(std::lround(kControlPeriod / physics.timestep()));
+  const int substeps = substeps_per_control_period(physics.timestep());
   JointTargets hold{};  // where blocked joints stay, read when the trial starts
 
   auto drive_all = [&](const JointTargets& targets, bool trial_started) {
