@@ -14,8 +14,12 @@ void trial(benchmark::State& state, const Engine& engine) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_SelfModelTrial(benchmark::State& state) { trial(state, MujocoHexapod(paper_hexapod())); }
-void BM_RobotTrial(benchmark::State& state) { trial(state, OdeHexapod(paper_hexapod(), {})); }
+void BM_SelfModelTrial(benchmark::State& state) {
+  trial(state, MujocoHexapod(paper_hexapod()));
+}
+void BM_RobotTrial(benchmark::State& state) {
+  trial(state, OdeHexapod(paper_hexapod(), {}));
+}
 
 BENCHMARK(BM_SelfModelTrial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotTrial)->Unit(benchmark::kMillisecond);

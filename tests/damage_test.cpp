@@ -18,9 +18,9 @@ std::string error_of(const std::string& text) {
 
 TEST(Damage, NamedCasesAreThePapers) {
   EXPECT_TRUE(named_damage('A').none());
-  EXPECT_EQ(named_damage('B').legs[4].joints, (std::array{JointCondition::unpowered,
-                                                          JointCondition::unpowered,
-                                                          JointCondition::unpowered}));
+  EXPECT_EQ(named_damage('B').legs[4].joints,
+            (std::array{JointCondition::unpowered, JointCondition::unpowered,
+                        JointCondition::unpowered}));
   EXPECT_DOUBLE_EQ(named_damage('C').legs[0].segment_scale[2], 0.5);
   EXPECT_TRUE(named_damage('D').legs[2].lost);
   EXPECT_TRUE(named_damage('E').legs[1].lost);

@@ -20,7 +20,8 @@ const Rollout& rollout(const RolloutOutcome& outcome) {
 
 bool same_bits(const Rollout& a, const Rollout& b) {
   return std::memcmp(&a.trajectory, &b.trajectory, sizeof a.trajectory) == 0 &&
-         a.contacts == b.contacts && std::memcmp(&a.x_displacement, &b.x_displacement, sizeof(double)) == 0;
+         a.contacts == b.contacts &&
+         std::memcmp(&a.x_displacement, &b.x_displacement, sizeof(double)) == 0;
 }
 
 TEST(SelfModel, ReferenceGaitWalksForwardUpright) {
@@ -69,9 +70,7 @@ struct ExplodingPhysics {
   double joint_angle(int) const { return 0; }
   void drive(int, double, double) {}
   void step() { ++steps; }
-  BodyState body_state() const {
-    return {{steps > 300 ? std::nan("") : 0.0, 0, 0.17}, 0, 1, 0};
-  }
+  BodyState body_state() const { return {{steps > 300 ? std::nan("") : 0.0, 0, 0.17}, 0, 1, 0}; }
   bool foot_touches_floor(int) const { return true; }
   bool body_touches_floor() const { return false; }
   double timestep() const { return 0.005; }
@@ -80,7 +79,8 @@ struct ExplodingPhysics {
 
 TEST(SelfModel, ABlowUpIsReportedAsSuchNeverAsANumber) {
   ExplodingPhysics physics;
-  const RolloutOutcome outcome = run_trial(physics, plan_body(paper_hexapod(), {}), reference_gait());
+  const RolloutOutcome outcome =
+      run_trial(physics, plan_body(paper_hexapod(), {}), reference_gait());
   ASSERT_TRUE(std::holds_alternative<Divergence>(outcome));
   EXPECT_EQ(std::get<Divergence>(outcome).reason, "non-finite body state");
   EXPECT_GT(std::get<Divergence>(outcome).time, 0.0);

@@ -15,11 +15,22 @@ double true_displacement(const GroundTruthLog& log) {
 // The type boundary: an on-board reading has no field of ground truth, and the robot hands
 // out nothing but readings.
 template <class T>
-concept HasTruth = requires(T t) { t.x_displacement; } || requires(T t) { t.trajectory; };
+concept HasTruth = requires(T t) {
+  t.x_displacement;
+}
+|| requires(T t) {
+  t.trajectory;
+};
 static_assert(!HasTruth<OnboardReading>);
-static_assert(std::is_same_v<decltype(std::declval<SimulatedRobot&>().run(Controller{}, 0)), OnboardReading>);
+static_assert(
+    std::is_same_v<decltype(std::declval<SimulatedRobot&>().run(Controller{}, 0)), OnboardReading>);
 template <class T>
-concept HandsOutTruth = requires(T t) { t.ground_truth(); } || requires(T t) { t.log(); };
+concept HandsOutTruth = requires(T t) {
+  t.ground_truth();
+}
+|| requires(T t) {
+  t.log();
+};
 static_assert(!HandsOutTruth<SimulatedRobot>);
 
 TEST(SimulatedRobot, ReferenceGaitWalksForwardUprightWhenUndamaged) {

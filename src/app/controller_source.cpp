@@ -1,12 +1,12 @@
 #include "app/controller_source.hpp"
 
 #include <charconv>
-#include <fstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/parse.hpp"
 
 namespace tres::app {
 namespace {
@@ -14,19 +14,14 @@ namespace {
 using core::InputError;
 
 hexapod::Controller from_json_file(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(fmt::format("cannot open controller file '{}'", path));
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(file);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("controller file '{}' is not valid JSON: {}", path, e.what()));
-  }
-  const nlohmann::json& list = json.is_object() && json.contains("controller") ? json["controller"] : json;
+  const nlohmann::json json = core::read_json_file(path, "controller file");
+  const nlohmann::json& list =
+      json.is_object() && json.contains("controller") ? json["controller"] : json;
   if (!list.is_array() || list.size() != hexapod::kControllerParameters)
-    throw InputError(fmt::format("controller file '{}' must hold an array of {} numbers, or an "
-                                 "object with such an array under \"controller\"",
-                                 path, hexapod::kControllerParameters));
+    throw InputError(
+        fmt::format("controller file '{}' must hold an array of {} numbers, or an "
+                    "object with such an array under \"controller\"",
+                    path, hexapod::kControllerParameters));
   hexapod::Controller c;
   for (int i = 0; i < hexapod::kControllerParameters; ++i) {
     if (!list[i].is_number())
@@ -46,7 +41,8 @@ hexapod::Controller load_controller(const std::string& source) {
     std::uint64_t seed = 0;
     const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), seed);
     if (digits.empty() || error != std::errc{} || end != digits.data() + digits.size())
-      throw InputError(fmt::format("controller '{}': the seed must be a non-negative integer", source));
+      throw InputError(
+          fmt::format("controller '{}': the seed must be a non-negative integer", source));
     return hexapod::random_controller(seed);
   }
   if (source.ends_with(".json")) return from_json_file(source);

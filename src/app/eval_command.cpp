@@ -29,7 +29,9 @@ struct EvalOptions {
   bool table = false;
 };
 
-std::string degrees(double radians) { return fmt::format("{:.0f} deg", radians * 180 / M_PI); }
+std::string degrees(double radians) {
+  return fmt::format("{:.0f} deg", radians * 180 / M_PI);
+}
 
 std::string duty_text(const Rollout& r) {
   std::string text;
@@ -51,17 +53,18 @@ nlohmann::json rollout_fields(const Rollout& r) {
 
 void print_rollout(const Rollout& r) {
   fmt::print("  duty factor     {}\n", duty_text(r));
-  fmt::print("  fell            {} (max tilt {}, body touched floor: {})\n", r.fell() ? "yes" : "no",
-             degrees(r.max_tilt), r.body_touched_ground ? "yes" : "no");
+  fmt::print("  fell            {} (max tilt {}, body touched floor: {})\n",
+             r.fell() ? "yes" : "no", degrees(r.max_tilt), r.body_touched_ground ? "yes" : "no");
   fmt::print("  final pose      x {:+.3f} m  y {:+.3f} m  yaw {}\n", r.trajectory.back().x,
              r.trajectory.back().y, degrees(r.trajectory.back().yaw));
 }
 
 const Rollout& rollout_or_throw(const RolloutOutcome& outcome, const char* engine) {
   if (const auto* d = std::get_if<Divergence>(&outcome))
-    throw std::runtime_error(fmt::format("the {} simulation diverged at t = {:.2f} s ({}); there is "
-                                         "no displacement to report",
-                                         engine, d->time, d->reason));
+    throw std::runtime_error(
+        fmt::format("the {} simulation diverged at t = {:.2f} s ({}); there is "
+                    "no displacement to report",
+                    engine, d->time, d->reason));
   return std::get<Rollout>(outcome);
 }
 
@@ -90,7 +93,8 @@ void eval_robot(const Controller& controller, const Damage& damage, const EvalOp
     nlohmann::json out = rollout_fields(r);
     out["on"] = "robot";
     out["damage"] = to_string(damage);
-    out["displacement"] = reading.displacement ? nlohmann::json(*reading.displacement) : nlohmann::json();
+    out["displacement"] =
+        reading.displacement ? nlohmann::json(*reading.displacement) : nlohmann::json();
     if (!reading.displacement) out["lost_reason"] = reading.lost_reason;
     out["true_displacement"] = r.x_displacement;
     out["duration"] = reading.duration;
@@ -126,17 +130,21 @@ void print_table(const EvalOptions& o) {
     const OnboardReading reading = robot.run(gait, 0);
     const Rollout& r = rollout_or_throw(truth.last().outcome, "robot");
     if (*name == 'A') case_a = r.x_displacement;
-    const std::string estimate = reading.displacement ? fmt::format("{:+.3f}", *reading.displacement) : "lost";
+    const std::string estimate =
+        reading.displacement ? fmt::format("{:+.3f}", *reading.displacement) : "lost";
     rows.push_back({{"case", std::string(1, *name)},
                     {"damage", to_string(damage)},
                     {"true_displacement", r.x_displacement},
-                    {"displacement", reading.displacement ? nlohmann::json(*reading.displacement) : nlohmann::json()},
+                    {"displacement", reading.displacement ? nlohmann::json(*reading.displacement)
+                                                          : nlohmann::json()},
                     {"fell", r.fell()}});
     if (!o.json)
       fmt::print("{:<5} {:<28} {:>+13.3f} {:>10} {:>7.0f}% {:>6}\n", *name, to_string(damage),
-                 r.x_displacement, estimate, 100 * r.x_displacement / case_a, r.fell() ? "yes" : "no");
+                 r.x_displacement, estimate, 100 * r.x_displacement / case_a,
+                 r.fell() ? "yes" : "no");
   }
-  if (o.json) fmt::print("{}\n", nlohmann::json{{"self_model_displacement", f_self}, {"cases", rows}}.dump());
+  if (o.json)
+    fmt::print("{}\n", nlohmann::json{{"self_model_displacement", f_self}, {"cases", rows}}.dump());
 }
 
 void run_eval(const EvalOptions& o) {
@@ -145,8 +153,9 @@ void run_eval(const EvalOptions& o) {
   const Damage damage = parse_damage(o.damage);
   if (o.on == "self-model") {
     if (!damage.none())
-      throw core::InputError("--damage applies to the robot only: the self-model is always the "
-                             "undamaged robot (use --on robot)");
+      throw core::InputError(
+          "--damage applies to the robot only: the self-model is always the "
+          "undamaged robot (use --on robot)");
     return eval_self_model(controller, o);
   }
   eval_robot(controller, damage, o);
@@ -157,7 +166,8 @@ void run_eval(const EvalOptions& o) {
 void add_eval_command(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "Run one 3 s trial of a controller and report it");
-  cmd->add_option("--controller", options->controller, std::string("Controller: ") + kControllerHelp)
+  cmd->add_option("--controller", options->controller,
+                  std::string("Controller: ") + kControllerHelp)
       ->capture_default_str();
   cmd->add_option("--damage", options->damage,
                   "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "
@@ -166,7 +176,8 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--on", options->on, "Where to run it")
       ->check(CLI::IsMember({"self-model", "robot"}))
       ->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Seed of the robot's sensor noise")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the robot's sensor noise")
+      ->capture_default_str();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->add_flag("--table", options->table,
                 "Reference gait on the robot in cases A-G, ground truth and estimate (Table 2)");

@@ -23,8 +23,7 @@ void add_model_command(CLI::App& app) {
       return;
     }
     std::ofstream file(*out);
-    if (!(file << model.mjcf()))
-      throw std::runtime_error(fmt::format("cannot write '{}'", *out));
+    if (!(file << model.mjcf())) throw std::runtime_error(fmt::format("cannot write '{}'", *out));
     fmt::print(stderr, "wrote {} (open it with MuJoCo's 'simulate' viewer)\n", *out);
   });
 }

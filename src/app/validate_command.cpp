@@ -87,8 +87,8 @@ void validate_timestep(const ValidateOptions& o) {
              o.reference_step * 1000, o.controllers);
   fmt::print("{:>9} {:>11} {:>16} {:>14} {:>13} {:>13}\n", "step (ms)", "correlation",
              "upright in both", "mean |diff| m", "fell in one", "ms/trial wall");
-  fmt::print("{:>9} {:>11} {:>16} {:>14} {:>13} {:>13.2f}\n", o.reference_step * 1000, "-", "-", "-",
-             "-", 1000 * seconds / o.controllers);
+  fmt::print("{:>9} {:>11} {:>16} {:>14} {:>13} {:>13.2f}\n", o.reference_step * 1000, "-", "-",
+             "-", "-", 1000 * seconds / o.controllers);
   for (double step : o.steps) {
     MujocoSettings s;
     s.timestep = step;
@@ -113,7 +113,8 @@ void validate_reality_gap(const ValidateOptions& o) {
   fmt::print("  mean |difference|      {:.4f} m\n", a.mean_abs_diff);
   fmt::print("  mean displacement      self-model {:+.4f} m, robot {:+.4f} m\n",
              stats::mean(self.displacement), stats::mean(robot.displacement));
-  fmt::print("  wall time              self-model {:.2f} s, robot {:.2f} s\n", self_seconds, robot_seconds);
+  fmt::print("  wall time              self-model {:.2f} s, robot {:.2f} s\n", self_seconds,
+             robot_seconds);
 }
 
 }  // namespace
@@ -134,14 +135,18 @@ void add_validate_command(CLI::App& app) {
     return [o, run] {
       std::unique_ptr<tbb::global_control> limit;
       if (o->threads > 0)
-        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o->threads);
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      o->threads);
       run(*o);
     };
   };
   CLI::App* step = cmd->add_subcommand("timestep", "Self-model answer against a fine time step");
   common(step);
-  step->add_option("--reference-step", o->reference_step, "Reference step [s]")->capture_default_str();
-  step->add_option("--steps", o->steps, "Steps to compare [s], comma-separated")->delimiter(',')->capture_default_str();
+  step->add_option("--reference-step", o->reference_step, "Reference step [s]")
+      ->capture_default_str();
+  step->add_option("--steps", o->steps, "Steps to compare [s], comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
   step->callback(with_threads(validate_timestep));
   CLI::App* gap = cmd->add_subcommand("reality-gap", "Self-model against the undamaged robot");
   common(gap);

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/parse.hpp"
 #include "core/rng.hpp"
 
 namespace tres::hexapod {
@@ -65,20 +67,15 @@ Controller parse_controller_list(const std::string& text) {
     if (count == kControllerParameters)
       throw core::InputError(
           fmt::format("a controller has {} parameters; more were given", kControllerParameters));
-    std::size_t used = 0;
-    double value = 0;
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos)
-      throw core::InputError(fmt::format("controller parameter {} is '{}', not a number", count, item));
-    c.parameters[count++] = value;
+    const std::optional<double> value = core::parse_number(item);
+    if (!value)
+      throw core::InputError(
+          fmt::format("controller parameter {} is '{}', not a number", count, item));
+    c.parameters[count++] = *value;
   }
   if (count != kControllerParameters)
-    throw core::InputError(fmt::format("a controller has {} parameters; {} were given",
-                                       kControllerParameters, count));
+    throw core::InputError(
+        fmt::format("a controller has {} parameters; {} were given", kControllerParameters, count));
   validate(c);
   return c;
 }

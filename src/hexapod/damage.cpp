@@ -1,7 +1,6 @@
 #include "hexapod/damage.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <vector>
 
@@ -9,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/parse.hpp"
 
 namespace tres::hexapod {
 namespace {
@@ -31,10 +31,11 @@ struct Item {
 
 int parse_leg(const std::string& text, const std::string& item) {
   if (text.size() == 1 && text[0] >= '0' && text[0] <= '5') return text[0] - '0';
-  throw InputError(fmt::format("damage '{}': leg '{}' does not exist; legs are 0..5 "
-                               "(0 front-right, 1 middle-right, 2 rear-right, 3 rear-left, "
-                               "4 middle-left, 5 front-left)",
-                               item, text));
+  throw InputError(
+      fmt::format("damage '{}': leg '{}' does not exist; legs are 0..5 "
+                  "(0 front-right, 1 middle-right, 2 rear-right, 3 rear-left, "
+                  "4 middle-left, 5 front-left)",
+                  item, text));
 }
 
 template <std::size_t N>
@@ -56,24 +57,29 @@ void apply(const Item& item, const std::string& label, Damage& damage) {
   LegDamage& leg = damage.legs[item.leg];
   auto refuse_if_lost = [&] {
     if (leg.lost)
-      throw InputError(fmt::format("damage '{}': leg {} is already lost; a lost leg cannot also "
-                                   "be shortened, unpowered or blocked",
-                                   label, item.leg));
+      throw InputError(
+          fmt::format("damage '{}': leg {} is already lost; a lost leg cannot also "
+                      "be shortened, unpowered or blocked",
+                      label, item.leg));
   };
   if (item.type == "lose") {
-    if (leg.lost) throw InputError(fmt::format("damage '{}': leg {} is lost twice", label, item.leg));
+    if (leg.lost)
+      throw InputError(fmt::format("damage '{}': leg {} is lost twice", label, item.leg));
     if (leg != LegDamage{})
-      throw InputError(fmt::format("damage '{}': leg {} has other damage; a lost leg cannot also "
-                                   "be shortened, unpowered or blocked",
-                                   label, item.leg));
+      throw InputError(
+          fmt::format("damage '{}': leg {} has other damage; a lost leg cannot also "
+                      "be shortened, unpowered or blocked",
+                      label, item.leg));
     leg.lost = true;
   } else if (item.type == "shorten") {
     refuse_if_lost();
-    if (!item.index) throw InputError(fmt::format("damage '{}': name the segment; {}", label, kSyntaxHelp));
+    if (!item.index)
+      throw InputError(fmt::format("damage '{}': name the segment; {}", label, kSyntaxHelp));
     if (!std::isfinite(item.factor) || item.factor <= 0.0 || item.factor >= 1.0)
-      throw InputError(fmt::format("damage '{}': factor {} is not allowed; a segment is shortened "
-                                   "by a factor strictly between 0 and 1 (use lose:LEG to remove a leg)",
-                                   label, item.factor));
+      throw InputError(
+          fmt::format("damage '{}': factor {} is not allowed; a segment is shortened "
+                      "by a factor strictly between 0 and 1 (use lose:LEG to remove a leg)",
+                      label, item.factor));
     double& scale = leg.segment_scale[*item.index];
     if (scale != 1.0)
       throw InputError(fmt::format("damage '{}': that segment is shortened twice", label));
@@ -85,14 +91,16 @@ void apply(const Item& item, const std::string& label, Damage& damage) {
     for (int j = 0; j < kJointsPerLeg; ++j) {
       if (item.index && *item.index != j) continue;
       if (leg.joints[j] != JointCondition::working)
-        throw InputError(fmt::format("damage '{}': joint {}.{} is already {}; a joint is either "
-                                     "unpowered or blocked, once",
-                                     label, item.leg, kJointNames[j],
-                                     leg.joints[j] == JointCondition::blocked ? "blocked" : "unpowered"));
+        throw InputError(
+            fmt::format("damage '{}': joint {}.{} is already {}; a joint is either "
+                        "unpowered or blocked, once",
+                        label, item.leg, kJointNames[j],
+                        leg.joints[j] == JointCondition::blocked ? "blocked" : "unpowered"));
       leg.joints[j] = condition;
     }
   } else {
-    throw InputError(fmt::format("damage '{}': unknown damage '{}'; {}", label, item.type, kSyntaxHelp));
+    throw InputError(
+        fmt::format("damage '{}': unknown damage '{}'; {}", label, item.type, kSyntaxHelp));
   }
 }
 
@@ -108,16 +116,10 @@ std::vector<std::string> split(const std::string& text, char separator) {
 }
 
 double parse_factor(const std::string& text, const std::string& label) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size())
+  const std::optional<double> value = core::parse_number(text);
+  if (!value)
     throw InputError(fmt::format("damage '{}': factor '{}' is not a number", label, text));
-  return value;
+  return *value;
 }
 
 // "KIND:LEG[.PART][:FACTOR]" to an Item.
@@ -128,11 +130,13 @@ Item parse_item(const std::string& text) {
   const bool shorten = item.type == "shorten";
   const std::size_t expected = shorten ? 3 : 2;
   if (item.type != "lose" && !shorten && item.type != "unpower" && item.type != "block")
-    throw InputError(fmt::format("damage '{}': unknown damage '{}'; {}", text, item.type, kSyntaxHelp));
+    throw InputError(
+        fmt::format("damage '{}': unknown damage '{}'; {}", text, item.type, kSyntaxHelp));
   if (fields.size() != expected)
     throw InputError(fmt::format("damage '{}' is malformed; {}", text, kSyntaxHelp));
   const std::vector<std::string> where = split(fields[1], '.');
-  if (where.size() > 2 || (item.type == "lose" && where.size() != 1) || (shorten && where.size() != 2))
+  if (where.size() > 2 || (item.type == "lose" && where.size() != 1) ||
+      (shorten && where.size() != 2))
     throw InputError(fmt::format("damage '{}' is malformed; {}", text, kSyntaxHelp));
   item.leg = parse_leg(where[0], text);
   if (where.size() == 2)
@@ -148,7 +152,8 @@ Damage parse_text(const std::string& text) {
   if (text.empty()) throw InputError(std::string("damage is empty; ") + kSyntaxHelp);
   Damage damage;
   for (const std::string& part : split(text, '+')) {
-    if (part.empty()) throw InputError(fmt::format("damage '{}' has an empty item; {}", text, kSyntaxHelp));
+    if (part.empty())
+      throw InputError(fmt::format("damage '{}' has an empty item; {}", text, kSyntaxHelp));
     if (part == "none") continue;
     if (part.size() == 1 && std::isalpha(static_cast<unsigned char>(part[0]))) {
       merge_named(part[0], part, damage);
@@ -161,18 +166,26 @@ Damage parse_text(const std::string& text) {
 
 std::vector<Item> named_items(char name) {
   switch (name) {
-    case 'A': return {};
-    case 'B': return {{"unpower", 4, std::nullopt, 1.0}};
-    case 'C': return {{"shorten", 0, static_cast<int>(Segment::tibia), 0.5}};
-    case 'D': return {{"lose", 2, std::nullopt, 1.0}};
-    case 'E': return {{"lose", 1, std::nullopt, 1.0}};
-    case 'F': return {{"lose", 1, std::nullopt, 1.0}, {"lose", 5, std::nullopt, 1.0}};
-    case 'G': return {{"block", 1, std::nullopt, 1.0}, {"block", 4, std::nullopt, 1.0}};
+    case 'A':
+      return {};
+    case 'B':
+      return {{"unpower", 4, std::nullopt, 1.0}};
+    case 'C':
+      return {{"shorten", 0, static_cast<int>(Segment::tibia), 0.5}};
+    case 'D':
+      return {{"lose", 2, std::nullopt, 1.0}};
+    case 'E':
+      return {{"lose", 1, std::nullopt, 1.0}};
+    case 'F':
+      return {{"lose", 1, std::nullopt, 1.0}, {"lose", 5, std::nullopt, 1.0}};
+    case 'G':
+      return {{"block", 1, std::nullopt, 1.0}, {"block", 4, std::nullopt, 1.0}};
   }
-  throw InputError(fmt::format("unknown damage case '{}'; the named cases are A..G "
-                               "(A none, B leg 4 unpowered, C leg 0 tibia halved, D leg 2 lost, "
-                               "E leg 1 lost, F legs 1 and 5 lost, G legs 1 and 4 blocked)",
-                               name));
+  throw InputError(
+      fmt::format("unknown damage case '{}'; the named cases are A..G "
+                  "(A none, B leg 4 unpowered, C leg 0 tibia halved, D leg 2 lost, "
+                  "E leg 1 lost, F legs 1 and 5 lost, G legs 1 and 4 blocked)",
+                  name));
 }
 
 void merge_named(char name, const std::string& label, Damage& damage) {
@@ -188,17 +201,7 @@ Damage named_damage(char name) {
 }
 
 Damage parse_damage(const std::string& text) {
-  if (text.size() > 5 && text.ends_with(".json")) {
-    std::ifstream file(text);
-    if (!file) throw InputError(fmt::format("cannot open damage file '{}'", text));
-    nlohmann::json json;
-    try {
-      json = nlohmann::json::parse(file);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(fmt::format("damage file '{}' is not valid JSON: {}", text, e.what()));
-    }
-    return damage_from_json(json);
-  }
+  if (text.ends_with(".json")) return damage_from_json(core::read_json_file(text, "damage file"));
   return parse_text(text);
 }
 
@@ -219,7 +222,8 @@ std::string to_string(const Damage& damage) {
         continue;
       }
       for (int j = 0; j < kJointsPerLeg; ++j)
-        if (d.joints[j] == condition) items.push_back(fmt::format("{}:{}.{}", verb, leg, kJointNames[j]));
+        if (d.joints[j] == condition)
+          items.push_back(fmt::format("{}:{}.{}", verb, leg, kJointNames[j]));
     }
   }
   return items.empty() ? "none" : fmt::format("{}", fmt::join(items, "+"));
@@ -227,24 +231,27 @@ std::string to_string(const Damage& damage) {
 
 Damage damage_from_json(const nlohmann::json& json) {
   if (!json.is_object() || !json.contains("items") || !json["items"].is_array())
-    throw InputError("damage JSON must be an object with an array \"items\", e.g. "
-                     "{\"items\": [{\"type\": \"lose\", \"leg\": 1}]}");
+    throw InputError(
+        "damage JSON must be an object with an array \"items\", e.g. "
+        "{\"items\": [{\"type\": \"lose\", \"leg\": 1}]}");
   Damage damage;
   for (const nlohmann::json& entry : json["items"]) {
     const std::string label = entry.dump();
     if (!entry.is_object() || !entry.contains("type") || !entry["type"].is_string() ||
         !entry.contains("leg") || !entry["leg"].is_number_integer())
-      throw InputError(fmt::format("damage item {} needs a string \"type\" and an integer \"leg\"", label));
+      throw InputError(
+          fmt::format("damage item {} needs a string \"type\" and an integer \"leg\"", label));
     Item item;
     item.type = entry["type"].get<std::string>();
     item.leg = entry["leg"].get<int>();
     check_leg(item.leg, label);
     if (item.type == "shorten") {
-      if (!entry.contains("segment") || !entry["segment"].is_string() || !entry.contains("factor") ||
-          !entry["factor"].is_number())
-        throw InputError(fmt::format("damage item {} needs \"segment\" (coxa|femur|tibia) and a "
-                                     "numeric \"factor\"",
-                                     label));
+      if (!entry.contains("segment") || !entry["segment"].is_string() ||
+          !entry.contains("factor") || !entry["factor"].is_number())
+        throw InputError(
+            fmt::format("damage item {} needs \"segment\" (coxa|femur|tibia) and a "
+                        "numeric \"factor\"",
+                        label));
       item.index = find_name(kSegmentNames, entry["segment"].get<std::string>(), label, "segment");
       item.factor = entry["factor"].get<double>();
     } else if (entry.contains("joint")) {

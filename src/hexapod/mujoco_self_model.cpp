@@ -13,7 +13,9 @@
 namespace tres::hexapod {
 namespace {
 
-std::string vec(const Vec3& v) { return fmt::format("{:.6g} {:.6g} {:.6g}", v.x, v.y, v.z); }
+std::string vec(const Vec3& v) {
+  return fmt::format("{:.6g} {:.6g} {:.6g}", v.x, v.y, v.z);
+}
 
 std::string leg_bodies(const BodyPlan& plan, int leg) {
   // Every body frame coincides with the robot's body frame at rest, so the plan's
@@ -24,14 +26,16 @@ std::string leg_bodies(const BodyPlan& plan, int leg) {
   for (int s = 0; s < kSegmentsPerLeg; ++s) {
     const SegmentPlan& seg = p.segments[s];
     const JointPlan& joint = p.joints[s];
-    const std::string geom_name = s == 2 ? fmt::format("leg{}_foot", leg) : fmt::format("leg{}_{}", leg, kSegment[s]);
+    const std::string geom_name =
+        s == 2 ? fmt::format("leg{}_foot", leg) : fmt::format("leg{}_{}", leg, kSegment[s]);
     const char* note = joint.condition == JointCondition::unpowered ? " <!-- unpowered -->"
                        : joint.condition == JointCondition::blocked ? " <!-- blocked -->"
                                                                     : "";
     open += fmt::format(
         "{0}<body name=\"leg{1}_{2}\">\n"
         "{0}  <joint name=\"leg{1}_j{3}\" pos=\"{4}\" axis=\"{5}\"/>{9}\n"
-        "{0}  <geom name=\"{6}\" type=\"capsule\" size=\"{7:.6g}\" fromto=\"{4} {8}\" mass=\"{10:.6g}\"/>\n",
+        "{0}  <geom name=\"{6}\" type=\"capsule\" size=\"{7:.6g}\" fromto=\"{4} {8}\" "
+        "mass=\"{10:.6g}\"/>\n",
         std::string(6 + 2 * s, ' '), leg, kSegment[s], s, vec(joint.anchor), vec(joint.axis),
         geom_name, seg.radius, vec(seg.to), note, seg.mass);
     close = fmt::format("{}</body>\n", std::string(6 + 2 * s, ' ')) + close;
@@ -84,8 +88,8 @@ std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings) {
       fmt::arg("lo", -servo.joint_limit), fmt::arg("hi", servo.joint_limit),
       fmt::arg("armature", servo.armature), fmt::arg("z", plan.standing_height + 0.001),
       fmt::arg("bx", plan.body.size_x / 2), fmt::arg("by", plan.body.size_y / 2),
-      fmt::arg("bz", plan.body.size_z / 2), fmt::arg("bm", plan.body.mass),
-      fmt::arg("legs", legs), fmt::arg("actuators", actuators), fmt::arg("pairs", pairs));
+      fmt::arg("bz", plan.body.size_z / 2), fmt::arg("bm", plan.body.mass), fmt::arg("legs", legs),
+      fmt::arg("actuators", actuators), fmt::arg("pairs", pairs));
 }
 
 namespace {
@@ -109,7 +113,8 @@ mjModel* compile(const std::string& xml) {
   char error[1000] = "";
   mjModel* model = mj_loadXML(name, vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
-  if (!model) throw std::runtime_error(fmt::format("MuJoCo rejected the generated model: {}", error));
+  if (!model)
+    throw std::runtime_error(fmt::format("MuJoCo rejected the generated model: {}", error));
   return model;
 }
 
@@ -161,8 +166,10 @@ class MujocoPhysics {
   BodyState body_state() const {
     const mjtNum* p = d_->xpos + 3 * body_;
     const mjtNum* r = d_->xmat + 9 * body_;  // row-major: column k is the body's axis k
-    const mjtNum* v = d_->qvel;               // free joint: linear velocity first
-    return {{p[0], p[1], p[2]}, std::atan2(r[3], r[0]), r[8],
+    const mjtNum* v = d_->qvel;              // free joint: linear velocity first
+    return {{p[0], p[1], p[2]},
+            std::atan2(r[3], r[0]),
+            r[8],
             std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])};
   }
   bool foot_touches_floor(int leg) const { return foot_contact_[leg]; }
@@ -198,10 +205,14 @@ const MujocoSettings& checked(const MujocoSettings& settings) {
 
 MujocoHexapod::MujocoHexapod(const RobotDescription& robot, const Damage& damage,
                              MujocoSettings settings)
-    : plan_(plan_body(robot, damage)), settings_(checked(settings)), mjcf_(hexapod_mjcf(plan_, settings_)),
+    : plan_(plan_body(robot, damage)),
+      settings_(checked(settings)),
+      mjcf_(hexapod_mjcf(plan_, settings_)),
       model_(compile(mjcf_)) {}
 
-MujocoHexapod::~MujocoHexapod() { mj_deleteModel(model_); }
+MujocoHexapod::~MujocoHexapod() {
+  mj_deleteModel(model_);
+}
 
 RolloutOutcome MujocoHexapod::simulate(const Controller& controller,
                                        const TrialSchedule& schedule) const {

@@ -9,12 +9,12 @@
 namespace tres::hexapod {
 
 struct OdeSettings {
-  double timestep = 0.001;        // dWorldStep step [s]; must divide 30 ms
-  double contact_slip = 0.001;    // force-dependent slip (dContactSlip1/2) [m/s/N]
-  double contact_erp = 0.2;       // contact softness (dContactSoftERP)
-  double contact_cfm = 1e-4;      // contact softness (dContactSoftCFM)
-  double world_erp = 0.2;         // joint error reduction
-  double world_cfm = 1e-6;        // joint constraint mixing
+  double timestep = 0.001;      // dWorldStep step [s]; must divide 30 ms
+  double contact_slip = 0.001;  // force-dependent slip (dContactSlip1/2) [m/s/N]
+  double contact_erp = 0.2;     // contact softness (dContactSoftERP)
+  double contact_cfm = 1e-4;    // contact softness (dContactSoftCFM)
+  double world_erp = 0.2;       // joint error reduction
+  double world_cfm = 1e-6;      // joint constraint mixing
 };
 
 class OdeHexapod {

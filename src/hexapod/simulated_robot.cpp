@@ -7,9 +7,12 @@
 namespace tres::hexapod {
 
 SimulatedRobot::SimulatedRobot(const RobotDescription& robot, const Damage& damage,
-                               std::uint64_t seed, GroundTruthLog& ground_truth,
-                               SensorSpec sensors, OdeSettings physics)
-    : physics_(robot, damage, physics), seed_(seed), sensors_(sensors), ground_truth_(&ground_truth) {}
+                               std::uint64_t seed, GroundTruthLog& ground_truth, SensorSpec sensors,
+                               OdeSettings physics)
+    : physics_(robot, damage, physics),
+      seed_(seed),
+      sensors_(sensors),
+      ground_truth_(&ground_truth) {}
 
 OnboardReading SimulatedRobot::run(const Controller& controller, std::uint64_t trial_id) {
   RolloutOutcome outcome = physics_.simulate(controller);
@@ -23,8 +26,8 @@ OnboardReading read_sensors(const RolloutOutcome& outcome, const SensorSpec& sen
   OnboardReading reading;
   reading.duration = kTrialDuration + sensors.reset_time;
   if (const auto* failure = std::get_if<Divergence>(&outcome)) {
-    reading.lost_reason = fmt::format("simulation diverged at t = {:.2f} s: {}", failure->time,
-                                      failure->reason);
+    reading.lost_reason =
+        fmt::format("simulation diverged at t = {:.2f} s: {}", failure->time, failure->reason);
     return reading;
   }
   const Rollout& r = std::get<Rollout>(outcome);

@@ -3,9 +3,9 @@
 // servo law every physics step, and the recording of poses and contacts. An engine supplies
 // only its physics through the HexapodPhysics interface below, so the two engines run the
 // same experiment by construction.
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "core/error.hpp"
 
@@ -35,7 +35,7 @@ concept HexapodPhysics = requires(P& p, const P& cp, int index, double value) {
 };
 
 struct TrialSchedule {
-  double settle_time = 0.5;  // joints go to their t = 0 targets, robot comes to rest
+  double settle_time = 0.5;      // joints go to their t = 0 targets, robot comes to rest
   double blocked_torque = 50.0;  // a blocked joint is held by a torque no servo could overcome
 };
 
