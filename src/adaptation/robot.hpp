@@ -1,0 +1,46 @@
+#pragma once
+// What every adaptation algorithm talks to: a robot it can try controllers on, and (for
+// those that use one) a self-model. Both see a controller as a vector of numbers in [0, 1];
+// neither says anything about legs. A robot reports only what its own sensors measure:
+// there is no ground truth here, by construction.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace tres::adaptation {
+
+using Parameters = std::vector<double>;
+
+// One trial on the robot, as its on-board sensors report it.
+struct Measurement {
+  std::optional<double> performance;  // e.g. forward displacement estimate; empty when lost
+  std::string lost_reason;            // why there is no performance, when there is none
+  double duration = 0;                // robot time the trial took, reset included [s]
+};
+
+class Robot {
+ public:
+  virtual ~Robot() = default;
+  // Runs one trial. `trial_id` (1, 2, ... in the order of an algorithm's trials) names the
+  // trial for journals and replays; the same id always means the same trial of a run.
+  virtual Measurement trial(std::span<const double> parameters, std::uint64_t trial_id) = 0;
+};
+
+// What the self-model predicts of a controller.
+struct Prediction {
+  double performance = 0;          // e.g. forward displacement in simulation (F_self)
+  std::vector<double> descriptor;  // behaviour descriptor (e.g. the foot-contact matrix)
+};
+
+class SelfModel {
+ public:
+  virtual ~SelfModel() = default;
+  virtual std::size_t parameter_count() const = 0;
+  // Deterministic and thread-safe. Empty when the simulation failed (diverged): a failed
+  // simulation has no performance, not a performance of zero.
+  virtual std::optional<Prediction> predict(std::span<const double> parameters) const = 0;
+};
+
+}  // namespace tres::adaptation

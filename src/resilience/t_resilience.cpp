@@ -1,0 +1,277 @@
+#include "resilience/t_resilience.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "optimizer/diversity.hpp"
+#include "optimizer/evaluation_cache.hpp"
+#include "optimizer/nsga2.hpp"
+#include "optimizer/pareto.hpp"
+#include "optimizer/variation.hpp"
+
+namespace tres::resilience {
+
+std::size_t planned_trials(const Params& p) {
+  return (p.generations + p.transfer_every - 1) / p.transfer_every + 1;
+}
+
+void validate(const Params& p) {
+  auto refuse = [](const std::string& what) { throw core::InputError("T-Resilience: " + what); };
+  if (p.population < 4)
+    refuse(fmt::format("population is {}; it must be at least 4", p.population));
+  if (p.generations < 1) refuse("generations must be at least 1");
+  if (p.transfer_every < 1 || p.transfer_every > p.generations)
+    refuse(
+        fmt::format("transfer-every is {}; it must be between 1 and the number of generations ({})",
+                    p.transfer_every, p.generations));
+  if (p.levels < 2) refuse(fmt::format("levels is {}; it must be at least 2", p.levels));
+  if (!(p.mutation_probability >= 0 && p.mutation_probability <= 1))
+    refuse("mutation probability must be in [0, 1]");
+  if (!std::isfinite(p.transferable_threshold))
+    refuse("the transferability threshold must be finite");
+}
+
+namespace {
+
+using optimizer::DiscreteGenome;
+using optimizer::DiscreteMutation;
+using optimizer::ObjectiveVector;
+using Optimizer = optimizer::Nsga2<DiscreteGenome, DiscreteMutation>;
+using Cache = optimizer::EvaluationCache<int, std::optional<adaptation::Prediction>>;
+
+// Objectives, all maximized: F_self, minus the predicted discrepancy, then diversity (added
+// by the population hook).
+constexpr std::size_t kSelfPerformance = 0, kNegatedDiscrepancy = 1;
+
+class TResilience {
+ public:
+  TResilience(const Params& params, const adaptation::SelfModel& self_model,
+              adaptation::Robot& robot, regression::Regressor& regression, std::uint64_t seed,
+              Observer* observer)
+      : params_(params),
+        self_model_(self_model),
+        robot_(robot),
+        regression_(regression),
+        observer_(observer),
+        variation_({self_model.parameter_count(), params.levels, params.mutation_probability}),
+        optimizer_({params.population}, variation_, problem(), core::derive_seed(seed, 0)),
+        pick_(core::derive_seed(seed, 1)) {}
+
+  Result run() {
+    optimizer_.initialize([this](core::Rng& rng) { return variation_.random(rng); });
+    keep_only_population_in_cache();
+    for (std::size_t generation = 0; generation < params_.generations; ++generation) {
+      if (generation % params_.transfer_every == 0) transfer(random_valid_individual(), false);
+      optimizer_.step();
+      keep_only_population_in_cache();
+      report_generation();
+    }
+    return finish();
+  }
+
+ private:
+  optimizer::Problem<DiscreteGenome> problem() {
+    optimizer::Problem<DiscreteGenome> p;
+    p.evaluate = [this](const DiscreteGenome& genome) -> std::optional<ObjectiveVector> {
+      const std::optional<adaptation::Prediction> prediction = predict(genome);
+      if (!prediction) return std::nullopt;
+      return ObjectiveVector{prediction->performance,
+                             -predicted_discrepancy(*prediction).value_or(0.0)};
+    };
+    // Mean distance to the current population, recomputed for everyone every generation.
+    p.population_objectives = [this](const Optimizer::Population& population) {
+      std::vector<std::vector<double>> points;
+      for (const auto& individual : population)
+        points.push_back(variation_.to_unit_interval(individual.genome));
+      std::vector<ObjectiveVector> rows;
+      for (double d : optimizer::mean_distance_to_others(points)) rows.push_back({d});
+      return rows;
+    };
+    return p;
+  }
+
+  std::optional<adaptation::Prediction> predict(const DiscreteGenome& genome) {
+    return cache_->get_or_compute(genome, [this](const DiscreteGenome& key) {
+      simulations_.fetch_add(1, std::memory_order_relaxed);
+      return self_model_.predict(variation_.to_unit_interval(key));
+    });
+  }
+
+  // Empty until the regression has data: before any measurement nothing is known.
+  std::optional<double> predicted_discrepancy(const adaptation::Prediction& prediction) const {
+    if (!regression_.fitted()) return std::nullopt;
+    return regression_.predict(prediction.descriptor);
+  }
+
+  // Self-model results are deterministic, so forgetting them changes no answer; keeping only
+  // the population's bounds memory (a descriptor is 600 numbers) while clones, the common
+  // case of mutation-only breeding, still hit.
+  void keep_only_population_in_cache() {
+    auto kept = std::make_unique<Cache>();
+    for (const auto& individual : optimizer_.population())
+      if (auto value = cache_->find(individual.genome)) kept->insert(individual.genome, *value);
+    cache_ = std::move(kept);
+  }
+
+  const optimizer::Individual<DiscreteGenome>& random_valid_individual() {
+    std::vector<std::size_t> valid;
+    const auto& population = optimizer_.population();
+    for (std::size_t i = 0; i < population.size(); ++i)
+      if (population[i].valid) valid.push_back(i);
+    if (valid.empty())
+      throw std::runtime_error(
+          "T-Resilience: every self-model simulation of the population failed");
+    return population[valid[pick_.below(valid.size())]];
+  }
+
+  void transfer(const optimizer::Individual<DiscreteGenome>& individual, bool final_choice) {
+    const adaptation::Prediction prediction = *predict(individual.genome);
+    Transfer t;
+    t.trial_id = transfers_.size() + 1;
+    t.generation = optimizer_.generation();
+    t.parameters = variation_.to_unit_interval(individual.genome);
+    t.self_performance = prediction.performance;
+    t.predicted_discrepancy = predicted_discrepancy(prediction);
+    t.final_choice = final_choice;
+    t.measurement = robot_.trial(t.parameters, t.trial_id);
+    if (t.measurement.performance) {
+      t.discrepancy = std::abs(prediction.performance - *t.measurement.performance);
+      if (!final_choice) learn(prediction.descriptor, *t.discrepancy);
+    }
+    transfers_.push_back(t);
+    if (observer_) observer_->on_transfer(t);
+  }
+
+  void learn(const std::vector<double>& descriptor, double discrepancy) {
+    rows_.push_back(descriptor);
+    targets_.push_back(discrepancy);
+    regression_.fit(rows_, targets_);
+    optimizer_.rescore([this](const DiscreteGenome& genome, std::span<double> objectives) {
+      objectives[kNegatedDiscrepancy] = -predicted_discrepancy(*predict(genome)).value_or(0.0);
+    });
+  }
+
+  void report_generation() {
+    if (!observer_) return;
+    GenerationReport r;
+    r.generation = optimizer_.generation();
+    r.generations = params_.generations;
+    r.trials = transfers_.size();
+    r.best_self_performance = -INFINITY;
+    for (const auto& individual : optimizer_.population()) {
+      if (!individual.valid) continue;
+      r.best_self_performance =
+          std::max(r.best_self_performance, individual.objectives[kSelfPerformance]);
+      if (regression_.fitted()) {
+        const double predicted = -individual.objectives[kNegatedDiscrepancy];
+        r.best_predicted_discrepancy =
+            std::min(r.best_predicted_discrepancy.value_or(predicted), predicted);
+      }
+    }
+    r.evaluations = optimizer_.evaluations();
+    r.cache_hits = r.evaluations - simulations_.load();
+    observer_->on_generation(r);
+  }
+
+  // The final population's non-dominated set on (F_self, predicted discrepancy), without
+  // diversity, one entry per distinct controller; indices into the population.
+  std::vector<std::size_t> final_front() const {
+    const auto& population = optimizer_.population();
+    std::vector<std::size_t> valid;
+    std::vector<ObjectiveVector> points;
+    for (std::size_t i = 0; i < population.size(); ++i) {
+      if (!population[i].valid) continue;
+      valid.push_back(i);
+      points.push_back({population[i].objectives[kSelfPerformance],
+                        population[i].objectives[kNegatedDiscrepancy]});
+    }
+    std::vector<std::size_t> front;
+    std::set<DiscreteGenome> seen;
+    const std::vector<std::vector<std::size_t>> fronts = optimizer::non_dominated_fronts(points);
+    for (std::size_t k : fronts.front())
+      if (seen.insert(population[valid[k]].genome).second) front.push_back(valid[k]);
+    return front;
+  }
+
+  // Among the front's solutions predicted to transfer (discrepancy <= threshold), the best
+  // F_self; when none is predicted to transfer, the one predicted to transfer best.
+  std::size_t final_choice(const std::vector<std::size_t>& front) const {
+    const auto& population = optimizer_.population();
+    auto self = [&](std::size_t i) { return population[i].objectives[kSelfPerformance]; };
+    auto discrepancy = [&](std::size_t i) {
+      return -population[i].objectives[kNegatedDiscrepancy];
+    };
+    std::optional<std::size_t> best;
+    for (std::size_t i : front)
+      if (discrepancy(i) <= params_.transferable_threshold && (!best || self(i) > self(*best)))
+        best = i;
+    if (best) return *best;
+    return *std::min_element(front.begin(), front.end(), [&](std::size_t a, std::size_t b) {
+      return discrepancy(a) < discrepancy(b);
+    });
+  }
+
+  Result finish() {
+    Result result;
+    const std::vector<std::size_t> front = final_front();
+    for (std::size_t i : front) {
+      const auto& individual = optimizer_.population()[i];
+      result.pareto.push_back(
+          {variation_.to_unit_interval(individual.genome), individual.objectives[kSelfPerformance],
+           regression_.fitted() ? std::optional(-individual.objectives[kNegatedDiscrepancy])
+                                : std::nullopt});
+    }
+    transfer(optimizer_.population()[final_choice(front)], true);
+    result.transfers = transfers_;
+    for (const Transfer& t : transfers_) {
+      result.robot_time += t.measurement.duration;
+      const auto& measured = t.measurement.performance;
+      if (measured && (!result.best_measured || *measured > *result.best_measured)) {
+        result.best_measured = measured;
+        result.best = t.parameters;
+        result.best_trial = t.trial_id;
+      }
+    }
+    if (!result.best_measured) {  // the robot lost track every time: keep the final choice
+      result.best = transfers_.back().parameters;
+      result.best_trial = transfers_.back().trial_id;
+    }
+    result.evaluations = optimizer_.evaluations();
+    result.cache_hits = result.evaluations - simulations_.load();
+    return result;
+  }
+
+  const Params& params_;
+  const adaptation::SelfModel& self_model_;
+  adaptation::Robot& robot_;
+  regression::Regressor& regression_;
+  Observer* observer_;
+  DiscreteMutation variation_;
+  std::unique_ptr<Cache> cache_ = std::make_unique<Cache>();
+  std::atomic<std::size_t> simulations_{0};
+  Optimizer optimizer_;
+  core::Rng pick_;  // which individual to transfer: a stream of its own
+  std::vector<std::vector<double>> rows_;
+  std::vector<double> targets_;
+  std::vector<Transfer> transfers_;
+};
+
+}  // namespace
+
+Result run(const Params& params, const adaptation::SelfModel& self_model, adaptation::Robot& robot,
+           regression::Regressor& regression, std::uint64_t seed, Observer* observer) {
+  validate(params);
+  if (self_model.parameter_count() == 0)
+    throw core::InputError("T-Resilience: the self-model has no parameters");
+  return TResilience(params, self_model, robot, regression, seed, observer).run();
+}
+
+}  // namespace tres::resilience

@@ -1,0 +1,84 @@
+#pragma once
+// T-Resilience (Koos, Cully & Mouret 2013, Algorithm 1): optimize, in the self-model, the
+// self-model's performance, the predicted self-model/robot discrepancy and diversity with
+// NSGA-II; every `transfer_every` generations try a random individual on the robot, learn
+// the discrepancy from its behaviour descriptor by regression, and re-predict the
+// population. At the end, the best transferable non-dominated solution is tried last; the
+// result is the tried controller with the best measured performance.
+//
+// Generic: it knows a SelfModel, a Robot and a Regressor, nothing of what they model.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "adaptation/robot.hpp"
+#include "regression/regressor.hpp"
+
+namespace tres::resilience {
+
+// Defaults are the paper's (section 4.3).
+struct Params {
+  std::size_t population = 100;
+  std::size_t generations = 1000;
+  std::size_t transfer_every = 40;      // one robot trial every this many generations
+  int levels = 5;                       // each parameter in {0, 1/(levels-1), ..., 1}
+  double mutation_probability = 0.10;   // per parameter and offspring: one level up or down
+  double transferable_threshold = 0.1;  // largest predicted discrepancy of the final choice
+};
+
+// Transfers during the run: one at generation 0, then every transfer_every generations
+// while generations remain; plus the final choice.
+std::size_t planned_trials(const Params& params);
+// Throws core::InputError naming the bad parameter.
+void validate(const Params& params);
+
+struct Transfer {
+  std::uint64_t trial_id = 0;  // 1-based, in order
+  std::size_t generation = 0;  // generations completed when the trial was made
+  adaptation::Parameters parameters;
+  double self_performance = 0;                  // F_self
+  std::optional<double> predicted_discrepancy;  // before this trial; empty before any data
+  adaptation::Measurement measurement;
+  std::optional<double> discrepancy;  // |F_self - F_robot|; empty when the robot lost track
+  bool final_choice = false;          // the last trial, chosen on the final Pareto front
+};
+
+struct GenerationReport {
+  std::size_t generation = 0, generations = 0;  // completed, planned
+  std::size_t trials = 0;                       // robot trials so far
+  double best_self_performance = 0;
+  std::optional<double> best_predicted_discrepancy;  // smallest in the population
+  std::size_t evaluations = 0;                       // self-model simulations so far
+  std::size_t cache_hits = 0;                        // evaluations answered from the cache
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_generation(const GenerationReport&) {}
+  virtual void on_transfer(const Transfer&) {}
+};
+
+struct ParetoEntry {
+  adaptation::Parameters parameters;
+  double self_performance = 0;
+  std::optional<double> predicted_discrepancy;
+};
+
+struct Result {
+  adaptation::Parameters best;          // the tried controller with the best measured performance
+  std::optional<double> best_measured;  // empty when the robot lost track in every trial
+  std::uint64_t best_trial = 0;
+  std::vector<Transfer> transfers;  // every robot trial, in order
+  std::vector<ParetoEntry> pareto;  // final non-dominated set on (F_self, predicted discrepancy)
+  std::size_t evaluations = 0, cache_hits = 0;
+  double robot_time = 0;  // sum of the trials' durations [s]
+};
+
+// `regression` is refitted after every trial that gave a measurement. The seed fixes the
+// run whatever the number of threads.
+Result run(const Params& params, const adaptation::SelfModel& self_model, adaptation::Robot& robot,
+           regression::Regressor& regression, std::uint64_t seed, Observer* observer = nullptr);
+
+}  // namespace tres::resilience
