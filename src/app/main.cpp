@@ -10,13 +10,15 @@
 int main(int argc, char** argv) {
   CLI::App app{"tres: T-Resilience, fast damage recovery for legged robots (Koos et al. 2013)"};
   app.require_subcommand(1);
+  tres::app::add_adapt_command(app);
   tres::app::add_eval_command(app);
   tres::app::add_model_command(app);
   tres::app::add_validate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; a bad command line is bad input, like InputError.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const tres::core::InputError& e) {
     fmt::print(stderr, "tres: error: {}\n", e.what());
     return 2;

@@ -1,0 +1,91 @@
+#pragma once
+// `tres adapt`: T-Resilience on the simulated damaged hexapod, as a library function so tests
+// can drive it. The harness owns the run directory (config.json, trials.jsonl, transfers.jsonl,
+// generations.csv, pareto.json, result.json; README.md, section "tres adapt") and the ground
+// truth; the algorithm sees only an adaptation::Robot and an adaptation::SelfModel.
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "adaptation/robot.hpp"
+#include "hexapod/damage.hpp"
+#include "hexapod/mujoco_self_model.hpp"
+#include "hexapod/simulated_robot.hpp"
+#include "regression/linear_nu_svr.hpp"
+#include "resilience/t_resilience.hpp"
+
+namespace tres::app {
+
+inline constexpr const char* kAlgorithm = "t-resilience";
+inline constexpr int kRunFormat = 1;  // version of the run directory's layout
+inline constexpr const char* kPresetNames = "paper | quick";
+
+// The one place presets are defined: "paper" is the paper's set-up (resilience::Params{}),
+// "quick" a run of about a minute on two cores with the same trial budget (25 + 1).
+// Throws core::InputError for any other name.
+resilience::Params preset_params(const std::string& preset);
+
+// What the command line asked. Unset fields come from the preset (new run) or from the run
+// directory (--resume, which accepts only `threads` besides itself).
+struct AdaptOptions {
+  std::optional<std::string> damage;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::string> preset;
+  std::optional<long long> population, generations, transfer_every;
+  std::optional<double> reset_time;
+  std::optional<std::string> out;
+  std::optional<std::string> resume;
+  long long threads = 0;  // oneTBB worker cap; 0: all cores
+};
+
+// Everything that fixes a run's outcome; config.json holds it.
+struct AdaptConfig {
+  std::string damage_given;  // as the user wrote it
+  hexapod::Damage damage;
+  std::uint64_t seed = 1;         // the algorithm's seed
+  std::uint64_t sensor_seed = 0;  // the robot's sensor noise, derived from seed
+  std::string preset = "paper";
+  resilience::Params params;
+  hexapod::SensorSpec sensors;
+  hexapod::OdeSettings physics;
+  hexapod::MujocoSettings self_model;
+  regression::NuSvrParams regression;
+};
+
+// A new run's configuration; throws core::InputError naming the bad option.
+AdaptConfig new_run_config(const AdaptOptions& options);
+nlohmann::ordered_json config_json(const AdaptConfig& config);  // config.json's content
+// Throws core::InputError naming `what` (the file) and the missing or bad field.
+AdaptConfig config_from_json(const nlohmann::json& json, const std::string& what);
+
+struct AdaptHooks {
+  // Wraps the robot on which the journal runs new trials (journaled trials never reach it):
+  // tests use it to stop a run after k trials, as a crash would.
+  std::function<std::unique_ptr<adaptation::Robot>(adaptation::Robot&)> decorate_robot;
+  std::FILE* progress = stdout;  // where progress and the summary go; nullptr: nowhere
+};
+
+struct AdaptOutcome {
+  std::filesystem::path directory;
+  nlohmann::json result;                   // as written to result.json
+  std::size_t replayed = 0, recorded = 0;  // trials answered by the journal, run on the robot
+};
+
+// A new run, or the run in options.resume continued. Throws core::InputError for bad options
+// or a run directory that cannot be resumed (left as it was), std::runtime_error when the run
+// stops (its message says how to resume).
+AdaptOutcome run_adapt(const AdaptOptions& options, const AdaptHooks& hooks = {});
+
+// The fields of result.json that depend on timing: all others are the same for the same
+// configuration, whatever the threads and however often the run was interrupted.
+inline constexpr std::array<const char*, 3> kTimingFields = {"compute_time_s", "wall_time_s",
+                                                             "finished"};
+
+}  // namespace tres::app

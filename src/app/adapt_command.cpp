@@ -1,0 +1,80 @@
+// tres adapt: T-Resilience on the damaged simulated robot (src/app/adapt.hpp does the work).
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "app/adapt.hpp"
+#include "app/commands.hpp"
+
+namespace tres::app {
+namespace {
+
+// Raw values from CLI11; only the options actually given become AdaptOptions fields.
+struct AdaptArguments {
+  std::string damage, preset, out, resume;
+  std::uint64_t seed = 1;
+  long long population = 0, generations = 0, transfer_every = 0, threads = 0;
+  double reset_time = 0;
+};
+
+template <class T>
+std::optional<T> given(const CLI::Option* option, const T& value) {
+  return option->count() > 0 ? std::optional<T>(value) : std::nullopt;
+}
+
+}  // namespace
+
+void add_adapt_command(CLI::App& app) {
+  auto a = std::make_shared<AdaptArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "adapt",
+      "T-Resilience: find a new gait for the damaged robot in 25 + 1 robot trials (or continue "
+      "a stopped run with --resume)");
+  auto* damage =
+      cmd->add_option("--damage", a->damage,
+                      "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "
+                      "unpower:LEG[.jJ], block:LEG[.jJ], joined by '+', or FILE.json");
+  auto* seed =
+      cmd->add_option("--seed", a->seed, "Seed of the run (algorithm and sensor noise) [1]");
+  auto describe = [](const char* name) {
+    const resilience::Params p = preset_params(name);
+    return fmt::format("population {}, {} generations, a robot trial every {}", p.population,
+                       p.generations, p.transfer_every);
+  };
+  auto* preset = cmd->add_option("--preset", a->preset,
+                                 fmt::format("paper: {} (the paper's set-up); quick: {} (about a "
+                                             "minute on two cores) [paper]",
+                                             describe("paper"), describe("quick")));
+  auto* population = cmd->add_option("--population", a->population,
+                                     "Population size (at least 4; overrides the preset)");
+  auto* generations =
+      cmd->add_option("--generations", a->generations, "Generations (overrides the preset)");
+  auto* transfer_every = cmd->add_option(
+      "--transfer-every", a->transfer_every,
+      "A robot trial every this many generations, 1..generations (overrides the preset)");
+  auto* threads = cmd->add_option("--threads", a->threads,
+                                  "Worker threads (0: all cores; the result is the same)");
+  auto* out = cmd->add_option("--out", a->out,
+                              "Run directory, new or empty [runs/DAMAGE-SEED-YYYYmmdd-HHMMSS]");
+  auto* resume = cmd->add_option("--resume", a->resume,
+                                 "Continue the stopped run in DIR: its configuration comes from "
+                                 "DIR/config.json, its finished trials from DIR/trials.jsonl");
+  auto* reset_time = cmd->add_option("--reset-time", a->reset_time,
+                                     "Robot time to put the robot back between trials [s] [10]");
+  cmd->callback([=] {
+    AdaptOptions o;
+    o.damage = given(damage, a->damage);
+    o.seed = given(seed, a->seed);
+    o.preset = given(preset, a->preset);
+    o.population = given(population, a->population);
+    o.generations = given(generations, a->generations);
+    o.transfer_every = given(transfer_every, a->transfer_every);
+    o.reset_time = given(reset_time, a->reset_time);
+    o.out = given(out, a->out);
+    o.resume = given(resume, a->resume);
+    o.threads = threads->count() > 0 ? a->threads : 0;
+    run_adapt(o);
+  });
+}
+
+}  // namespace tres::app

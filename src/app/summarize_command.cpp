@@ -1,0 +1,83 @@
+// tres summarize: a table of finished runs (their result.json), with medians per damage.
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "core/parse.hpp"
+#include "stats/descriptive.hpp"
+
+namespace tres::app {
+namespace {
+
+struct RunSummary {
+  std::string directory, algorithm, damage;
+  std::uint64_t seed = 0;
+  double true_displacement = 0, reference = 0, compute_time = 0, robot_time = 0;
+  int trials = 0;
+};
+
+RunSummary read_run(const std::filesystem::path& directory) {
+  const nlohmann::json r = core::read_json_file((directory / "result.json").string(), "run result");
+  try {
+    return {directory.string(),
+            r.at("algorithm").get<std::string>(),
+            r.at("damage").get<std::string>(),
+            r.at("seed").get<std::uint64_t>(),
+            r.at("true_displacement").get<double>(),
+            r.at("reference_true_displacement").get<double>(),
+            r.at("compute_time_s").get<double>(),
+            r.at("robot_time_s").get<double>(),
+            r.at("trials").get<int>()};
+  } catch (const nlohmann::json::exception& e) {
+    throw core::InputError(fmt::format("{}/result.json lacks a field: {}", directory.string(), e.what()));
+  }
+}
+
+void summarize(const std::vector<std::string>& directories) {
+  std::vector<RunSummary> runs;
+  for (const std::string& d : directories) runs.push_back(read_run(d));
+  std::sort(runs.begin(), runs.end(), [](const RunSummary& a, const RunSummary& b) {
+    return std::tie(a.damage, a.algorithm, a.seed) < std::tie(b.damage, b.algorithm, b.seed);
+  });
+  fmt::print("{:<22} {:<14} {:>6} {:>10} {:>10} {:>7} {:>9} {:>9}\n", "damage", "algorithm", "seed",
+             "distance", "reference", "trials", "robot s", "compute s");
+  std::map<std::pair<std::string, std::string>, std::vector<const RunSummary*>> groups;
+  for (const RunSummary& r : runs) {
+    fmt::print("{:<22} {:<14} {:>6} {:>+10.3f} {:>+10.3f} {:>7} {:>9.0f} {:>9.0f}\n", r.damage, r.algorithm,
+               r.seed, r.true_displacement, r.reference, r.trials, r.robot_time, r.compute_time);
+    groups[{r.damage, r.algorithm}].push_back(&r);
+  }
+  fmt::print("\nmedians (ground truth, m in 3 s)\n{:<22} {:<14} {:>5} {:>10} {:>10} {:>8}\n", "damage",
+             "algorithm", "runs", "distance", "reference", "better");
+  for (const auto& [key, members] : groups) {
+    std::vector<double> distance, reference;
+    int better = 0;
+    for (const RunSummary* r : members) {
+      distance.push_back(r->true_displacement);
+      reference.push_back(r->reference);
+      better += r->true_displacement > r->reference;
+    }
+    fmt::print("{:<22} {:<14} {:>5} {:>+10.3f} {:>+10.3f} {:>5}/{}\n", key.first, key.second,
+               members.size(), stats::median(distance), stats::median(reference), better, members.size());
+  }
+}
+
+}  // namespace
+
+void add_summarize_command(CLI::App& app) {
+  auto directories = std::make_shared<std::vector<std::string>>();
+  CLI::App* cmd = app.add_subcommand(
+      "summarize", "Table of finished runs (ground truth against the reference gait), medians per damage");
+  cmd->add_option("runs", *directories, "Run directories (each with a result.json)")->required();
+  cmd->callback([directories] { summarize(*directories); });
+}
+
+}  // namespace tres::app

@@ -1,0 +1,246 @@
+#include "adaptation/journal.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+
+namespace tres::adaptation {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A robot that counts its trials and answers from the parameters: performance = their sum,
+// lost when the first parameter is 1.
+class CountingRobot final : public Robot {
+ public:
+  Measurement trial(std::span<const double> parameters, std::uint64_t trial_id) override {
+    ++calls;
+    ids.push_back(trial_id);
+    if (fail) throw std::runtime_error("the robot broke");
+    Measurement m;
+    m.duration = 13;
+    if (parameters[0] == 1.0) {
+      m.lost_reason = "tracking lost";
+      return m;
+    }
+    double sum = 0;
+    for (double p : parameters) sum += p;
+    m.performance = sum + 0.1;  // not a multiple of 0.25: the journal must keep every bit
+    return m;
+  }
+  int calls = 0;
+  bool fail = false;
+  std::vector<std::uint64_t> ids;
+};
+
+class JournalTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           fmt::format("tres-journal-{}-{}",
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    path_ = dir_ / "trials.jsonl";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string contents() const {
+    std::ifstream file(path_, std::ios::binary);
+    std::stringstream text;
+    text << file.rdbuf();
+    return text.str();
+  }
+  void write(const std::string& text) const { std::ofstream(path_, std::ios::binary) << text; }
+
+  // The message of the InputError that constructing a JournaledRobot on path_ throws.
+  std::string refusal() {
+    CountingRobot robot;
+    try {
+      JournaledRobot journal(robot, path_);
+    } catch (const core::InputError& e) {
+      EXPECT_EQ(robot.calls, 0);
+      return e.what();
+    }
+    ADD_FAILURE() << "the journal was accepted";
+    return "";
+  }
+
+  fs::path dir_, path_;
+  const Parameters a_ = {0.25, 0.5, 0.75}, b_ = {0.0, 1.0, 0.5}, lost_ = {1.0, 0.0, 0.0};
+};
+
+std::string line(std::uint64_t id, const std::string& extra = "") {
+  return fmt::format(
+             R"({{"trial_id":{},"parameters":[0.25,0.5],"performance":0.3,"lost_reason":"","duration":13{}}})",
+             id, extra) +
+         "\n";
+}
+
+TEST_F(JournalTest, ReplayNeverCallsTheRobotAndWhatIsWrittenSurvives) {
+  CountingRobot robot;
+  Measurement first, lost;
+  {
+    JournaledRobot journal(robot, path_);
+    EXPECT_EQ(journal.opened_with(), 0u);
+    first = journal.trial(a_, 1);
+    lost = journal.trial(lost_, 2);
+    EXPECT_EQ(robot.calls, 2);
+    EXPECT_EQ(journal.recorded(), 2u);
+    EXPECT_EQ(journal.replayed(), 0u);
+  }
+  EXPECT_FALSE(lost.performance);
+  EXPECT_EQ(lost.lost_reason, "tracking lost");
+
+  JournaledRobot journal(robot, path_);
+  EXPECT_EQ(journal.opened_with(), 2u);
+  const Measurement again = journal.trial(a_, 1);
+  const Measurement lost_again = journal.trial(lost_, 2);
+  EXPECT_EQ(robot.calls, 2) << "a journaled trial reached the robot";
+  EXPECT_EQ(again.performance, first.performance);  // every bit
+  EXPECT_EQ(again.duration, 13);
+  EXPECT_FALSE(lost_again.performance);
+  EXPECT_EQ(lost_again.lost_reason, "tracking lost");
+  EXPECT_EQ(journal.replayed(), 2u);
+
+  journal.trial(b_, 3);  // a new trial runs on the robot, with its own id
+  EXPECT_EQ(robot.calls, 3);
+  EXPECT_EQ(robot.ids.back(), 3u);
+  EXPECT_EQ(journal.recorded(), 1u);
+  EXPECT_EQ(read_journal(path_).size(), 3u);
+}
+
+TEST_F(JournalTest, EveryLineIsOneWholeTrialWithATime) {
+  CountingRobot robot;
+  {
+    JournaledRobot journal(robot, path_);
+    journal.trial(a_, 1);
+    journal.trial(b_, 2);
+  }
+  const std::string text = contents();
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  std::istringstream lines(text);
+  std::string l;
+  int n = 0;
+  while (std::getline(lines, l)) {
+    const auto json = nlohmann::json::parse(l);
+    EXPECT_EQ(json["trial_id"], ++n);
+    EXPECT_TRUE(json["time"].is_string());
+    EXPECT_EQ(json["time"].get<std::string>().back(), 'Z');
+  }
+  EXPECT_EQ(n, 2);
+}
+
+TEST_F(JournalTest, AForeignJournalIsRefusedAndLeftAsItWas) {
+  CountingRobot robot;
+  { JournaledRobot(robot, path_).trial(a_, 1); }
+  const std::string before = contents();
+  JournaledRobot journal(robot, path_);
+  try {
+    journal.trial(b_, 1);
+    FAIL() << "a trial for another controller was answered";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("trial 1 in"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("was for another controller"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("another run"), std::string::npos);
+  }
+  // Another number of parameters is another controller too.
+  EXPECT_THROW(journal.trial(Parameters{0.25, 0.5}, 1), core::InputError);
+  EXPECT_EQ(robot.calls, 1);
+  EXPECT_EQ(contents(), before);
+}
+
+TEST_F(JournalTest, ACorruptLineIsRefusedWithItsNumber) {
+  struct Case {
+    std::string text, expected;
+  };
+  const std::vector<Case> cases = {
+      {line(1) + "not json\n" + line(3), "line 2: not JSON"},
+      {line(1) + line(2) + "[1, 2]\n", "line 3: not a JSON object"},
+      {line(1) + R"({"trial_id":2,"parameters":[0.25],"performance":0.3,"lost_reason":""})"
+                 "\n",
+       "line 2: no 'duration' field"},
+      {line(1) + line(3), "line 2: 'trial_id' is 3, expected 2"},
+      {line(2), "line 1: 'trial_id' is 2, expected 1"},
+      {line(1) +
+           R"({"trial_id":2,"parameters":[0.25],"performance":"far","lost_reason":"","duration":1})"
+           "\n",
+       "line 2: 'performance' is neither a number nor null"},
+      {line(1) +
+           R"({"trial_id":2,"parameters":["a"],"performance":null,"lost_reason":"","duration":1})"
+           "\n",
+       "line 2: 'parameters' holds something that is not a number"},
+      {line(1) + "\n" + line(2), "line 2: empty line"},
+  };
+  for (const Case& c : cases) {
+    write(c.text);
+    const std::string message = refusal();
+    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
+    EXPECT_NE(message.find(path_.string()), std::string::npos) << message;
+    EXPECT_EQ(contents(), c.text) << "the journal was modified";
+  }
+}
+
+TEST_F(JournalTest, APartialLastLineIsRefusedWithTheFix) {
+  const std::string text = line(1) + R"({"trial_id":2,"parameters":[0.2)";
+  write(text);
+  const std::string message = refusal();
+  EXPECT_NE(message.find("line 2 is incomplete"), std::string::npos) << message;
+  EXPECT_NE(message.find("Delete that last line"), std::string::npos) << message;
+  EXPECT_EQ(contents(), text);
+}
+
+TEST_F(JournalTest, ExtraFieldsAreTolerated) {
+  write(
+      line(1, R"(,"self_performance":0.4,"harness":{"x":[1,2]})") +
+      R"({"time":"2025-01-01T00:00:00Z","trial_id":2,"parameters":[1,0],"performance":null,"lost_reason":"lost","duration":13,"note":"hand-written"})"
+      "\n");
+  const std::vector<JournalEntry> entries = read_journal(path_);
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[0].parameters, (Parameters{0.25, 0.5}));
+  EXPECT_EQ(entries[0].measurement.performance, 0.3);
+  EXPECT_FALSE(entries[1].measurement.performance);
+  EXPECT_EQ(entries[1].measurement.lost_reason, "lost");
+}
+
+TEST_F(JournalTest, TrialsComeInOrderWithoutGaps) {
+  CountingRobot robot;
+  JournaledRobot journal(robot, path_);
+  EXPECT_THROW(journal.trial(a_, 0), std::invalid_argument);
+  EXPECT_THROW(journal.trial(a_, 2), std::invalid_argument);
+  EXPECT_EQ(robot.calls, 0);
+  EXPECT_EQ(contents(), "");
+}
+
+TEST_F(JournalTest, AFailedTrialIsNotJournaled) {
+  CountingRobot robot;
+  JournaledRobot journal(robot, path_);
+  journal.trial(a_, 1);
+  robot.fail = true;
+  EXPECT_THROW(journal.trial(b_, 2), std::runtime_error);
+  EXPECT_EQ(read_journal(path_).size(), 1u);
+  robot.fail = false;
+  journal.trial(b_, 2);  // the same trial can be asked again
+  EXPECT_EQ(read_journal(path_).size(), 2u);
+}
+
+TEST_F(JournalTest, OneProcessAtATime) {
+  CountingRobot robot;
+  JournaledRobot first(robot, path_);
+  EXPECT_THROW(JournaledRobot(robot, path_), core::InputError);
+}
+
+}  // namespace
+}  // namespace tres::adaptation
