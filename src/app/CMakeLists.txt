@@ -7,6 +7,7 @@ add_library(tres_app STATIC
   model_command.cpp
   validate_command.cpp
   rollout_json.cpp
+  summarize_command.cpp
 )
 target_include_directories(tres_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tres_app PUBLIC tres_resilience tres_adaptation tres_hexapod tres_stats

@@ -37,7 +37,8 @@ RunSummary read_run(const std::filesystem::path& directory) {
             r.at("robot_time_s").get<double>(),
             r.at("trials").get<int>()};
   } catch (const nlohmann::json::exception& e) {
-    throw core::InputError(fmt::format("{}/result.json lacks a field: {}", directory.string(), e.what()));
+    throw core::InputError(
+        fmt::format("{}/result.json lacks a field: {}", directory.string(), e.what()));
   }
 }
 
@@ -51,12 +52,13 @@ void summarize(const std::vector<std::string>& directories) {
              "distance", "reference", "trials", "robot s", "compute s");
   std::map<std::pair<std::string, std::string>, std::vector<const RunSummary*>> groups;
   for (const RunSummary& r : runs) {
-    fmt::print("{:<22} {:<14} {:>6} {:>+10.3f} {:>+10.3f} {:>7} {:>9.0f} {:>9.0f}\n", r.damage, r.algorithm,
-               r.seed, r.true_displacement, r.reference, r.trials, r.robot_time, r.compute_time);
+    fmt::print("{:<22} {:<14} {:>6} {:>+10.3f} {:>+10.3f} {:>7} {:>9.0f} {:>9.0f}\n", r.damage,
+               r.algorithm, r.seed, r.true_displacement, r.reference, r.trials, r.robot_time,
+               r.compute_time);
     groups[{r.damage, r.algorithm}].push_back(&r);
   }
-  fmt::print("\nmedians (ground truth, m in 3 s)\n{:<22} {:<14} {:>5} {:>10} {:>10} {:>8}\n", "damage",
-             "algorithm", "runs", "distance", "reference", "better");
+  fmt::print("\nmedians (ground truth, m in 3 s)\n{:<22} {:<14} {:>5} {:>10} {:>10} {:>8}\n",
+             "damage", "algorithm", "runs", "distance", "reference", "better");
   for (const auto& [key, members] : groups) {
     std::vector<double> distance, reference;
     int better = 0;
@@ -66,7 +68,8 @@ void summarize(const std::vector<std::string>& directories) {
       better += r->true_displacement > r->reference;
     }
     fmt::print("{:<22} {:<14} {:>5} {:>+10.3f} {:>+10.3f} {:>5}/{}\n", key.first, key.second,
-               members.size(), stats::median(distance), stats::median(reference), better, members.size());
+               members.size(), stats::median(distance), stats::median(reference), better,
+               members.size());
   }
 }
 
@@ -75,7 +78,8 @@ void summarize(const std::vector<std::string>& directories) {
 void add_summarize_command(CLI::App& app) {
   auto directories = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand(
-      "summarize", "Table of finished runs (ground truth against the reference gait), medians per damage");
+      "summarize",
+      "Table of finished runs (ground truth against the reference gait), medians per damage");
   cmd->add_option("runs", *directories, "Run directories (each with a result.json)")->required();
   cmd->callback([directories] { summarize(*directories); });
 }

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# T-Resilience against the reference gait on the paper's damage cases B-F, several seeds,
+# then a summary table (ground truth, medians). Interrupted runs are resumed, finished ones
+# kept, so the script can be run again until it completes.
+#   usage: scripts/quality.sh [PRESET] [SEEDS] [OUT]
+#   e.g.   scripts/quality.sh paper "1 2 3 4 5" runs/quality-paper
+set -euo pipefail
+preset=${1:-paper}
+seeds=${2:-"1 2 3 4 5"}
+out=${3:-runs/quality-$preset}
+tres=${TRES:-build/tres}
+mkdir -p "$out"
+for seed in $seeds; do
+  for case in B C D E F; do
+    dir="$out/$case-$seed"
+    [ -f "$dir/result.json" ] && continue
+    if [ -f "$dir/config.json" ]; then
+      "$tres" adapt --resume "$dir"
+    else
+      "$tres" adapt --damage "$case" --seed "$seed" --preset "$preset" --out "$dir"
+    fi
+  done
+done
+"$tres" summarize "$out"/*/
