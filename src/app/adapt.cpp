@@ -649,83 +649,29 @@ std::string metres(const std::optional<double>& value) {
   return value ? fmt::format("{:+.3f} m", *value) : std::string("none");
 }
 
-AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resuming,
-                     const AdaptHooks& hooks) {
-  const auto session_start = std::chrono::steady_clock::now();
-  std::FILE* out = hooks.progress;
+void print_header(std::FILE* out, const AdaptConfig& config, const fs::path& dir, bool resuming,
+                  std::size_t journaled) {
+  if (!out) return;
   const std::size_t planned = resilience::planned_trials(config.params);
+  fmt::print(out, "tres adapt: T-Resilience, damage {} ({}), seed {}, preset {}\n",
+             hexapod::to_string(config.damage), config.damage_given, config.seed, config.preset);
+  fmt::print(out,
+             "  population {}, {} generations, a robot trial every {} generations: {} trials "
+             "({} + the final choice)\n",
+             config.params.population, config.params.generations, config.params.transfer_every,
+             planned, planned - 1);
+  fmt::print(out, "  run directory {}\n", dir.string());
+  if (resuming)
+    fmt::print(out, "  resuming: {} trials of the journal are replayed, the robot runs the rest\n",
+               journaled);
+  std::fflush(out);
+}
 
-  const hexapod::MujocoHexapod model(hexapod::paper_hexapod(), {}, config.self_model);
-  const HexapodSelfModel self_model(model);
-  // The trials' ground truth stays here, unread: the algorithm gets only `hexapod_robot`.
-  hexapod::GroundTruthLog unread_truth;
-  hexapod::SimulatedRobot simulated(hexapod::paper_hexapod(), config.damage, config.sensor_seed,
-                                    unread_truth, config.sensors, config.physics);
-  HexapodRobot hexapod_robot(simulated);
-  TimedRobot timed(hexapod_robot);
-  std::unique_ptr<adaptation::Robot> decorated;
-  if (hooks.decorate_robot) decorated = hooks.decorate_robot(timed);
-  adaptation::JournaledRobot journal(decorated ? *decorated : timed, dir / kTrialsFile);
-  regression::LinearNuSvr regression(config.regression);
-  Harness harness(config, dir, journal, out);
-
-  if (out) {
-    fmt::print(out, "tres adapt: T-Resilience, damage {} ({}), seed {}, preset {}\n",
-               hexapod::to_string(config.damage), config.damage_given, config.seed, config.preset);
-    fmt::print(out,
-               "  population {}, {} generations, a robot trial every {} generations: {} trials "
-               "({} + the final choice)\n",
-               config.params.population, config.params.generations, config.params.transfer_every,
-               planned, planned - 1);
-    fmt::print(out, "  run directory {}\n", dir.string());
-    if (resuming)
-      fmt::print(out,
-                 "  resuming: {} trials of the journal are replayed, the robot runs the rest\n",
-                 journal.opened_with());
-    std::fflush(out);
-  }
-
-  const auto algorithm_start = std::chrono::steady_clock::now();
-  resilience::Result result;
-  try {
-    result = resilience::run(config.params, self_model, journal, regression, config.seed, &harness);
-  } catch (const core::InputError&) {
-    harness.finish_line();
-    throw;
-  } catch (const std::exception& e) {
-    harness.finish_line();
-    throw std::runtime_error(fmt::format(
-        "{}\nthe run stopped after {} of {} trials; they are in {}. Continue it with: tres adapt "
-        "--resume {}",
-        e.what(), journal.entries().size(), planned, (dir / kTrialsFile).string(), dir.string()));
-  }
-  harness.finish_line();
-  const double algorithm_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - algorithm_start).count();
-  if (journal.replayed() < journal.opened_with())
-    throw core::InputError(fmt::format(
-        "{} holds {} trials but this run made only {}: the journal belongs to another run",
-        (dir / kTrialsFile).string(), journal.opened_with(), result.transfers.size()));
-  harness.commit();
-
-  const GroundTruth truth = ground_truth(config, result.best, result.best_trial);
+ordered_json result_json(const AdaptConfig& config, const resilience::Result& result,
+                         const GroundTruth& truth, double compute_seconds, double wall_seconds) {
+  const std::size_t planned = resilience::planned_trials(config.params);
   const resilience::Transfer& best = result.transfers.at(result.best_trial - 1);
   const resilience::Transfer& final_transfer = result.transfers.back();
-  if (truth.chosen_estimate != best.measurement.performance)
-    fmt::print(stderr,
-               "tres: warning: running trial {} again gave the estimate {} instead of the "
-               "journaled {}: the robot is not what this run's journal was recorded on\n",
-               result.best_trial, metres(truth.chosen_estimate),
-               metres(best.measurement.performance));
-
-  ordered_json pareto = ordered_json::array();
-  for (const resilience::ParetoEntry& e : result.pareto)
-    pareto.push_back({{"controller", e.parameters},
-                      {"self_performance", e.self_performance},
-                      {"predicted_discrepancy", optional_json(e.predicted_discrepancy)}});
-  write_atomically(dir / kParetoFile, pareto.dump(2) + "\n");
-
-  const double compute_seconds = algorithm_seconds - timed.seconds();
   ordered_json r;
   r["algorithm"] = kAlgorithm;
   r["damage"] = hexapod::to_string(config.damage);
@@ -754,26 +700,102 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   r["cache_hits"] = result.cache_hits;
   r["tres_version"] = TRES_VERSION;
   r["compute_time_s"] = compute_seconds;
-  r["wall_time_s"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
+  r["wall_time_s"] = wall_seconds;
   r["finished"] = utc_timestamp();
+  return r;
+}
+
+void print_summary(std::FILE* out, const AdaptConfig& config, const resilience::Result& result,
+                   const GroundTruth& truth, std::size_t replayed, double compute_seconds,
+                   const fs::path& dir) {
+  if (!out) return;
+  fmt::print(out, "\nchosen controller  {}  (trial {} of {}: {})\n",
+             hexapod::to_string(to_controller(result.best)), result.best_trial,
+             result.transfers.size(), short_form(result.best, config.params.levels));
+  fmt::print(out, "  estimate         {}  (on-board)\n", metres(result.best_measured));
+  fmt::print(out, "  ground truth     {}\n", metres(truth.chosen));
+  fmt::print(out, "reference gait on the damaged robot: {} (ground truth)\n",
+             metres(truth.reference));
+  fmt::print(out,
+             "trials {} ({} from the journal), robot time {:.0f} s ({}), compute time {:.1f} s\n",
+             result.transfers.size(), replayed, result.robot_time, clock_text(result.robot_time),
+             compute_seconds);
+  fmt::print(out, "run directory {}\n", dir.string());
+  std::fflush(out);
+}
+
+ordered_json pareto_json(const resilience::Result& result) {
+  ordered_json pareto = ordered_json::array();
+  for (const resilience::ParetoEntry& e : result.pareto)
+    pareto.push_back({{"controller", e.parameters},
+                      {"self_performance", e.self_performance},
+                      {"predicted_discrepancy", optional_json(e.predicted_discrepancy)}});
+  return pareto;
+}
+
+AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resuming,
+                     const AdaptHooks& hooks) {
+  const auto session_start = std::chrono::steady_clock::now();
+  std::FILE* out = hooks.progress;
+  const std::size_t planned = resilience::planned_trials(config.params);
+
+  const hexapod::MujocoHexapod model(hexapod::paper_hexapod(), {}, config.self_model);
+  const HexapodSelfModel self_model(model);
+  // The trials' ground truth stays here, unread: the algorithm gets only `hexapod_robot`.
+  hexapod::GroundTruthLog unread_truth;
+  hexapod::SimulatedRobot simulated(hexapod::paper_hexapod(), config.damage, config.sensor_seed,
+                                    unread_truth, config.sensors, config.physics);
+  HexapodRobot hexapod_robot(simulated);
+  TimedRobot timed(hexapod_robot);
+  std::unique_ptr<adaptation::Robot> decorated;
+  if (hooks.decorate_robot) decorated = hooks.decorate_robot(timed);
+  adaptation::JournaledRobot journal(decorated ? *decorated : timed, dir / kTrialsFile);
+  regression::LinearNuSvr regression(config.regression);
+  Harness harness(config, dir, journal, out);
+
+  print_header(out, config, dir, resuming, journal.opened_with());
+
+  const auto algorithm_start = std::chrono::steady_clock::now();
+  resilience::Result result;
+  try {
+    result = resilience::run(config.params, self_model, journal, regression, config.seed, &harness);
+  } catch (const core::InputError&) {
+    harness.finish_line();
+    throw;
+  } catch (const std::exception& e) {
+    harness.finish_line();
+    throw std::runtime_error(fmt::format(
+        "{}\nthe run stopped after {} of {} trials; they are in {}. Continue it with: tres adapt "
+        "--resume {}",
+        e.what(), journal.entries().size(), planned, (dir / kTrialsFile).string(), dir.string()));
+  }
+  harness.finish_line();
+  const double algorithm_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - algorithm_start).count();
+  if (journal.replayed() < journal.opened_with())
+    throw core::InputError(fmt::format(
+        "{} holds {} trials but this run made only {}: the journal belongs to another run",
+        (dir / kTrialsFile).string(), journal.opened_with(), result.transfers.size()));
+  harness.commit();
+
+  const GroundTruth truth = ground_truth(config, result.best, result.best_trial);
+  const resilience::Transfer& best = result.transfers.at(result.best_trial - 1);
+  if (truth.chosen_estimate != best.measurement.performance)
+    fmt::print(stderr,
+               "tres: warning: running trial {} again gave the estimate {} instead of the "
+               "journaled {}: the robot is not what this run's journal was recorded on\n",
+               result.best_trial, metres(truth.chosen_estimate),
+               metres(best.measurement.performance));
+
+  write_atomically(dir / kParetoFile, pareto_json(result).dump(2) + "\n");
+
+  const double compute_seconds = algorithm_seconds - timed.seconds();
+  const ordered_json r = result_json(
+      config, result, truth, compute_seconds,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count());
   write_atomically(dir / kResultFile, r.dump(2) + "\n");
 
-  if (out) {
-    fmt::print(out, "\nchosen controller  {}  (trial {} of {}: {})\n",
-               hexapod::to_string(to_controller(result.best)), result.best_trial,
-               result.transfers.size(), short_form(result.best, config.params.levels));
-    fmt::print(out, "  estimate         {}  (on-board)\n", metres(result.best_measured));
-    fmt::print(out, "  ground truth     {}\n", metres(truth.chosen));
-    fmt::print(out, "reference gait on the damaged robot: {} (ground truth)\n",
-               metres(truth.reference));
-    fmt::print(out,
-               "trials {} ({} from the journal), robot time {:.0f} s ({}), compute time {:.1f} s\n",
-               result.transfers.size(), journal.replayed(), result.robot_time,
-               clock_text(result.robot_time), compute_seconds);
-    fmt::print(out, "run directory {}\n", dir.string());
-    std::fflush(out);
-  }
+  print_summary(out, config, result, truth, journal.replayed(), compute_seconds, dir);
   return {dir, json::parse(r.dump()), journal.replayed(), journal.recorded()};
 }
 
