@@ -18,23 +18,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/clock.hpp"
 #include "core/error.hpp"
 
 namespace tres::adaptation {
 namespace {
-
-std::string system_error(const std::string& what, const std::filesystem::path& path) {
-  return fmt::format("{} '{}': {}", what, path.string(), std::strerror(errno));
-}
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
 
 JournalEntry parse_line(const std::string& line, const std::filesystem::path& path,
                         std::size_t number) {
@@ -95,7 +83,7 @@ std::vector<JournalEntry> read_journal(const std::filesystem::path& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     if (!std::filesystem::exists(path)) return entries;
-    throw core::InputError(system_error("cannot read the journal", path));
+    throw core::InputError(core::system_error_text("cannot read the journal", path));
   }
   const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   std::size_t start = 0, number = 0;
@@ -132,7 +120,7 @@ LineAppender::LineAppender(const std::filesystem::path& path, bool truncate, boo
   const bool existed = std::filesystem::exists(path);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (truncate ? O_TRUNC : 0),
                0644);
-  if (fd_ < 0) throw std::runtime_error(system_error("cannot open", path));
+  if (fd_ < 0) throw std::runtime_error(core::system_error_text("cannot open", path));
   if (!existed && sync) {
     // The new name is in the folder's data: sync it too, or a crash could lose the file.
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
@@ -155,11 +143,12 @@ void LineAppender::append(const std::string& line) {
     const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error(system_error("cannot write to", path_));
+      throw std::runtime_error(core::system_error_text("cannot write to", path_));
     }
     written += static_cast<std::size_t>(n);
   }
-  if (sync_ && ::fsync(fd_) != 0) throw std::runtime_error(system_error("cannot sync", path_));
+  if (sync_ && ::fsync(fd_) != 0)
+    throw std::runtime_error(core::system_error_text("cannot sync", path_));
 }
 
 JournaledRobot::JournaledRobot(Robot& inner, std::filesystem::path path)
@@ -172,7 +161,7 @@ JournaledRobot::JournaledRobot(Robot& inner, std::filesystem::path path)
     if (errno == EWOULDBLOCK)
       throw core::InputError(
           fmt::format("the journal '{}' is in use by another process", path_.string()));
-    throw std::runtime_error(system_error("cannot lock", path_));
+    throw std::runtime_error(core::system_error_text("cannot lock", path_));
   }
   // Read again under the lock: another process may have appended in between.
   entries_ = read_journal(path_);
@@ -206,7 +195,7 @@ Measurement JournaledRobot::trial(std::span<const double> parameters, std::uint6
                     "nothing was journaled",
                     trial_id));
   JournalEntry entry{trial_id, Parameters(parameters.begin(), parameters.end()), measurement};
-  appender_->append(journal_line(entry, utc_now()));
+  appender_->append(journal_line(entry, core::utc_timestamp()));
   entries_.push_back(std::move(entry));
   ++recorded_;
   return measurement;

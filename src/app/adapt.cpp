@@ -21,6 +21,7 @@
 
 #include "adaptation/journal.hpp"
 #include "app/hexapod_bindings.hpp"
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "core/rng.hpp"
@@ -278,10 +279,6 @@ namespace {
 // ---------------------------------------------------------------------------------------
 // Files
 
-std::string errno_text(const std::string& what, const fs::path& path) {
-  return fmt::format("{} '{}': {}", what, path.string(), std::strerror(errno));
-}
-
 // While alive, SIGINT, SIGTERM and SIGHUP wait: a file being replaced is never left half
 // done by Ctrl-C. The signal is delivered (default action) when the guard ends.
 class DeferSignals {
@@ -321,21 +318,21 @@ void write_atomically(const fs::path& path, const std::string& text) {
   fs::path temporary = path;
   temporary += ".tmp";
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(errno_text("cannot create", temporary));
+  if (fd < 0) throw std::runtime_error(core::system_error_text("cannot create", temporary));
   std::size_t written = 0;
   while (written < text.size()) {
     const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
       ::close(fd);
-      throw std::runtime_error(errno_text("cannot write", temporary));
+      throw std::runtime_error(core::system_error_text("cannot write", temporary));
     }
     written += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw std::runtime_error(errno_text("cannot write", temporary));
+    throw std::runtime_error(core::system_error_text("cannot write", temporary));
   if (::rename(temporary.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(errno_text("cannot rename to", path));
+    throw std::runtime_error(core::system_error_text("cannot rename to", path));
   sync_directory(path.has_parent_path() ? path.parent_path() : fs::path("."));
 }
 
@@ -368,24 +365,6 @@ class DerivedFile {
   std::unique_ptr<adaptation::LineAppender> appender_;
 };
 
-std::string local_timestamp(const char* format) {
-  const std::time_t now = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&now, &local);
-  char text[64];
-  std::strftime(text, sizeof text, format, &local);
-  return text;
-}
-
-std::string utc_timestamp() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
-
 // The damage as the user wrote it, usable in a file name ("lose:1+lose:5" -> "lose_1+lose_5").
 std::string file_name_part(const std::string& damage) {
   std::string text = damage.ends_with(".json") ? fs::path(damage).stem().string() : damage;
@@ -417,7 +396,7 @@ fs::path create_run_directory(const AdaptOptions& o, const AdaptConfig& config) 
     return dir;
   }
   const std::string base = fmt::format("runs/{}-{}-{}", file_name_part(config.damage_given),
-                                       config.seed, local_timestamp("%Y%m%d-%H%M%S"));
+                                       config.seed, core::timestamp("%Y%m%d-%H%M%S", false));
   fs::create_directories("runs");
   for (int attempt = 1;; ++attempt) {
     const fs::path dir = attempt == 1 ? base : fmt::format("{}-{}", base, attempt);
@@ -701,7 +680,7 @@ ordered_json result_json(const AdaptConfig& config, const resilience::Result& re
   r["tres_version"] = TRES_VERSION;
   r["compute_time_s"] = compute_seconds;
   r["wall_time_s"] = wall_seconds;
-  r["finished"] = utc_timestamp();
+  r["finished"] = core::utc_timestamp();
   return r;
 }
 
