@@ -50,10 +50,10 @@ TEST(Controller, ParsesTwentyFourNumbersAndRefusesOthers) {
   std::string too_many = to_string(ref) + ",0";
   EXPECT_THROW(parse_controller_list(too_many), core::InputError);
   std::string out_of_range = to_string(ref);
-  out_of_range.replace(0, 1, "2");
+  out_of_range[0] = '2';  // "1,0,..." becomes "2,0,..."
   EXPECT_THROW(parse_controller_list(out_of_range), core::InputError);
   std::string not_a_number = to_string(ref);
-  not_a_number.replace(0, 1, "x");
+  not_a_number[0] = 'x';
   EXPECT_THROW(parse_controller_list(not_a_number), core::InputError);
 }
 
