@@ -2,6 +2,7 @@
 // reference gait on the robot in every named damage case (the paper's Table 2).
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <variant>
 
@@ -30,7 +31,7 @@ struct EvalOptions {
 };
 
 std::string degrees(double radians) {
-  return fmt::format("{:.0f} deg", radians * 180 / M_PI);
+  return fmt::format("{:.0f} deg", radians * 180 / std::numbers::pi);
 }
 
 std::string duty_text(const Rollout& r) {

@@ -2,6 +2,7 @@
 // What one 3 s trial did, in physical terms: the common output of both engines.
 #include <array>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <variant>
 
@@ -30,7 +31,7 @@ struct Rollout {
   bool fell() const { return body_touched_ground || tipped_over; }
 };
 
-inline constexpr double kTippedOverTilt = 1.0471975511965976;  // pi / 3
+inline constexpr double kTippedOverTilt = std::numbers::pi / 3;
 
 // The physics blew up (non-finite state, or a body thrown off): there is no number to report.
 struct Divergence {

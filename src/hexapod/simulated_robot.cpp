@@ -1,5 +1,7 @@
 #include "hexapod/simulated_robot.hpp"
 
+#include <numbers>
+
 #include <fmt/format.h>
 
 #include "core/rng.hpp"
@@ -37,7 +39,7 @@ OnboardReading read_sensors(const RolloutOutcome& outcome, const SensorSpec& sen
   }
   if (r.max_tilt > sensors.lost_tilt) {
     reading.lost_reason = fmt::format("tracking lost: the body tilted {:.0f} degrees",
-                                      r.max_tilt * 180 / 3.14159265358979);
+                                      r.max_tilt * 180 / std::numbers::pi);
     return reading;
   }
   core::Rng rng(noise_seed);
