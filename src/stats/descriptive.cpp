@@ -27,12 +27,24 @@ double pearson(std::span<const double> xs, std::span<const double> ys) {
   return sxy / std::sqrt(sxx * syy);
 }
 
-double median(std::span<const double> xs) {
-  if (xs.empty()) throw std::invalid_argument("median of an empty sample");
+double quantile(std::span<const double> xs, double q) {
+  if (xs.empty()) throw std::invalid_argument("quantile of an empty sample");
+  if (!(q >= 0 && q <= 1)) throw std::invalid_argument("quantile: q must be in [0, 1]");
   std::vector<double> sorted(xs.begin(), xs.end());
   std::sort(sorted.begin(), sorted.end());
-  const std::size_t n = sorted.size();
-  return n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  const double position = q * static_cast<double>(sorted.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+double median(std::span<const double> xs) {
+  if (xs.empty()) throw std::invalid_argument("median of an empty sample");
+  return quantile(xs, 0.5);
+}
+
+Quartiles quartiles(std::span<const double> xs) {
+  return {quantile(xs, 0.25), quantile(xs, 0.5), quantile(xs, 0.75)};
 }
 
 }  // namespace tres::stats
