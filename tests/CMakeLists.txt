@@ -4,3 +4,8 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tres_tests ${test_sources})
 target_link_libraries(tres_tests PRIVATE ${TRES_LIBRARIES} GTest::gtest_main TBB::tbb)
 gtest_discover_tests(tres_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The campaign over 2 MPI ranks, through the program as a user starts it.
+add_test(NAME Campaign.SameResultsOverTwoMpiRanks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_campaign_test.sh $<TARGET_FILE:tres>)
+set_tests_properties(Campaign.SameResultsOverTwoMpiRanks PROPERTIES TIMEOUT 600)

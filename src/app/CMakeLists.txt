@@ -1,6 +1,9 @@
 add_library(tres_app STATIC
   adapt.cpp
   adapt_command.cpp
+  campaign.cpp
+  campaign_command.cpp
+  cluster.cpp
   controller_source.cpp
   eval_command.cpp
   hexapod_bindings.cpp
@@ -11,7 +14,7 @@ add_library(tres_app STATIC
 )
 target_include_directories(tres_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tres_app PUBLIC tres_resilience tres_adaptation tres_hexapod tres_stats
-  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb)
+  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb MPI::MPI_CXX)
 # config.json and result.json record the version that wrote them.
 target_compile_definitions(tres_app PRIVATE TRES_VERSION="${PROJECT_VERSION}")
 

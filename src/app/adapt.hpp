@@ -36,6 +36,7 @@ resilience::Params preset_params(const std::string& preset);
 // directory (--resume, which accepts only `threads` besides itself).
 struct AdaptOptions {
   std::optional<std::string> damage;
+  std::optional<std::string> algorithm, budget;
   std::optional<std::uint64_t> seed;
   std::optional<std::string> preset;
   std::optional<long long> population, generations, transfer_every;
@@ -82,6 +83,10 @@ struct AdaptOutcome {
 // or a run directory that cannot be resumed (left as it was), std::runtime_error when the run
 // stops (its message says how to resume).
 AdaptOutcome run_adapt(const AdaptOptions& options, const AdaptHooks& hooks = {});
+
+// Writes `path` whole or not at all: a temporary file, synced, renamed over it (signals
+// that would stop the program wait until it is done).
+void write_atomically(const std::filesystem::path& path, const std::string& text);
 
 // The fields of result.json that depend on timing: all others are the same for the same
 // configuration, whatever the threads and however often the run was interrupted.

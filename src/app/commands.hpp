@@ -5,6 +5,7 @@
 namespace tres::app {
 
 void add_adapt_command(CLI::App& app);
+void add_campaign_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_model_command(CLI::App& app);
 void add_summarize_command(CLI::App& app);

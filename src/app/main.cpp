@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"tres: T-Resilience, fast damage recovery for legged robots (Koos et al. 2013)"};
   app.require_subcommand(1);
   tres::app::add_adapt_command(app);
+  tres::app::add_campaign_command(app);
   tres::app::add_eval_command(app);
   tres::app::add_model_command(app);
   tres::app::add_summarize_command(app);

@@ -1,0 +1,65 @@
+#pragma once
+// `tres campaign`: the paper's experiments (sections 4.4-5.4) as one resumable job. Every
+// (case, algorithm, variant, replicate) is its own `tres adapt` run directory under
+// DIR/runs/; DIR/campaign.json fixes the plan. Runs are spread over MPI ranks (when started by
+// mpirun) and, inside a rank, run side by side on oneTBB's threads. A run's result depends
+// only on its seed, so the campaign's results do not depend on ranks or threads.
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cluster.hpp"
+
+namespace tres::app {
+
+struct CampaignOptions {
+  std::string cases = "A-G";       // "A-G", "B,C,F", "D"
+  std::string algorithms = "all";  // "all" or names from kCampaignAlgorithms, comma-separated
+  int replicates = 5;
+  std::string out;
+  std::string preset = "paper";
+  std::uint64_t seed = 1;
+  long long threads = 0;  // oneTBB worker cap per rank; 0: all cores
+  // Smaller T-Resilience runs than any preset, for tests (not part of the command line).
+  std::optional<long long> population, generations, transfer_every;
+};
+
+// One run of the campaign.
+struct CampaignRun {
+  char case_letter = 'A';
+  std::string algorithm;
+  std::optional<std::string> budget;  // "tests" | "time" for the algorithms that have both
+  int replicate = 1;
+  std::uint64_t seed = 0;
+  std::string name;  // directory under DIR/runs/, e.g. "C-local-search-time-r2"
+};
+
+// The algorithms the paper compares, with the cases it ran them on.
+struct CampaignAlgorithm {
+  const char* name;
+  bool has_budget_variants;  // runs once per variant: "tests" and "time"
+  const char* cases;         // the paper's cases for it
+};
+extern const std::vector<CampaignAlgorithm> kCampaignAlgorithms;
+
+// The campaign's runs, in a fixed order; throws core::InputError for bad options.
+std::vector<CampaignRun> plan_campaign(const CampaignOptions& options);
+nlohmann::ordered_json campaign_json(const CampaignOptions& options,
+                                     const std::vector<CampaignRun>& runs);
+
+struct CampaignOutcome {
+  std::size_t finished = 0, skipped = 0, failed = 0;  // this rank's runs
+};
+
+// Runs this rank's share of the campaign (new, or resumed where it stopped). Run output goes
+// to DIR/logs/NAME.log; `progress` gets one line per run and the overall ETA. Refuses a DIR
+// holding another campaign (a different campaign.json) with core::InputError.
+CampaignOutcome run_campaign(const CampaignOptions& options, const Cluster& cluster,
+                             std::FILE* progress = stdout);
+
+}  // namespace tres::app

@@ -1,0 +1,159 @@
+// tres campaign: the paper's plan, seeds, resuming, refusing another campaign's directory.
+// (The same results over 2 MPI ranks: tests/mpi_campaign_test.sh.)
+#include "app/campaign.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/parse.hpp"
+
+namespace tres::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::size_t count_runs(const std::vector<CampaignRun>& runs, const std::string& algorithm) {
+  return static_cast<std::size_t>(std::count_if(
+      runs.begin(), runs.end(), [&](const CampaignRun& r) { return r.algorithm == algorithm; }));
+}
+
+TEST(CampaignPlan, IsThePapersDesign) {
+  CampaignOptions o;
+  o.replicates = 5;
+  const std::vector<CampaignRun> runs = plan_campaign(o);
+  EXPECT_EQ(count_runs(runs, "t-resilience"), 7u * 5);
+  EXPECT_EQ(count_runs(runs, "reference"), 7u * 5);
+  EXPECT_EQ(count_runs(runs, "local-search"), 6u * 2 * 5);     // A-F, two variants
+  EXPECT_EQ(count_runs(runs, "policy-gradient"), 4u * 2 * 5);  // A-D
+  EXPECT_EQ(count_runs(runs, "self-modeling"), 4u * 2 * 5);
+  EXPECT_EQ(count_runs(runs, "predefined"), 1u * 5);  // G only
+  std::set<std::uint64_t> seeds;
+  std::set<std::string> names;
+  for (const CampaignRun& r : runs) seeds.insert(r.seed), names.insert(r.name);
+  EXPECT_EQ(seeds.size(), runs.size()) << "every run has its own seed";
+  EXPECT_EQ(names.size(), runs.size());
+  EXPECT_TRUE(names.contains("C-local-search-time-r2"));
+  EXPECT_TRUE(names.contains("G-predefined-r5"));
+}
+
+TEST(CampaignPlan, SeedsComeFromTheCampaignSeedOnly) {
+  CampaignOptions a, b;
+  a.cases = "B-D";
+  b.cases = "B,C,D";
+  EXPECT_EQ(campaign_json(a, plan_campaign(a))["runs"], campaign_json(b, plan_campaign(b))["runs"]);
+  b.seed = 2;
+  EXPECT_NE(plan_campaign(a).front().seed, plan_campaign(b).front().seed);
+}
+
+TEST(CampaignPlan, RefusesBadOptions) {
+  auto refused = [](auto change) {
+    CampaignOptions o;
+    change(o);
+    EXPECT_THROW(plan_campaign(o), core::InputError);
+  };
+  refused([](CampaignOptions& o) { o.cases = "A-H"; });
+  refused([](CampaignOptions& o) { o.cases = "D-B"; });
+  refused([](CampaignOptions& o) { o.cases = "B,B"; });
+  refused([](CampaignOptions& o) { o.cases = ""; });
+  refused([](CampaignOptions& o) { o.algorithms = "t-resilience,simulated-annealing"; });
+  refused([](CampaignOptions& o) { o.replicates = 0; });
+  refused([](CampaignOptions& o) { o.preset = "slow"; });
+  refused([](CampaignOptions& o) {  // the paper ran predefined controllers on G only
+    o.cases = "B";
+    o.algorithms = "predefined";
+  });
+}
+
+class CampaignTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ =
+        fs::temp_directory_path() /
+        fmt::format("tres-campaign-{}-{}",
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    fs::remove_all(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // Two cases of tiny T-Resilience runs (3 + 1 trials each): a few seconds.
+  CampaignOptions tiny() const {
+    CampaignOptions o;
+    o.cases = "B,C";
+    o.algorithms = "t-resilience";
+    o.replicates = 1;
+    o.preset = "quick";
+    o.population = 8;
+    o.generations = 12;
+    o.transfer_every = 4;
+    o.out = root_.string();
+    return o;
+  }
+  fs::path root_;
+};
+
+TEST_F(CampaignTest, RunsEveryRunOnceAndResumesWithoutRedoingThem) {
+  const Cluster alone;
+  const CampaignOutcome first = run_campaign(tiny(), alone, nullptr);
+  EXPECT_EQ(first.finished, 2u);
+  EXPECT_EQ(first.failed, 0u);
+  const nlohmann::json b = core::read_json_file(
+      (root_ / "runs" / "B-t-resilience-r1" / "result.json").string(), "result");
+  EXPECT_EQ(b.at("trials"), 4);
+  const CampaignOutcome again = run_campaign(tiny(), alone, nullptr);
+  EXPECT_EQ(again.finished, 0u);
+  EXPECT_EQ(again.skipped, 2u);
+  EXPECT_TRUE(fs::exists(root_ / "campaign.json"));
+  EXPECT_TRUE(fs::exists(root_ / "logs" / "C-t-resilience-r1.log"));
+}
+
+TEST_F(CampaignTest, ContinuesAnInterruptedRunFromItsJournal) {
+  const Cluster alone;
+  CampaignOptions o = tiny();
+  o.cases = "B";
+  run_campaign(o, alone, nullptr);
+  const fs::path run = root_ / "runs" / "B-t-resilience-r1";
+  const nlohmann::json whole = core::read_json_file((run / "result.json").string(), "result");
+  // As if stopped after the journal's first two trials: keep config.json and those lines.
+  std::ifstream in(run / "trials.jsonl");
+  std::string line1, line2;
+  std::getline(in, line1);
+  std::getline(in, line2);
+  in.close();
+  for (const auto& entry : fs::directory_iterator(run))
+    if (entry.path().filename() != "config.json") fs::remove(entry.path());
+  std::ofstream(run / "trials.jsonl") << line1 << '\n' << line2 << '\n';
+  const CampaignOutcome resumed = run_campaign(o, alone, nullptr);
+  EXPECT_EQ(resumed.finished, 1u);
+  nlohmann::json again = core::read_json_file((run / "result.json").string(), "result");
+  for (const char* timing : {"compute_time_s", "wall_time_s", "finished"}) {
+    again.erase(timing);
+  }
+  nlohmann::json expected = whole;
+  for (const char* timing : {"compute_time_s", "wall_time_s", "finished"}) expected.erase(timing);
+  EXPECT_EQ(again, expected);
+}
+
+TEST_F(CampaignTest, RefusesADirectoryHoldingAnotherCampaign) {
+  const Cluster alone;
+  CampaignOptions o = tiny();
+  fs::create_directories(root_);
+  std::ofstream(root_ / "campaign.json") << campaign_json(o, plan_campaign(o)).dump(2);
+  o.replicates = 2;
+  EXPECT_THROW(run_campaign(o, alone, nullptr), core::InputError);
+  o = tiny();
+  o.seed = 9;
+  EXPECT_THROW(run_campaign(o, alone, nullptr), core::InputError);
+  EXPECT_FALSE(fs::exists(root_ / "runs" / "B-t-resilience-r1")) << "nothing was run";
+}
+
+}  // namespace
+}  // namespace tres::app
