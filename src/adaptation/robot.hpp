@@ -43,4 +43,26 @@ class SelfModel {
   virtual std::optional<Prediction> predict(std::span<const double> parameters) const = 0;
 };
 
+// Body orientation as an on-board accelerometer gives it.
+struct Orientation {
+  double roll = 0, pitch = 0;  // [rad]
+};
+
+// One action on the robot (e.g. a one-leg movement), as its on-board sensors report it.
+struct ActionMeasurement {
+  std::optional<Orientation> orientation;  // empty when the reading failed
+  std::string failure;                     // why, when empty
+  double duration = 0;                     // robot time the action took [s]
+};
+
+// A robot that can perform numbered actions and read its orientation afterwards (for
+// self-modeling). Separate from Robot so that one robot can offer both.
+class ActionRobot {
+ public:
+  virtual ~ActionRobot() = default;
+  virtual std::size_t action_count() const = 0;
+  // `trial_id` names the trial as for Robot::trial.
+  virtual ActionMeasurement act(std::size_t action, std::uint64_t trial_id) = 0;
+};
+
 }  // namespace tres::adaptation

@@ -1,8 +1,10 @@
 add_library(tres_hexapod STATIC
   body_plan.cpp
+  candidate_model.cpp
   controller.cpp
   damage.cpp
   mujoco_self_model.cpp
+  one_leg_action.cpp
   ode_robot.cpp
   rollout.cpp
   simulated_robot.cpp

@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
+#include "hexapod/one_leg_action.hpp"
+
 namespace tres::hexapod {
 namespace {
 
@@ -135,6 +137,7 @@ class MujocoPhysics {
       for (int j = 0; j < kJointsPerLeg; ++j) {
         const int i = leg * kJointsPerLeg + j;
         const int joint = mj_name2id(m_, mjOBJ_JOINT, fmt::format("leg{}_j{}", leg, j).c_str());
+        if (joint < 0) continue;  // a candidate self-model without that part: nothing to drive
         joint_qpos_[i] = m_->jnt_qposadr[joint];
         joint_dof_[i] = m_->jnt_dofadr[joint];
         actuator_[i] = mj_name2id(m_, mjOBJ_ACTUATOR, fmt::format("leg{}_j{}", leg, j).c_str());
@@ -146,8 +149,9 @@ class MujocoPhysics {
   MujocoPhysics(const MujocoPhysics&) = delete;
   MujocoPhysics& operator=(const MujocoPhysics&) = delete;
 
-  double joint_angle(int i) const { return d_->qpos[joint_qpos_[i]]; }
+  double joint_angle(int i) const { return joint_qpos_[i] < 0 ? 0.0 : d_->qpos[joint_qpos_[i]]; }
   void drive(int i, double velocity, double max_torque) {
+    if (joint_qpos_[i] < 0) return;
     const double torque = kv_ * (velocity - d_->qvel[joint_dof_[i]]);
     d_->ctrl[actuator_[i]] = std::clamp(torque, -max_torque, max_torque);
   }
@@ -175,6 +179,14 @@ class MujocoPhysics {
   bool foot_touches_floor(int leg) const { return foot_contact_[leg]; }
   bool body_touches_floor() const { return body_contact_; }
   double timestep() const { return m_->opt.timestep; }
+  BodyKinematics body_kinematics() const {
+    BodyKinematics k;
+    std::copy(d_->xmat + 9 * body_, d_->xmat + 9 * body_ + 9, k.rotation.begin());
+    k.velocity = {d_->qvel[0], d_->qvel[1], d_->qvel[2]};  // free joint: world linear velocity
+    return k;
+  }
+  // Continue from another simulation of the same model (e.g. one settled robot, many actions).
+  void copy_state_from(const MujocoPhysics& other) { mj_copyData(d_, m_, other.d_); }
   // MuJoCo resets the state by itself when it meets a bad acceleration, position or
   // velocity; its warning counters are what tell a blow-up from a trial.
   const char* failure() const {
@@ -212,6 +224,29 @@ MujocoHexapod::MujocoHexapod(const RobotDescription& robot, const Damage& damage
 
 MujocoHexapod::~MujocoHexapod() {
   mj_deleteModel(model_);
+}
+
+RolloutOutcome simulate_on(const mjModel_& model, const BodyPlan& plan,
+                           const MujocoSettings& settings, const Controller& controller,
+                           const TrialSchedule& schedule) {
+  MujocoPhysics physics(&model, plan, settings.servo_velocity_gain);
+  return run_trial(physics, plan, controller, schedule);
+}
+
+std::vector<std::optional<AccelerometerTrace>> one_leg_actions_on(const mjModel_& model,
+                                                                  const BodyPlan& plan,
+                                                                  const MujocoSettings& settings,
+                                                                  std::span<const int> actions,
+                                                                  const ActionSchedule& schedule) {
+  std::vector<std::optional<AccelerometerTrace>> traces(actions.size());
+  MujocoPhysics settled(&model, plan, settings.servo_velocity_gain);
+  if (settle_at_rest(settled, plan, schedule)) return traces;
+  MujocoPhysics physics(&model, plan, settings.servo_velocity_gain);
+  for (std::size_t k = 0; k < actions.size(); ++k) {
+    physics.copy_state_from(settled);
+    traces[k] = perform_one_leg_action(physics, plan, one_leg_action(actions[k]), schedule);
+  }
+  return traces;
 }
 
 RolloutOutcome MujocoHexapod::simulate(const Controller& controller,

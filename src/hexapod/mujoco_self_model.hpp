@@ -2,10 +2,14 @@
 // The hexapod in MuJoCo: the robot's self-model (undamaged), and the MJCF of any damaged
 // robot for MuJoCo's own viewer.
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "hexapod/body_plan.hpp"
 #include "hexapod/controller.hpp"
+#include "hexapod/one_leg_action.hpp"
 #include "hexapod/rollout.hpp"
 #include "hexapod/trial_runner.hpp"
 
@@ -48,5 +52,19 @@ class MujocoHexapod {
   std::string mjcf_;
   mjModel_* model_ = nullptr;
 };
+
+// For models compiled or edited elsewhere (the self-modeling candidates,
+// candidate_model.hpp), named as hexapod_mjcf names them; joints the model lacks are skipped.
+// Thread-safe for a shared read-only model.
+RolloutOutcome simulate_on(const mjModel_& model, const BodyPlan& plan,
+                           const MujocoSettings& settings, const Controller& controller,
+                           const TrialSchedule& schedule = {});
+// The robot settles once at rest, then each action starts from that settled state; an entry
+// is empty when its simulation failed (all are when settling failed).
+std::vector<std::optional<AccelerometerTrace>> one_leg_actions_on(const mjModel_& model,
+                                                                  const BodyPlan& plan,
+                                                                  const MujocoSettings& settings,
+                                                                  std::span<const int> actions,
+                                                                  const ActionSchedule& schedule);
 
 }  // namespace tres::hexapod

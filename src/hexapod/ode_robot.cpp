@@ -116,6 +116,12 @@ class OdePhysics {
             .speed = std::hypot(v[0], v[1], v[2])};
   }
 
+  BodyKinematics body_kinematics() const {
+    const dReal* r = dBodyGetRotation(body_);
+    const dReal* v = dBodyGetLinearVel(body_);
+    return {{r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10]}, {v[0], v[1], v[2]}};
+  }
+
   bool foot_touches_floor(int leg) const { return feet_on_floor_[leg]; }
   bool body_touches_floor() const { return body_on_floor_; }
   double timestep() const { return settings_.timestep; }
@@ -215,7 +221,7 @@ class OdePhysics {
   bool body_on_floor_ = false;
 };
 
-static_assert(HexapodPhysics<OdePhysics>);
+static_assert(ActionPhysics<OdePhysics>);
 
 }  // namespace
 
@@ -229,6 +235,18 @@ RolloutOutcome OdeHexapod::simulate(const Controller& controller,
   prepare_ode_for_this_thread();
   OdePhysics physics(plan_, settings_);
   return run_trial(physics, plan_, controller, schedule);
+}
+
+}  // namespace tres::hexapod
+
+namespace tres::hexapod {
+
+std::optional<AccelerometerTrace> OdeHexapod::perform(const OneLegAction& action,
+                                                      const ActionSchedule& schedule) const {
+  prepare_ode_for_this_thread();
+  OdePhysics physics(plan_, settings_);
+  settle_at_rest(physics, plan_, schedule);
+  return perform_one_leg_action(physics, plan_, action, schedule);
 }
 
 }  // namespace tres::hexapod

@@ -3,6 +3,7 @@
 // self-model (MuJoCo) is never exactly right, as on hardware. Damage is applied here.
 #include "hexapod/body_plan.hpp"
 #include "hexapod/controller.hpp"
+#include "hexapod/one_leg_action.hpp"
 #include "hexapod/rollout.hpp"
 #include "hexapod/trial_runner.hpp"
 
@@ -23,6 +24,11 @@ class OdeHexapod {
 
   // One 3 s trial from rest. Thread-safe: each call builds and destroys its own ODE world.
   RolloutOutcome simulate(const Controller& controller, const TrialSchedule& schedule = {}) const;
+
+  // One one-leg action from rest (settled first); empty when the simulation failed.
+  // Thread-safe, deterministic.
+  std::optional<AccelerometerTrace> perform(const OneLegAction& action,
+                                            const ActionSchedule& schedule = {}) const;
 
   const BodyPlan& plan() const { return plan_; }
   const OdeSettings& settings() const { return settings_; }

@@ -1,5 +1,6 @@
 #include "hexapod/simulated_robot.hpp"
 
+#include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -10,11 +11,47 @@ namespace tres::hexapod {
 
 SimulatedRobot::SimulatedRobot(const RobotDescription& robot, const Damage& damage,
                                std::uint64_t seed, GroundTruthLog& ground_truth, SensorSpec sensors,
-                               OdeSettings physics)
+                               OdeSettings physics, AccelerometerSpec accelerometer)
     : physics_(robot, damage, physics),
       seed_(seed),
       sensors_(sensors),
-      ground_truth_(&ground_truth) {}
+      ground_truth_(&ground_truth),
+      accelerometer_(accelerometer) {
+  // A stream no trial id reaches (ids count up from 0 or 1).
+  core::Rng rng(core::derive_seed(seed_, UINT64_MAX));
+  const double h = accelerometer_.offset_half_range;
+  accelerometer_offset_ = {rng.uniform(-h, h), rng.uniform(-h, h), rng.uniform(-h, h)};
+}
+
+ActionReading SimulatedRobot::act(int action, std::uint64_t trial_id,
+                                  const ActionSchedule& schedule) {
+  const OneLegAction what = one_leg_action(action);
+  std::optional<AccelerometerTrace> trace = physics_.perform(what, schedule);
+  ActionReading reading;
+  reading.duration = schedule.settle_time + schedule.action_time + sensors_.action_reset_time;
+  if (trace)
+    reading.orientation = read_accelerometer(*trace, accelerometer_, accelerometer_offset_,
+                                             core::derive_seed(seed_, trial_id));
+  else
+    reading.failure = "simulation failed during the action";
+  ground_truth_->actions_.push_back({trial_id, action, std::move(trace)});
+  return reading;
+}
+
+BodyOrientation read_accelerometer(const AccelerometerTrace& trace, const AccelerometerSpec& spec,
+                                   const Vec3& offset, std::uint64_t noise_seed) {
+  core::Rng rng(noise_seed);
+  auto measure = [&](double value, double bias, double noise) {
+    const double v = value + bias + rng.normal(0.0, noise);
+    return spec.resolution ? std::round(v / *spec.resolution) * *spec.resolution : v;
+  };
+  AccelerometerTrace read;
+  for (const Vec3& f : trace.samples)
+    read.samples.push_back({measure(f.x, offset.x, spec.noise_xy),
+                            measure(f.y, offset.y, spec.noise_xy),
+                            measure(f.z, offset.z, spec.noise_z)});
+  return ideal_reading(read);
+}
 
 OnboardReading SimulatedRobot::run(const Controller& controller, std::uint64_t trial_id) {
   RolloutOutcome outcome = physics_.simulate(controller);

@@ -1,0 +1,158 @@
+#pragma once
+// The one-leg actions of the paper's appendix D.3 (Fig. 14) and what an accelerometer at the
+// centre of the body reads after each, in either engine.
+//
+// Reading of Fig. 14 (the figure gives only angles): the hip yaw j0 goes to one of two
+// positions, (1) -pi/6 or (2) +pi/6 (top view); for each, the femur/tibia pair takes one of
+// three postures (front view): (a) femur lifted by pi/6 with the tibia kept vertical (the
+// leg leaves the floor), (b) femur lowered by pi/6 with the tibia kept vertical (the leg
+// pushes the body up on its side), (c) femur lifted by pi/6 and tibia folded by 2 pi/3 (the
+// figure's -2pi/3), clamped to the servo's +-pi/2 limit. The other legs hold their rest pose.
+// Action id = 6 leg + 3 position + posture, so ids 0..35.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hexapod/body_plan.hpp"
+#include "hexapod/trial_runner.hpp"
+
+namespace tres::hexapod {
+
+inline constexpr int kActionsPerLeg = 6;
+inline constexpr int kActions = kActionsPerLeg * kLegs;
+
+struct OneLegAction {
+  int leg = 0;
+  std::array<double, kJointsPerLeg> targets{};  // j0, j1, j2 of that leg [rad]
+};
+
+// Throws core::InputError unless 0 <= id < kActions.
+OneLegAction one_leg_action(int id);
+// "leg 3, (2,b)" style name, for logs.
+std::string action_name(int id);
+
+struct ActionSchedule {
+  double settle_time = 0.5;   // the robot stands at rest (all joints 0) before the action
+  double action_time = 0.75;  // the leg moves (<= 0.25 s at 6.28 rad/s) and the body settles
+  double read_window = 0.1;   // the accelerometer is read over the action's last 0.1 s
+  double sample_period = 0.01;  // one accelerometer sample every 10 ms (ADXL345 at 100 Hz)
+  double blocked_torque = 50.0;  // as TrialSchedule: a blocked joint does not move
+};
+
+// Body-frame axes and velocity of the body, as an accelerometer needs them.
+struct BodyKinematics {
+  std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // world from body, row-major
+  Vec3 velocity;                                            // of the body centre, world [m/s]
+};
+
+template <class P>
+concept ActionPhysics = HexapodPhysics<P> && requires(const P& cp) {
+  { cp.body_kinematics() } -> std::convertible_to<BodyKinematics>;
+};
+
+// What a perfect accelerometer at the body centre read during the read window: one
+// specific force per sample (body frame, in g), each the mean over its sample period.
+struct AccelerometerTrace {
+  std::vector<Vec3> samples;
+};
+
+// Roll and pitch of the body from a specific force in the body frame (at rest it is the
+// reaction to gravity, +z up when level): roll = atan2(fy, fz), pitch = atan2(-fx, |fy, fz|).
+struct BodyOrientation {
+  double roll = 0, pitch = 0;  // [rad]
+};
+BodyOrientation orientation_from_specific_force(const Vec3& f);
+// Mean of the samples, then orientation_from_specific_force: the noise-free reading.
+BodyOrientation ideal_reading(const AccelerometerTrace& trace);
+
+inline constexpr double kGravity = 9.81;
+
+namespace detail {
+inline Vec3 specific_force_in_body(const BodyKinematics& k, const Vec3& acceleration) {
+  const Vec3 w{acceleration.x / kGravity, acceleration.y / kGravity, acceleration.z / kGravity + 1};
+  const auto& r = k.rotation;  // body axis i is column i: f_body = R^T w
+  return {r[0] * w.x + r[3] * w.y + r[6] * w.z, r[1] * w.x + r[4] * w.y + r[7] * w.z,
+          r[2] * w.x + r[5] * w.y + r[8] * w.z};
+}
+}  // namespace detail
+
+// The robot is put down in the rest pose and comes to rest: every servo holds 0, damaged
+// ones included (the robot is placed by hand). Returns the engine's alarm, if any.
+template <ActionPhysics P>
+const char* settle_at_rest(P& physics, const BodyPlan& plan, const ActionSchedule& schedule) {
+  const ServoSpec& servo = plan.servo;
+  const int steps = static_cast<int>(std::lround(schedule.settle_time / physics.timestep()));
+  for (int s = 0; s < steps; ++s) {
+    for (int leg = 0; leg < kLegs; ++leg) {
+      if (!plan.legs[leg].present) continue;
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        const int i = leg * kJointsPerLeg + j;
+        physics.drive(i, servo_velocity(servo, 0.0, physics.joint_angle(i)), servo.max_torque);
+      }
+    }
+    physics.step();
+  }
+  return physics.failure();
+}
+
+// From a settled robot: the action's leg goes to its targets, every other servo holds 0, with
+// the damage applied (unpowered joints give no torque, blocked ones stay where they are).
+// Empty when the simulation failed.
+template <ActionPhysics P>
+std::optional<AccelerometerTrace> perform_one_leg_action(P& physics, const BodyPlan& plan,
+                                                         const OneLegAction& action,
+                                                         const ActionSchedule& schedule) {
+  const ServoSpec& servo = plan.servo;
+  const double dt = physics.timestep();
+  const int steps = static_cast<int>(std::lround(schedule.action_time / dt));
+  const int per_sample = std::max(1, static_cast<int>(std::lround(schedule.sample_period / dt)));
+  const int samples = std::max(1, static_cast<int>(std::lround(schedule.read_window /
+                                                               (per_sample * dt))));
+  const int first_read = steps - samples * per_sample;
+  JointTargets targets{}, hold{};
+  for (int j = 0; j < kJointsPerLeg; ++j)
+    targets[action.leg * kJointsPerLeg + j] =
+        std::clamp(action.targets[j], -servo.joint_limit, servo.joint_limit);
+  for (int i = 0; i < kJoints; ++i)
+    if (plan.legs[i / kJointsPerLeg].present) hold[i] = physics.joint_angle(i);
+
+  AccelerometerTrace trace;
+  BodyKinematics window_start = physics.body_kinematics();
+  for (int s = 0; s < steps; ++s) {
+    for (int leg = 0; leg < kLegs; ++leg) {
+      if (!plan.legs[leg].present) continue;
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        const int i = leg * kJointsPerLeg + j;
+        const double q = physics.joint_angle(i);
+        switch (plan.legs[leg].joints[j].condition) {
+          case JointCondition::working:
+            physics.drive(i, servo_velocity(servo, targets[i], q), servo.max_torque);
+            break;
+          case JointCondition::unpowered: physics.drive(i, 0.0, 0.0); break;
+          case JointCondition::blocked:
+            physics.drive(i, servo_velocity(servo, hold[i], q), schedule.blocked_torque);
+            break;
+        }
+      }
+    }
+    physics.step();
+    if (physics.failure()) return std::nullopt;
+    if (s + 1 > first_read && (s + 1 - first_read) % per_sample == 0) {
+      const BodyKinematics now = physics.body_kinematics();
+      const double span = per_sample * dt;
+      const Vec3 a{(now.velocity.x - window_start.velocity.x) / span,
+                   (now.velocity.y - window_start.velocity.y) / span,
+                   (now.velocity.z - window_start.velocity.z) / span};
+      const Vec3 f = detail::specific_force_in_body(now, a);
+      if (!std::isfinite(f.x + f.y + f.z)) return std::nullopt;
+      trace.samples.push_back(f);
+    }
+    if ((s + 1 - first_read) % per_sample == 0) window_start = physics.body_kinematics();
+  }
+  return trace;
+}
+
+}  // namespace tres::hexapod
