@@ -49,8 +49,8 @@ class HexapodActionRobot final : public adaptation::ActionRobot {
 // Every setting of a self-modeling run, defaults in one place.
 struct SelfModelingSettings {
   self_modeling::Params params;
-  hexapod::MujocoSettings mujoco;     // the candidates' physics (the self-model's)
-  hexapod::ActionSchedule schedule;   // timing of a one-leg action, robot and models alike
+  hexapod::MujocoSettings mujoco;    // the candidates' physics (the self-model's)
+  hexapod::ActionSchedule schedule;  // timing of a one-leg action, robot and models alike
 };
 // The paper's settings for the budget (`tests`: 25 actions, `time`: 11).
 SelfModelingSettings self_modeling_settings(self_modeling::Budget budget);

@@ -39,8 +39,9 @@ class PrintProgress final : public self_modeling::Observer {
   }
   void on_model_generation(const self_modeling::ModelGenerationReport& r) override {
     if (r.generation % 80 == 0 || r.generation == r.generations)
-      fmt::print("  model generation {}/{}: best error {:.3e} rad^2, {} predictions ({} simulated)\n",
-                 r.generation, r.generations, r.best_error, r.predictions, r.simulated);
+      fmt::print(
+          "  model generation {}/{}: best error {:.3e} rad^2, {} predictions ({} simulated)\n",
+          r.generation, r.generations, r.best_error, r.predictions, r.simulated);
   }
   void on_controller_generation(const self_modeling::ControllerGenerationReport& r) override {
     if (r.generation % 100 == 0 || r.generation == r.generations)
@@ -66,8 +67,8 @@ void run_command(const Options& o) {
   if (o.budget != "tests" && o.budget != "time")
     throw core::InputError("--budget must be tests or time, not " + o.budget);
   const hexapod::Damage damage = hexapod::parse_damage(o.damage);
-  SelfModelingSettings s = self_modeling_settings(o.budget == "tests" ? self_modeling::Budget::tests
-                                                                      : self_modeling::Budget::time);
+  SelfModelingSettings s = self_modeling_settings(
+      o.budget == "tests" ? self_modeling::Budget::tests : self_modeling::Budget::time);
   auto set = [](std::size_t& field, long long value, const char* name) {
     if (value < 0) throw core::InputError(fmt::format("{} must be positive", name));
     if (value > 0) field = static_cast<std::size_t>(value);
@@ -104,8 +105,8 @@ void run_command(const Options& o) {
                                        : r.measurement.lost_reason);
   // Ground truth, read here by the harness only, after the algorithm has finished.
   const auto* rollout = std::get_if<hexapod::Rollout>(&truth.last().outcome);
-  fmt::print("true displacement {}\n",
-             rollout ? fmt::format("{:.3f} m", rollout->x_displacement) : std::string("(diverged)"));
+  fmt::print("true displacement {}\n", rollout ? fmt::format("{:.3f} m", rollout->x_displacement)
+                                               : std::string("(diverged)"));
   fmt::print(
       "trials: {} actions + {} gait, robot time {:.0f} s; {} model predictions asked, {} "
       "simulated; {} controller evaluations; compute {:.1f} s\n",

@@ -114,7 +114,8 @@ void edit_segment(mjModel* m, int body, int geom, const SegmentPlan& seg, bool p
   }
   const auto [transverse, axial_moment] =
       present ? capsule_inertia(seg.mass, seg.radius, length) : std::array<double, 2>{0, 0};
-  for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] = k == axial ? axial_moment : transverse;
+  for (int k = 0; k < 3; ++k)
+    m->body_inertia[3 * body + k] = k == axial ? axial_moment : transverse;
 }
 
 // Keeps only the floor pairs whose robot geom exists, in their order.
@@ -157,13 +158,13 @@ std::vector<int> nominal_candidate_genome() {
 
 CandidateParameters candidate_from_genome(std::span<const int> genome) {
   if (genome.size() != kModelGenes)
-    throw core::InputError(fmt::format("a candidate self-model has {} genes, not {}", kModelGenes,
-                                       genome.size()));
+    throw core::InputError(
+        fmt::format("a candidate self-model has {} genes, not {}", kModelGenes, genome.size()));
   const std::vector<int> levels = candidate_gene_levels();
   for (std::size_t g = 0; g < genome.size(); ++g)
     if (genome[g] < 0 || genome[g] >= levels[g])
-      throw core::InputError(fmt::format("candidate gene {} is {}; it must be in 0..{}", g,
-                                         genome[g], levels[g] - 1));
+      throw core::InputError(
+          fmt::format("candidate gene {} is {}; it must be in 0..{}", g, genome[g], levels[g] - 1));
   CandidateParameters c;
   for (int leg = 0; leg < kLegs; ++leg) {
     const int* g = genome.data() + leg * kModelGenesPerLeg;
@@ -203,8 +204,9 @@ std::string candidate_mjcf(const RobotDescription& robot, const CandidateParamet
           indent, leg, kSegmentName[s], s, vec(p.joints[s].anchor), vec(p.joints[s].axis),
           geom_name(leg, s), seg.radius, vec(seg.to), seg.mass);
       close = indent + "</body>\n" + close;
-      actuators += fmt::format("    <motor name=\"leg{0}_j{1}\" joint=\"leg{0}_j{1}\" gear=\"{2}\"/>\n",
-                               leg, s, candidate.legs[leg].motor_works[s] ? 1 : 0);
+      actuators +=
+          fmt::format("    <motor name=\"leg{0}_j{1}\" joint=\"leg{0}_j{1}\" gear=\"{2}\"/>\n", leg,
+                      s, candidate.legs[leg].motor_works[s] ? 1 : 0);
       pairs += fmt::format("    <pair geom1=\"floor\" geom2=\"{}\"/>\n", geom_name(leg, s));
     }
     legs += open + close;
@@ -293,7 +295,8 @@ std::vector<BodySummary> CandidateModel::bodies() const {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         double sum = 0;
-        for (int k = 0; k < 3; ++k) sum += q[3 * i + k] * model_->body_inertia[3 * b + k] * q[3 * j + k];
+        for (int k = 0; k < 3; ++k)
+          sum += q[3 * i + k] * model_->body_inertia[3 * b + k] * q[3 * j + k];
         s.inertia[3 * i + j] = sum;
       }
     out.push_back(s);

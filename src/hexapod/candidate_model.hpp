@@ -29,7 +29,7 @@ inline constexpr std::array<double, 6> kLengthFactors = {0.0, 0.5, 0.75, 1.0, 1.
 inline constexpr int kNominalLengthLevel = 3;  // factor 1
 
 struct LegModel {
-  double femur = 1.0, tibia = 1.0;                   // length factors
+  double femur = 1.0, tibia = 1.0;  // length factors
   std::array<bool, kJointsPerLeg> motor_works{true, true, true};
   bool femur_present() const { return femur > 0; }
   bool tibia_present() const { return femur > 0 && tibia > 0; }

@@ -10,8 +10,8 @@ namespace tres::hexapod {
 
 OneLegAction one_leg_action(int id) {
   if (id < 0 || id >= kActions)
-    throw core::InputError(fmt::format("action {} does not exist: actions are 0 to {}", id,
-                                       kActions - 1));
+    throw core::InputError(
+        fmt::format("action {} does not exist: actions are 0 to {}", id, kActions - 1));
   constexpr double pi = std::numbers::pi;
   const int position = (id % kActionsPerLeg) / 3;  // (1) or (2)
   const int posture = id % 3;                      // (a), (b), (c)

@@ -35,17 +35,17 @@ OneLegAction one_leg_action(int id);
 std::string action_name(int id);
 
 struct ActionSchedule {
-  double settle_time = 0.5;   // the robot stands at rest (all joints 0) before the action
-  double action_time = 0.75;  // the leg moves (<= 0.25 s at 6.28 rad/s) and the body settles
-  double read_window = 0.1;   // the accelerometer is read over the action's last 0.1 s
-  double sample_period = 0.01;  // one accelerometer sample every 10 ms (ADXL345 at 100 Hz)
+  double settle_time = 0.5;      // the robot stands at rest (all joints 0) before the action
+  double action_time = 0.75;     // the leg moves (<= 0.25 s at 6.28 rad/s) and the body settles
+  double read_window = 0.1;      // the accelerometer is read over the action's last 0.1 s
+  double sample_period = 0.01;   // one accelerometer sample every 10 ms (ADXL345 at 100 Hz)
   double blocked_torque = 50.0;  // as TrialSchedule: a blocked joint does not move
 };
 
 // Body-frame axes and velocity of the body, as an accelerometer needs them.
 struct BodyKinematics {
   std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // world from body, row-major
-  Vec3 velocity;                                            // of the body centre, world [m/s]
+  Vec3 velocity;                                              // of the body centre, world [m/s]
 };
 
 template <class P>
@@ -109,8 +109,8 @@ std::optional<AccelerometerTrace> perform_one_leg_action(P& physics, const BodyP
   const double dt = physics.timestep();
   const int steps = static_cast<int>(std::lround(schedule.action_time / dt));
   const int per_sample = std::max(1, static_cast<int>(std::lround(schedule.sample_period / dt)));
-  const int samples = std::max(1, static_cast<int>(std::lround(schedule.read_window /
-                                                               (per_sample * dt))));
+  const int samples =
+      std::max(1, static_cast<int>(std::lround(schedule.read_window / (per_sample * dt))));
   const int first_read = steps - samples * per_sample;
   JointTargets targets{}, hold{};
   for (int j = 0; j < kJointsPerLeg; ++j)
@@ -131,7 +131,9 @@ std::optional<AccelerometerTrace> perform_one_leg_action(P& physics, const BodyP
           case JointCondition::working:
             physics.drive(i, servo_velocity(servo, targets[i], q), servo.max_torque);
             break;
-          case JointCondition::unpowered: physics.drive(i, 0.0, 0.0); break;
+          case JointCondition::unpowered:
+            physics.drive(i, 0.0, 0.0);
+            break;
           case JointCondition::blocked:
             physics.drive(i, servo_velocity(servo, hold[i], q), schedule.blocked_torque);
             break;

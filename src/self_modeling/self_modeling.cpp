@@ -75,7 +75,8 @@ class LevelMutation {
 };
 
 using ModelOptimizer = optimizer::Nsga2<ModelGenome, LevelMutation>;
-using ControllerOptimizer = optimizer::Nsga2<optimizer::DiscreteGenome, optimizer::DiscreteMutation>;
+using ControllerOptimizer =
+    optimizer::Nsga2<optimizer::DiscreteGenome, optimizer::DiscreteMutation>;
 // Key: the canonical model genome followed by the action.
 using PredictionCache = optimizer::EvaluationCache<int, std::optional<Orientation>>;
 
@@ -96,8 +97,7 @@ class SelfModeling {
         seed_(seed),
         observer_(observer),
         variation_(family.gene_levels(), params.model_mutation),
-        models_({params.model_population}, variation_, model_problem(),
-                core::derive_seed(seed, 0)),
+        models_({params.model_population}, variation_, model_problem(), core::derive_seed(seed, 0)),
         ties_(core::derive_seed(seed, 1)) {}
 
   Result run() {
@@ -130,7 +130,8 @@ class SelfModeling {
     };
     p.population_objectives = [this](const ModelOptimizer::Population& population) {
       std::vector<std::vector<double>> points;
-      for (const auto& individual : population) points.push_back(variation_.unit(individual.genome));
+      for (const auto& individual : population)
+        points.push_back(variation_.unit(individual.genome));
       std::vector<ObjectiveVector> rows;
       for (double d : optimizer::mean_distance_to_others(points)) rows.push_back({d});
       return rows;
@@ -363,7 +364,8 @@ class SelfModeling {
 Result run(const Params& params, const ModelFamily& models, adaptation::ActionRobot& action_robot,
            adaptation::Robot& gait_robot, std::uint64_t seed, Observer* observer) {
   validate(params);
-  if (models.action_count() == 0) throw core::InputError("self-modeling: the family has no actions");
+  if (models.action_count() == 0)
+    throw core::InputError("self-modeling: the family has no actions");
   if (models.gene_levels().size() != models.initial_model().size())
     throw core::InputError("self-modeling: the initial model does not fit the family's genes");
   return SelfModeling(params, models, action_robot, gait_robot, seed, observer).run();

@@ -49,7 +49,7 @@ struct Params {
   std::size_t actions = 25;  // robot actions (`time` variant: 11)
   std::size_t model_population = 36;
   std::size_t generations_per_action = 80;  // 25 x 80 = 2000 model generations
-  double model_mutation = 0.10;  // per gene and offspring: one level up or down
+  double model_mutation = 0.10;             // per gene and offspring: one level up or down
   std::size_t controller_population = 100;
   std::size_t controller_generations = 1000;
   int controller_levels = 5;  // each controller parameter in {0, 0.25, ..., 1}
@@ -73,7 +73,7 @@ struct ActionRecord {
 struct ModelGenerationReport {
   std::size_t generation = 0, generations = 0;  // completed, planned
   std::size_t actions = 0;                      // done so far
-  double best_error = 0;  // smallest mean squared prediction error in the population [rad^2]
+  double best_error = 0;        // smallest mean squared prediction error in the population [rad^2]
   std::size_t predictions = 0;  // model predictions (model x action) asked so far
   std::size_t simulated = 0;    // of those, simulated (the rest came from the cache)
 };
@@ -94,12 +94,12 @@ class Observer {
 };
 
 struct Result {
-  ModelGenome model;   // the chosen model (lowest prediction error), canonical form
+  ModelGenome model;       // the chosen model (lowest prediction error), canonical form
   double model_error = 0;  // its mean squared prediction error on the recorded actions [rad^2]
-  std::vector<ActionRecord> actions;  // every action done, in order
-  adaptation::Parameters controller;  // the best of the final front, tried on the robot
-  double self_performance = 0;        // its performance in the chosen model
-  std::uint64_t gait_trial_id = 0;    // actions + 1
+  std::vector<ActionRecord> actions;    // every action done, in order
+  adaptation::Parameters controller;    // the best of the final front, tried on the robot
+  double self_performance = 0;          // its performance in the chosen model
+  std::uint64_t gait_trial_id = 0;      // actions + 1
   adaptation::Measurement measurement;  // what the robot reported of it
   std::size_t action_trials = 0, gait_trials = 0;
   double robot_time = 0;  // actions and the gait trial [s]
