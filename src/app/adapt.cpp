@@ -21,10 +21,12 @@
 
 #include "adaptation/journal.hpp"
 #include "app/hexapod_bindings.hpp"
+#include "app/robots.hpp"
 #include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "core/rng.hpp"
+#include "protocol/connection.hpp"
 
 #ifndef TRES_VERSION
 #define TRES_VERSION "unknown"
@@ -81,6 +83,10 @@ bool empty_directory(const fs::path& path) {
 
 }  // namespace
 
+std::uint64_t sensor_seed_for(std::uint64_t run_seed) {
+  return core::derive_seed(run_seed, kSensorStream);
+}
+
 AdaptConfig new_run_config(const AdaptOptions& o) {
   if (!o.damage)
     throw core::InputError(
@@ -93,7 +99,7 @@ AdaptConfig new_run_config(const AdaptOptions& o) {
     throw core::InputError(fmt::format("--damage '{}': {}", *o.damage, e.what()));
   }
   config.seed = o.seed.value_or(1);
-  config.sensor_seed = core::derive_seed(config.seed, kSensorStream);
+  config.sensor_seed = sensor_seed_for(config.seed);
   config.preset = o.preset.value_or("paper");
   config.params = preset_params(config.preset);
   config.params.population =
@@ -112,6 +118,14 @@ AdaptConfig new_run_config(const AdaptOptions& o) {
       throw core::InputError(
           fmt::format("--reset-time must be a number of seconds >= 0 (got {})", *o.reset_time));
     config.sensors.reset_time = *o.reset_time;
+  }
+  if (o.robot) {
+    if (o.reset_time)
+      throw core::InputError(
+          "--reset-time cannot be given with --robot: a remote robot reports its own trial "
+          "durations (tres robot-server has --reset-time)");
+    config.robot_address = protocol::parse_address(*o.robot).text();
+    config.robot_session = new_robot_session();
   }
   resilience::validate(config.params);
   return config;
@@ -148,6 +162,8 @@ ordered_json config_json(const AdaptConfig& c) {
                   {"contact_cfm", c.physics.contact_cfm},
                   {"world_erp", c.physics.world_erp},
                   {"world_cfm", c.physics.world_cfm}}}};
+  if (c.robot_address)
+    j["remote_robot"] = {{"address", *c.robot_address}, {"session", c.robot_session}};
   j["self_model"] = {{"engine", "mujoco"},
                      {"timestep", c.self_model.timestep},
                      {"servo_velocity_gain", c.self_model.servo_velocity_gain}};
@@ -264,6 +280,10 @@ AdaptConfig config_from_json(const json& j, const std::string& what) {
   c.physics.contact_cfm = r.get<double>("robot.physics.contact_cfm");
   c.physics.world_erp = r.get<double>("robot.physics.world_erp");
   c.physics.world_cfm = r.get<double>("robot.physics.world_cfm");
+  if (j.contains("remote_robot")) {
+    c.robot_address = r.get<std::string>("remote_robot.address");
+    c.robot_session = r.get<std::string>("remote_robot.session");
+  }
   c.self_model.timestep = r.get<double>("self_model.timestep");
   c.self_model.servo_velocity_gain = r.get<double>("self_model.servo_velocity_gain");
   c.regression.nu = r.get<double>("regression.nu");
@@ -590,6 +610,7 @@ class Harness final : public resilience::Observer {
 // The run
 
 struct GroundTruth {
+  bool known = false;                       // false for a robot the harness cannot simulate
   std::optional<double> chosen, reference;  // empty when the physics diverged
   std::optional<double> chosen_estimate;    // the re-run's on-board reading
 };
@@ -603,9 +624,12 @@ std::optional<double> true_distance(const hexapod::GroundTruthLog& log) {
 // runs again on a fresh robot with the same damage, sensor seed and trial id: the ODE physics
 // is deterministic (dWorldStep, a world per trial), so this is exactly what its trial did, and
 // its reading equals the journaled one. The reference gait runs on another fresh robot.
-GroundTruth ground_truth(const AdaptConfig& c, const adaptation::Parameters& chosen,
-                         std::uint64_t chosen_trial) {
+GroundTruth ground_truth(const std::optional<SimulatedRobotSpec>& robot,
+                         const adaptation::Parameters& chosen, std::uint64_t chosen_trial) {
   GroundTruth truth;
+  if (!robot) return truth;
+  truth.known = true;
+  const SimulatedRobotSpec& c = *robot;
   tbb::parallel_invoke(
       [&] {
         hexapod::GroundTruthLog log;
@@ -692,9 +716,10 @@ void print_summary(std::FILE* out, const AdaptConfig& config, const resilience::
              hexapod::to_string(to_controller(result.best)), result.best_trial,
              result.transfers.size(), short_form(result.best, config.params.levels));
   fmt::print(out, "  estimate         {}  (on-board)\n", metres(result.best_measured));
-  fmt::print(out, "  ground truth     {}\n", metres(truth.chosen));
-  fmt::print(out, "reference gait on the damaged robot: {} (ground truth)\n",
-             metres(truth.reference));
+  const std::string unknown = "unknown (real robot)";
+  fmt::print(out, "  ground truth     {}\n", truth.known ? metres(truth.chosen) : unknown);
+  fmt::print(out, "reference gait on the damaged robot: {}\n",
+             truth.known ? metres(truth.reference) + " (ground truth)" : unknown);
   fmt::print(out,
              "trials {} ({} from the journal), robot time {:.0f} s ({}), compute time {:.1f} s\n",
              result.transfers.size(), replayed, result.robot_time, clock_text(result.robot_time),
@@ -713,19 +738,16 @@ ordered_json pareto_json(const resilience::Result& result) {
 }
 
 AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resuming,
-                     const AdaptHooks& hooks) {
+                     const RobotLinkOptions& link, const AdaptHooks& hooks) {
   const auto session_start = std::chrono::steady_clock::now();
   std::FILE* out = hooks.progress;
   const std::size_t planned = resilience::planned_trials(config.params);
 
   const hexapod::MujocoHexapod model(hexapod::paper_hexapod(), {}, config.self_model);
   const HexapodSelfModel self_model(model);
-  // The trials' ground truth stays here, unread: the algorithm gets only `hexapod_robot`.
-  hexapod::GroundTruthLog unread_truth;
-  hexapod::SimulatedRobot simulated(hexapod::paper_hexapod(), config.damage, config.sensor_seed,
-                                    unread_truth, config.sensors, config.physics);
-  HexapodRobot hexapod_robot(simulated);
-  TimedRobot timed(hexapod_robot);
+  // The algorithm gets only the robot's measurements; ground truth is scored after the run.
+  const RunRobot robot = make_robot(config, dir, link);
+  TimedRobot timed(*robot.robot);
   std::unique_ptr<adaptation::Robot> decorated;
   if (hooks.decorate_robot) decorated = hooks.decorate_robot(timed);
   adaptation::JournaledRobot journal(decorated ? *decorated : timed, dir / kTrialsFile);
@@ -733,6 +755,7 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   Harness harness(config, dir, journal, out);
 
   print_header(out, config, dir, resuming, journal.opened_with());
+  if (out) fmt::print(out, "  robot: {}\n", robot.description);
 
   const auto algorithm_start = std::chrono::steady_clock::now();
   resilience::Result result;
@@ -757,9 +780,9 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
         (dir / kTrialsFile).string(), journal.opened_with(), result.transfers.size()));
   harness.commit();
 
-  const GroundTruth truth = ground_truth(config, result.best, result.best_trial);
+  const GroundTruth truth = ground_truth(robot.truth, result.best, result.best_trial);
   const resilience::Transfer& best = result.transfers.at(result.best_trial - 1);
-  if (truth.chosen_estimate != best.measurement.performance)
+  if (truth.known && truth.chosen_estimate != best.measurement.performance)
     fmt::print(stderr,
                "tres: warning: running trial {} again gave the estimate {} instead of the "
                "journaled {}: the robot is not what this run's journal was recorded on\n",
@@ -784,6 +807,9 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
   if (o.threads < 0)
     throw core::InputError(
         fmt::format("--threads must be 0 (all cores) or a positive number (got {})", o.threads));
+  if (o.robot_timeout && !(*o.robot_timeout > 0))
+    throw core::InputError(fmt::format("--robot-timeout must be a number of seconds > 0 (got {})",
+                                       *o.robot_timeout));
   AdaptConfig config;
   fs::path dir;
   const bool resuming = o.resume.has_value();
@@ -797,6 +823,7 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
     if (o.transfer_every) given.push_back("--transfer-every");
     if (o.reset_time) given.push_back("--reset-time");
     if (o.out) given.push_back("--out");
+    if (o.robot) given.push_back("--robot");
     if (!given.empty())
       throw core::InputError(fmt::format(
           "--resume takes the run's configuration from {}/{}: {} cannot be given with it",
@@ -816,7 +843,7 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
   if (o.threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   static_cast<std::size_t>(o.threads));
-  return execute(dir, config, resuming, hooks);
+  return execute(dir, config, resuming, {o.robot_token, o.robot_timeout}, hooks);
 }
 
 }  // namespace tres::app

@@ -43,6 +43,10 @@ struct AdaptOptions {
   std::optional<std::string> out;
   std::optional<std::string> resume;
   long long threads = 0;  // oneTBB worker cap; 0: all cores
+  // A remote robot (tcp://HOST:PORT) instead of the built-in one; token and timeout are not
+  // stored in config.json, so they may be given again with --resume.
+  std::optional<std::string> robot, robot_token;
+  std::optional<double> robot_timeout;
 };
 
 // Everything that fixes a run's outcome; config.json holds it.
@@ -57,7 +61,13 @@ struct AdaptConfig {
   hexapod::OdeSettings physics;
   hexapod::MujocoSettings self_model;
   regression::NuSvrParams regression;
+  std::optional<std::string> robot_address;  // tcp://HOST:PORT; empty: the built-in robot
+  std::string robot_session;                 // the run's key in the remote robot's record
 };
+
+// The sensor-noise seed of a run's simulated robot, derived from the run's seed: the built-in
+// robot and `tres robot-server --seed N` both use it, so they give the same readings.
+std::uint64_t sensor_seed_for(std::uint64_t run_seed);
 
 // A new run's configuration; throws core::InputError naming the bad option.
 AdaptConfig new_run_config(const AdaptOptions& options);

@@ -11,7 +11,8 @@ namespace {
 
 // Raw values from CLI11; only the options actually given become AdaptOptions fields.
 struct AdaptArguments {
-  std::string damage, preset, out, resume;
+  std::string damage, preset, out, resume, robot, robot_token;
+  double robot_timeout = 0;
   std::uint64_t seed = 1;
   long long population = 0, generations = 0, transfer_every = 0, threads = 0;
   double reset_time = 0;
@@ -61,6 +62,15 @@ void add_adapt_command(CLI::App& app) {
                                  "DIR/config.json, its finished trials from DIR/trials.jsonl");
   auto* reset_time = cmd->add_option("--reset-time", a->reset_time,
                                      "Robot time to put the robot back between trials [s] [10]");
+  auto* robot = cmd->add_option("--robot", a->robot,
+                                "A remote robot, tcp://HOST:PORT, speaking docs/robot-protocol.md "
+                                "(e.g. tres robot-server) [the built-in simulated robot]");
+  auto* robot_token = cmd->add_option("--robot-token", a->robot_token,
+                                      "Shared token the remote robot requires (not stored; give "
+                                      "it again with --resume)");
+  auto* robot_timeout = cmd->add_option(
+      "--robot-timeout", a->robot_timeout,
+      "Seconds to wait for a remote robot's answer to a trial before reconnecting [600]");
   cmd->callback([=] {
     AdaptOptions o;
     o.damage = given(damage, a->damage);
@@ -73,6 +83,9 @@ void add_adapt_command(CLI::App& app) {
     o.out = given(out, a->out);
     o.resume = given(resume, a->resume);
     o.threads = threads->count() > 0 ? a->threads : 0;
+    o.robot = given(robot, a->robot);
+    o.robot_token = given(robot_token, a->robot_token);
+    o.robot_timeout = given(robot_timeout, a->robot_timeout);
     run_adapt(o);
   });
 }

@@ -1,0 +1,95 @@
+// tres robot-server: the simulated robot served over the robot protocol
+// (docs/robot-protocol.md), so `tres adapt --robot tcp://HOST:PORT` runs against it exactly as
+// it would against hardware.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "app/adapt.hpp"
+#include "app/commands.hpp"
+#include "app/robots.hpp"
+#include "core/error.hpp"
+#include "protocol/server.hpp"
+
+namespace tres::app {
+namespace {
+
+struct RobotServerArguments {
+  std::string damage = "none", host = "127.0.0.1", token;
+  std::uint64_t seed = 1;
+  int port = 5555;
+  double reset_time = hexapod::SensorSpec{}.reset_time;
+  std::size_t max_connections = protocol::ServerOptions{}.max_connections;
+  bool quiet = false;
+};
+
+bool loopback(const std::string& host) {
+  return host == "127.0.0.1" || host == "localhost" || host == "::1" || host.starts_with("127.");
+}
+
+}  // namespace
+
+void add_robot_server_command(CLI::App& app) {
+  auto a = std::make_shared<RobotServerArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "robot-server",
+      "Serve the simulated damaged robot over the robot protocol (docs/robot-protocol.md), for "
+      "tres adapt --robot tcp://HOST:PORT");
+  cmd->add_option("--damage", a->damage, "Damage of the robot (same syntax as tres eval)")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed,
+                  "The run seed whose sensor noise to use: with the same seed as tres adapt, "
+                  "the readings are the built-in robot's")
+      ->capture_default_str();
+  cmd->add_option("--host", a->host, "Address to listen on (loopback unless told otherwise)")
+      ->capture_default_str();
+  cmd->add_option("--port", a->port, "Port to listen on; 0: a free one (printed)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  auto* token =
+      cmd->add_option("--token", a->token, "Shared token every client's hello must carry");
+  cmd->add_option("--reset-time", a->reset_time,
+                  "Robot time to put the robot back between trials [s]")
+      ->capture_default_str();
+  cmd->add_option("--max-connections", a->max_connections, "Clients served at once")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--quiet", a->quiet, "Do not log connections and trials to standard error");
+  cmd->callback([a, token] {
+    SimulatedRobotSpec spec;
+    try {
+      spec.damage = hexapod::parse_damage(a->damage);
+    } catch (const core::InputError& e) {
+      throw core::InputError(fmt::format("--damage '{}': {}", a->damage, e.what()));
+    }
+    if (!std::isfinite(a->reset_time) || a->reset_time < 0)
+      throw core::InputError(
+          fmt::format("--reset-time must be a number of seconds >= 0 (got {})", a->reset_time));
+    spec.sensors.reset_time = a->reset_time;
+    spec.sensor_seed = sensor_seed_for(a->seed);
+    SimulatedRobotService service(spec, a->seed);
+
+    protocol::ServerOptions options;
+    options.host = a->host;
+    options.port = static_cast<std::uint16_t>(a->port);
+    if (token->count() > 0) options.token = a->token;
+    options.max_connections = a->max_connections;
+    options.log = a->quiet ? nullptr : stderr;
+    protocol::Server server(service, options);
+    if (!loopback(a->host) && !options.token)
+      fmt::print(stderr,
+                 "tres robot-server: warning: listening on {} without --token: anyone who can "
+                 "reach this address can run trials\n",
+                 a->host);
+    // The first line of standard output says where to connect (tests read it for --port 0).
+    fmt::print("listening on {}  (simulated hexapod, damage {}, seed {})\n",
+               protocol::Address{a->host, server.port()}.text(), hexapod::to_string(spec.damage),
+               a->seed);
+    std::fflush(stdout);
+    server.serve();
+  });
+}
+
+}  // namespace tres::app

@@ -1,0 +1,197 @@
+#include "app/robots.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "app/hexapod_bindings.hpp"
+#include "core/clock.hpp"
+#include "core/error.hpp"
+#include "protocol/remote_robot.hpp"
+
+#ifndef TRES_VERSION
+#define TRES_VERSION "unknown"
+#endif
+
+namespace tres::app {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+constexpr const char* kSimulatedRobotName = "tres simulated hexapod (ODE)";
+constexpr const char* kRequestLogFile = "robot-requests.jsonl";
+
+// The built-in robot: the simulated robot behind the generic interface, its ground truth
+// kept here unread (the harness scores it on a robot of its own, see ground_truth()).
+class BuiltInRobot final : public adaptation::Robot {
+ public:
+  explicit BuiltInRobot(const SimulatedRobotSpec& s)
+      : simulated_(hexapod::paper_hexapod(), s.damage, s.sensor_seed, unread_truth_, s.sensors,
+                   s.physics),
+        robot_(simulated_) {}
+  adaptation::Measurement trial(std::span<const double> parameters,
+                                std::uint64_t trial_id) override {
+    return robot_.trial(parameters, trial_id);
+  }
+
+ private:
+  hexapod::GroundTruthLog unread_truth_;
+  hexapod::SimulatedRobot simulated_;
+  HexapodRobot robot_;
+};
+
+double number_field(const json& j, const char* object, const char* name) {
+  const json* node = &j;
+  if (object) {
+    if (!j.contains(object) || !j[object].is_object())
+      throw core::InputError(fmt::format("the robot's 'simulation': no object '{}'", object));
+    node = &j[object];
+  }
+  if (!node->contains(name) || !(*node)[name].is_number())
+    throw core::InputError(fmt::format("the robot's 'simulation': '{}{}{}' is not a number",
+                                       object ? object : "", object ? "." : "", name));
+  return (*node)[name].get<double>();
+}
+
+}  // namespace
+
+SimulatedRobotSpec simulated_robot_spec(const AdaptConfig& c) {
+  return {c.damage, c.sensor_seed, c.sensors, c.physics};
+}
+
+ordered_json simulation_json(const SimulatedRobotSpec& s) {
+  return {{"engine", "ode"},
+          {"damage", hexapod::to_string(s.damage)},
+          {"damage_json", hexapod::to_json(s.damage)},
+          {"sensor_seed", s.sensor_seed},
+          {"sensors",
+           {{"noise_sd", s.sensors.noise_sd},
+            {"relative_noise_sd", s.sensors.relative_noise_sd},
+            {"lost_tilt", s.sensors.lost_tilt},
+            {"reset_time", s.sensors.reset_time}}},
+          {"physics",
+           {{"timestep", s.physics.timestep},
+            {"contact_slip", s.physics.contact_slip},
+            {"contact_erp", s.physics.contact_erp},
+            {"contact_cfm", s.physics.contact_cfm},
+            {"world_erp", s.physics.world_erp},
+            {"world_cfm", s.physics.world_cfm}}}};
+}
+
+SimulatedRobotSpec simulation_from_json(const json& j) {
+  if (!j.is_object()) throw core::InputError("the robot's 'simulation' is not an object");
+  if (j.value("engine", "") != "ode")
+    throw core::InputError("the robot's 'simulation' is not of the ODE hexapod");
+  SimulatedRobotSpec s;
+  if (!j.contains("damage_json"))
+    throw core::InputError("the robot's 'simulation' has no 'damage_json'");
+  s.damage = hexapod::damage_from_json(j["damage_json"]);
+  if (!j.contains("sensor_seed") || !j["sensor_seed"].is_number_unsigned())
+    throw core::InputError("the robot's 'simulation': 'sensor_seed' is not a whole number");
+  s.sensor_seed = j["sensor_seed"].get<std::uint64_t>();
+  s.sensors.noise_sd = number_field(j, "sensors", "noise_sd");
+  s.sensors.relative_noise_sd = number_field(j, "sensors", "relative_noise_sd");
+  s.sensors.lost_tilt = number_field(j, "sensors", "lost_tilt");
+  s.sensors.reset_time = number_field(j, "sensors", "reset_time");
+  s.physics.timestep = number_field(j, "physics", "timestep");
+  s.physics.contact_slip = number_field(j, "physics", "contact_slip");
+  s.physics.contact_erp = number_field(j, "physics", "contact_erp");
+  s.physics.contact_cfm = number_field(j, "physics", "contact_cfm");
+  s.physics.world_erp = number_field(j, "physics", "world_erp");
+  s.physics.world_cfm = number_field(j, "physics", "world_cfm");
+  return s;
+}
+
+SimulatedRobotService::SimulatedRobotService(SimulatedRobotSpec spec, std::uint64_t run_seed)
+    : spec_(std::move(spec)), run_seed_(run_seed) {}
+
+protocol::RobotHello SimulatedRobotService::describe() const {
+  protocol::RobotHello hello;
+  hello.robot = kSimulatedRobotName;
+  hello.capabilities = {protocol::kGaitTrial};
+  hello.parameter_count = hexapod::kControllerParameters;
+  hello.trial_duration = hexapod::kTrialDuration;
+  json simulation = simulation_json(spec_);
+  simulation["run_seed"] = run_seed_;
+  hello.message = {{"simulation", simulation}};
+  return hello;
+}
+
+protocol::TrialAnswer SimulatedRobotService::run_trial(const protocol::TrialRequest& request) {
+  if (request.duration && std::abs(*request.duration - hexapod::kTrialDuration) > 1e-9)
+    throw protocol::ServiceError(
+        protocol::code::invalid_parameters,
+        fmt::format("this simulated robot's trials last {} s, not {} s", hexapod::kTrialDuration,
+                    *request.duration));
+  hexapod::Controller controller;
+  try {
+    controller = to_controller(request.parameters);
+  } catch (const core::InputError& e) {
+    throw protocol::ServiceError(protocol::code::invalid_parameters, e.what());
+  }
+  hexapod::GroundTruthLog unread_truth;
+  hexapod::SimulatedRobot robot(hexapod::paper_hexapod(), spec_.damage, spec_.sensor_seed,
+                                unread_truth, spec_.sensors, spec_.physics);
+  hexapod::OnboardReading reading = robot.run(controller, request.trial_id);
+  protocol::TrialAnswer answer;
+  answer.trial_id = request.trial_id;
+  answer.measurement = {reading.displacement, std::move(reading.lost_reason), reading.duration};
+  return answer;
+}
+
+std::string new_robot_session() {
+  std::random_device entropy;
+  const std::uint64_t random = (static_cast<std::uint64_t>(entropy()) << 32) ^ entropy();
+  return fmt::format("{}-{}-{:016x}", core::timestamp("%Y%m%dT%H%M%SZ", true), ::getpid(), random);
+}
+
+RunRobot make_robot(const AdaptConfig& config, const std::filesystem::path& dir,
+                    const RobotLinkOptions& link) {
+  RunRobot run;
+  if (!config.robot_address) {
+    run.truth = simulated_robot_spec(config);
+    run.robot = std::make_unique<BuiltInRobot>(*run.truth);
+    run.description = "the built-in simulated robot (ODE)";
+    return run;
+  }
+  protocol::RemoteRobotOptions options;
+  options.token = link.token;
+  options.session = config.robot_session;
+  options.client = fmt::format("tres {}", TRES_VERSION);
+  options.request_log = dir / kRequestLogFile;
+  options.trial_duration = hexapod::kTrialDuration;
+  if (link.reply_timeout) options.reply_timeout = *link.reply_timeout;
+  std::unique_ptr<protocol::RemoteRobot> remote;
+  try {
+    remote = std::make_unique<protocol::RemoteRobot>(protocol::parse_address(*config.robot_address),
+                                                     options);
+  } catch (const protocol::RobotLinkError& e) {
+    throw std::runtime_error(fmt::format(
+        "{}\nno trial was run in this session; continue the run with: tres adapt --resume {}",
+        e.what(), dir.string()));
+  }
+  const protocol::RobotHello& hello = remote->hello();
+  if (hello.parameter_count && *hello.parameter_count != hexapod::kControllerParameters)
+    throw core::InputError(fmt::format(
+        "the robot at {} takes {} parameters; the hexapod controller has {}",
+        *config.robot_address, *hello.parameter_count, hexapod::kControllerParameters));
+  run.description = fmt::format("'{}' at {}", hello.robot, *config.robot_address);
+  if (hello.message.contains("simulation")) {
+    SimulatedRobotSpec spec = simulation_from_json(hello.message["simulation"]);
+    if (hexapod::to_string(spec.damage) != hexapod::to_string(config.damage))
+      throw core::InputError(fmt::format(
+          "the robot at {} is the simulated hexapod with damage {}, but this run's damage is {}: "
+          "give tres robot-server the same --damage",
+          *config.robot_address, hexapod::to_string(spec.damage),
+          hexapod::to_string(config.damage)));
+    run.truth = spec;
+  }
+  run.robot = std::move(remote);
+  return run;
+}
+
+}  // namespace tres::app

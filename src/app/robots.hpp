@@ -1,0 +1,76 @@
+#pragma once
+// The robots a `tres adapt` run can use, and the simulated robot `tres robot-server` serves.
+// The built-in simulated robot, or a remote robot over the protocol (src/protocol). Ground
+// truth can be scored only on a simulated robot the harness can build again: the built-in
+// one, or a server whose hello declares it is the simulated hexapod ("simulation", below).
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "adaptation/robot.hpp"
+#include "app/adapt.hpp"
+#include "hexapod/damage.hpp"
+#include "hexapod/ode_robot.hpp"
+#include "hexapod/simulated_robot.hpp"
+#include "protocol/server.hpp"
+
+namespace tres::app {
+
+// Everything that makes a simulated robot what it is: building one again from this gives the
+// same readings and the same ground truth, trial id by trial id.
+struct SimulatedRobotSpec {
+  hexapod::Damage damage;
+  std::uint64_t sensor_seed = 0;
+  hexapod::SensorSpec sensors;
+  hexapod::OdeSettings physics;
+};
+
+SimulatedRobotSpec simulated_robot_spec(const AdaptConfig& config);  // the built-in robot's
+// The "simulation" object of a simulated server's hello, and back (core::InputError naming
+// the field when it is malformed).
+nlohmann::ordered_json simulation_json(const SimulatedRobotSpec& spec);
+SimulatedRobotSpec simulation_from_json(const nlohmann::json& json);
+
+// The simulated hexapod as a protocol::RobotService: each trial runs on a fresh
+// SimulatedRobot (a world per trial, noise from the sensor seed and the trial id), so its
+// answers do not depend on the order or number of clients.
+class SimulatedRobotService final : public protocol::RobotService {
+ public:
+  explicit SimulatedRobotService(SimulatedRobotSpec spec, std::uint64_t run_seed);
+  protocol::RobotHello describe() const override;
+  protocol::TrialAnswer run_trial(const protocol::TrialRequest& request) override;
+
+ private:
+  SimulatedRobotSpec spec_;
+  std::uint64_t run_seed_;
+};
+
+// What connects a run to a remote robot without being part of its outcome (not in
+// config.json: a token is a secret).
+struct RobotLinkOptions {
+  std::optional<std::string> token;
+  std::optional<double> reply_timeout;  // [s]
+};
+
+struct RunRobot {
+  std::unique_ptr<adaptation::Robot> robot;
+  // The robot ground truth is scored on; empty for a robot the harness cannot simulate.
+  std::optional<SimulatedRobotSpec> truth;
+  std::string description;  // one line for the run's header
+};
+
+// The run's robot: the built-in simulated one, or the remote robot of config.robot_address
+// (connected, hellos exchanged). Throws core::InputError when a simulated server's damage is
+// not the run's, std::runtime_error naming the run directory when the robot cannot be
+// reached (the directory is left intact for --resume).
+RunRobot make_robot(const AdaptConfig& config, const std::filesystem::path& dir,
+                    const RobotLinkOptions& link);
+
+// A key naming a new run for the robot's record (unique across runs and machines).
+std::string new_robot_session();
+
+}  // namespace tres::app

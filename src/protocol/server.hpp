@@ -1,0 +1,106 @@
+#pragma once
+// Serves any robot over the protocol (docs/robot-protocol.md): one thread per connection, the
+// robot itself used by one request at a time, a record of every answered trial and action per
+// client session so that a repeated request is answered from the record instead of being run
+// again. Malformed input gets an error reply; nothing a client sends can stop the server.
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "protocol/connection.hpp"
+#include "protocol/messages.hpp"
+
+namespace tres::protocol {
+
+// What a robot must offer to be served. The server calls it from one thread at a time.
+class RobotService {
+ public:
+  virtual ~RobotService() = default;
+  // The hello's content (the server sets the protocol version).
+  virtual RobotHello describe() const = 0;
+  // Runs one trial. Throw ServiceError (e.g. code::invalid_parameters) to refuse it before
+  // anything ran; any other exception is reported as code::robot_failure.
+  virtual TrialAnswer run_trial(const TrialRequest& request) = 0;
+  // One leg moved alone, the body's orientation measured; only for robots that declare
+  // kOneLegAction.
+  virtual OneLegAnswer one_leg_action(const OneLegAction& action);
+};
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";  // loopback unless told otherwise
+  std::uint16_t port = 0;          // 0: a free port (see Server::port)
+  std::optional<std::string> token;  // when set, a hello must carry it
+  std::size_t max_connections = 16;
+  std::size_t max_line_bytes = kMaxLineBytes;
+  std::FILE* log = nullptr;  // a line per connection and per request; nullptr: silent
+};
+
+class Server {
+ public:
+  // Listens at once (so port() is known before serve()); throws std::runtime_error when the
+  // address cannot be bound.
+  Server(RobotService& service, ServerOptions options);
+  ~Server();  // stops and joins every thread
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  std::uint16_t port() const { return listener_.port(); }
+  void serve();  // accepts clients until stop()
+  void start();  // serve() on a thread of its own
+  void stop();   // from any thread; closes every connection
+  std::size_t requests_run() const { return requests_run_; }  // reached the robot
+
+ private:
+  struct Client {
+    Connection connection;
+    std::thread thread;
+    std::atomic<bool> done = false;
+  };
+  struct Entry {
+    std::string request;  // canonical text of the request, to tell a conflict from a repeat
+    nlohmann::json reply;
+    bool running = true;
+  };
+  struct Reply {
+    std::string line;
+    bool close = false;
+  };
+  using Key = std::tuple<std::string, std::string, std::uint64_t>;  // session, type, id
+
+  void handle(Client& client, std::uint64_t number);
+  Reply dispatch(const nlohmann::json& message, std::optional<std::string>& session,
+                 std::uint64_t number);
+  template <class Run>
+  nlohmann::json recorded(const Key& key, const nlohmann::json& message, bool resend, Run run);
+  void reap(bool all);
+  void log(const std::string& line);
+
+  RobotService* service_;
+  RobotHello description_;  // asked once: a robot's hello does not change
+  ServerOptions options_;
+  Listener listener_;
+  std::atomic<bool> stopping_ = false;
+  std::mutex clients_mutex_;
+  std::list<std::unique_ptr<Client>> clients_;
+  std::mutex robot_mutex_;  // one request at a time on the robot
+  std::mutex record_mutex_;
+  std::condition_variable record_changed_;
+  std::map<Key, Entry> record_;
+  std::atomic<std::size_t> requests_run_ = 0;
+  std::mutex log_mutex_;
+  std::thread background_;
+};
+
+}  // namespace tres::protocol
