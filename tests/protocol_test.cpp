@@ -267,7 +267,8 @@ TEST(RobotProtocolFaults, AnIdleConnectionClosedByTheRobotIsReopenedBeforeTheTri
 }
 
 TEST(RobotProtocolFaults, ATrialSentByAnEarlierProcessIsResent) {
-  const fs::path log = fs::temp_directory_path() / fmt::format("tres-requests-{}.jsonl", ::getpid());
+  const fs::path log =
+      fs::temp_directory_path() / fmt::format("tres-requests-{}.jsonl", ::getpid());
   fs::remove(log);
   std::vector<bool> resent;
   FaultServer server([&](Connection& c, int) {
@@ -342,8 +343,10 @@ TEST(RobotProtocolServer, ARepeatedTrialIsAnsweredFromTheRecord) {
   EXPECT_EQ(b.replayed(), 1u);
   EXPECT_EQ(s.robot.runs, 1);
   // The same id for other parameters is a conflict, refused without running.
-  expect_fault(link_error([&] { b.trial(std::vector<double>{0.0, 0.0, 0.0}, 1); }), Fault::refused_request,
-               "conflict");
+  expect_fault(link_error([&] {
+                 b.trial(std::vector<double>{0.0, 0.0, 0.0}, 1);
+               }),
+               Fault::refused_request, "conflict");
   // Another session has trials of its own.
   RemoteRobotOptions other = fast_options();
   other.session = "other-session";
@@ -351,7 +354,8 @@ TEST(RobotProtocolServer, ARepeatedTrialIsAnsweredFromTheRecord) {
   c.trial(kParameters, 1);
   EXPECT_EQ(s.robot.runs, 2);
   // Bad parameters are refused by the robot, and nothing is recorded.
-  expect_fault(link_error([&] { c.trial(std::vector<double>{0.5}, 2); }), Fault::refused_request, "3 parameters");
+  expect_fault(link_error([&] { c.trial(std::vector<double>{0.5}, 2); }), Fault::refused_request,
+               "3 parameters");
   EXPECT_DOUBLE_EQ(*c.trial(kParameters, 2).performance, 1.75);
   EXPECT_EQ(s.robot.runs, 3);
 }
@@ -424,9 +428,11 @@ TEST(RobotProtocolServer, MalformedClientsGetErrorsAndOthersAreStillServed) {
       {"{\"type\":\"trial\",\"trial_id\":\"1\",\"parameters\":[0.5]}", code::bad_request},
       {"{\"type\":\"trial\",\"trial_id\":1,\"parameters\":\"0.5\"}", code::bad_request},
       {"{\"type\":\"trial\",\"trial_id\":1,\"parameters\":[0.5,null]}", code::bad_request},
-      {"{\"type\":\"trial\",\"trial_id\":1,\"parameters\":[0.5],\"duration\":-1}", code::bad_request},
+      {"{\"type\":\"trial\",\"trial_id\":1,\"parameters\":[0.5],\"duration\":-1}",
+       code::bad_request},
       {"{\"type\":\"trial\",\"trial_id\":1,\"parameters\":[0.5]}", code::invalid_parameters},
-      {"{\"type\":\"trial\",\"trial_id\":9,\"parameters\":[0,0,0],\"resend\":true}", code::no_record},
+      {"{\"type\":\"trial\",\"trial_id\":9,\"parameters\":[0,0,0],\"resend\":true}",
+       code::no_record},
       {"{\"type\":\"one_leg_action\",\"action_id\":1,\"leg\":0,\"joint_targets\":[0,0,0]}",
        code::unsupported},
       {"{\"type\":\"teleport\"}", code::bad_request},
@@ -459,8 +465,7 @@ TEST(RobotProtocolServer, TooManyConnectionsAreTurnedAwayWithBusy) {
   RemoteRobot first(s.address(), fast_options());
   RemoteRobotOptions o = fast_options();
   o.connect_attempts = 2;
-  expect_fault(link_error([&] { RemoteRobot second(s.address(), o); }), Fault::unreachable,
-               "busy");
+  expect_fault(link_error([&] { RemoteRobot second(s.address(), o); }), Fault::unreachable, "busy");
 }
 
 TEST(RobotProtocolAddress, ParsesAndRefuses) {

@@ -101,9 +101,10 @@ AdaptHooks interrupt(std::size_t limit, bool after_answer) {
 class RemoteAdaptTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            fmt::format("tres-remote-{}-{}",
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    root_ =
+        fs::temp_directory_path() /
+        fmt::format("tres-remote-{}-{}",
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
     fs::remove_all(root_);
     fs::create_directories(root_);
   }

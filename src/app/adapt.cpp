@@ -808,8 +808,8 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
     throw core::InputError(
         fmt::format("--threads must be 0 (all cores) or a positive number (got {})", o.threads));
   if (o.robot_timeout && !(*o.robot_timeout > 0))
-    throw core::InputError(fmt::format("--robot-timeout must be a number of seconds > 0 (got {})",
-                                       *o.robot_timeout));
+    throw core::InputError(
+        fmt::format("--robot-timeout must be a number of seconds > 0 (got {})", *o.robot_timeout));
   AdaptConfig config;
   fs::path dir;
   const bool resuming = o.resume.has_value();

@@ -123,10 +123,9 @@ protocol::RobotHello SimulatedRobotService::describe() const {
 
 protocol::TrialAnswer SimulatedRobotService::run_trial(const protocol::TrialRequest& request) {
   if (request.duration && std::abs(*request.duration - hexapod::kTrialDuration) > 1e-9)
-    throw protocol::ServiceError(
-        protocol::code::invalid_parameters,
-        fmt::format("this simulated robot's trials last {} s, not {} s", hexapod::kTrialDuration,
-                    *request.duration));
+    throw protocol::ServiceError(protocol::code::invalid_parameters,
+                                 fmt::format("this simulated robot's trials last {} s, not {} s",
+                                             hexapod::kTrialDuration, *request.duration));
   hexapod::Controller controller;
   try {
     controller = to_controller(request.parameters);
@@ -176,9 +175,9 @@ RunRobot make_robot(const AdaptConfig& config, const std::filesystem::path& dir,
   }
   const protocol::RobotHello& hello = remote->hello();
   if (hello.parameter_count && *hello.parameter_count != hexapod::kControllerParameters)
-    throw core::InputError(fmt::format(
-        "the robot at {} takes {} parameters; the hexapod controller has {}",
-        *config.robot_address, *hello.parameter_count, hexapod::kControllerParameters));
+    throw core::InputError(
+        fmt::format("the robot at {} takes {} parameters; the hexapod controller has {}",
+                    *config.robot_address, *hello.parameter_count, hexapod::kControllerParameters));
   run.description = fmt::format("'{}' at {}", hello.robot, *config.robot_address);
   if (hello.message.contains("simulation")) {
     SimulatedRobotSpec spec = simulation_from_json(hello.message["simulation"]);

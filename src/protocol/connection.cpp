@@ -57,9 +57,8 @@ std::string Address::text() const {
 
 Address parse_address(const std::string& text) {
   auto bad = [&](const std::string& why) {
-    return core::InputError(
-        fmt::format("robot address '{}': {} (expected tcp://HOST:PORT, e.g. tcp://127.0.0.1:5555)",
-                    text, why));
+    return core::InputError(fmt::format(
+        "robot address '{}': {} (expected tcp://HOST:PORT, e.g. tcp://127.0.0.1:5555)", text, why));
   };
   const std::string scheme = "tcp://";
   if (!text.starts_with(scheme)) throw bad("it does not start with tcp://");
@@ -115,9 +114,9 @@ Connection Connection::open(const Address& address, double timeout_s) {
   const std::string port = std::to_string(address.port);
   const int status = ::getaddrinfo(address.host.c_str(), port.c_str(), &hints, &found.list);
   if (status != 0)
-    throw ConnectError(ConnectError::Reason::unresolved,
-                       fmt::format("cannot find the robot's host '{}': {}", address.host,
-                                   ::gai_strerror(status)));
+    throw ConnectError(
+        ConnectError::Reason::unresolved,
+        fmt::format("cannot find the robot's host '{}': {}", address.host, ::gai_strerror(status)));
   std::string failure = "no address";
   ConnectError::Reason reason = ConnectError::Reason::unreachable;
   for (const addrinfo* a = found.list; a; a = a->ai_next) {
@@ -141,8 +140,8 @@ Connection Connection::open(const Address& address, double timeout_s) {
       result = error == 0 ? 0 : -1;
     }
     if (result != 0) {
-      reason = errno == ECONNREFUSED ? ConnectError::Reason::refused
-                                     : ConnectError::Reason::unreachable;
+      reason =
+          errno == ECONNREFUSED ? ConnectError::Reason::refused : ConnectError::Reason::unreachable;
       failure = errno == ECONNREFUSED ? "connection refused: nothing listens there"
                                       : std::string(std::strerror(errno));
       ::close(fd);
@@ -237,9 +236,9 @@ Listener::Listener(const std::string& host, std::uint16_t port) {
     sockaddr_storage bound{};
     socklen_t length = sizeof bound;
     ::getsockname(fd, reinterpret_cast<sockaddr*>(&bound), &length);
-    port_ = ntohs(bound.ss_family == AF_INET6
-                      ? reinterpret_cast<const sockaddr_in6*>(&bound)->sin6_port
-                      : reinterpret_cast<const sockaddr_in*>(&bound)->sin_port);
+    port_ =
+        ntohs(bound.ss_family == AF_INET6 ? reinterpret_cast<const sockaddr_in6*>(&bound)->sin6_port
+                                          : reinterpret_cast<const sockaddr_in*>(&bound)->sin_port);
     fd_ = fd;
     return;
   }

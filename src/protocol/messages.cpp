@@ -165,13 +165,12 @@ std::string encode(const TrialAnswer& m) {
 }
 
 std::string encode(const OneLegAnswer& m) {
-  ordered_json j{{"type", "one_leg_result"},
-                 {"action_id", m.action_id},
-                 {"orientation",
-                  {{"roll", m.orientation.roll},
-                   {"pitch", m.orientation.pitch},
-                   {"yaw", m.orientation.yaw}}},
-                 {"duration", m.duration}};
+  ordered_json j{
+      {"type", "one_leg_result"},
+      {"action_id", m.action_id},
+      {"orientation",
+       {{"roll", m.orientation.roll}, {"pitch", m.orientation.pitch}, {"yaw", m.orientation.yaw}}},
+      {"duration", m.duration}};
   if (!m.readings.empty()) j["readings"] = m.readings;
   if (m.replayed) j["replayed"] = true;
   return j.dump();
@@ -216,7 +215,8 @@ OneLegAction decode_one_leg_action(const json& m) {
   OneLegAction action;
   action.action_id = f.id("action_id");
   const std::int64_t leg = f.integer("leg");
-  if (leg < 0 || leg > 1000) throw MessageError("'one_leg_action' message: field 'leg' is out of range");
+  if (leg < 0 || leg > 1000)
+    throw MessageError("'one_leg_action' message: field 'leg' is out of range");
   action.leg = static_cast<int>(leg);
   action.joint_targets = f.numbers("joint_targets", 64);
   action.duration = f.non_negative("duration");

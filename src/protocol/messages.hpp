@@ -25,14 +25,14 @@ inline constexpr const char* kOneLegAction = "one_leg_action";
 
 // Error codes of an "error" message.
 namespace code {
-inline constexpr const char* bad_request = "bad_request";    // not JSON, missing/mistyped field
+inline constexpr const char* bad_request = "bad_request";      // not JSON, missing/mistyped field
 inline constexpr const char* line_too_long = "line_too_long";  // then the server closes
-inline constexpr const char* hello_first = "hello_first";    // anything before the hello
+inline constexpr const char* hello_first = "hello_first";      // anything before the hello
 inline constexpr const char* unsupported_version = "unsupported_version";
 inline constexpr const char* unauthorized = "unauthorized";  // wrong or missing token
 inline constexpr const char* unsupported = "unsupported";    // a capability it does not have
 inline constexpr const char* invalid_parameters = "invalid_parameters";  // robot refuses them
-inline constexpr const char* conflict = "conflict";    // known id, other request
+inline constexpr const char* conflict = "conflict";                      // known id, other request
 inline constexpr const char* no_record = "no_record";  // a resend of a request it never answered
 inline constexpr const char* robot_failure = "robot_failure";  // the robot failed while running
 inline constexpr const char* busy = "busy";                    // too many connections

@@ -72,21 +72,21 @@ void RemoteRobot::connect() {
       failure = e.what();
       continue;
     }
-    connection_->write_line(encode(Hello{kProtocolVersion, options_.token, options_.session,
-                                         options_.client}));
+    connection_->write_line(
+        encode(Hello{kProtocolVersion, options_.token, options_.session, options_.client}));
     const ReadResult read = connection_->read_line(options_.hello_timeout, options_.max_line_bytes);
     if (read.status == ReadResult::Status::closed || read.status == ReadResult::Status::timeout) {
       // Nothing was asked of the robot yet: trying again is safe.
-      failure = fmt::format(
-          "cannot connect to the robot at {}: it {}", address_.text(),
-          read.status == ReadResult::Status::closed
-              ? "accepted the connection and closed it without a hello"
-              : fmt::format("sent no hello within {} s", options_.hello_timeout));
+      failure = fmt::format("cannot connect to the robot at {}: it {}", address_.text(),
+                            read.status == ReadResult::Status::closed
+                                ? "accepted the connection and closed it without a hello"
+                                : fmt::format("sent no hello within {} s", options_.hello_timeout));
       connection_.reset();
       continue;
     }
     if (read.status == ReadResult::Status::too_long)
-      fail(Fault::oversized, fmt::format("its hello is longer than {} bytes", options_.max_line_bytes));
+      fail(Fault::oversized,
+           fmt::format("its hello is longer than {} bytes", options_.max_line_bytes));
     json message;
     try {
       message = parse_message(read.line);
@@ -105,10 +105,10 @@ void RemoteRobot::connect() {
              fmt::format("the token was refused ({}): give the robot's token with --robot-token",
                          error.message));
       if (error.code == code::unsupported_version)
-        fail(Fault::version, fmt::format("it refused protocol version {}: {}", kProtocolVersion,
-                                         error.message));
-      fail(Fault::refused_request, fmt::format("it refused the hello: {} ({})", error.message,
-                                               error.code));
+        fail(Fault::version,
+             fmt::format("it refused protocol version {}: {}", kProtocolVersion, error.message));
+      fail(Fault::refused_request,
+           fmt::format("it refused the hello: {} ({})", error.message, error.code));
     }
     if (message["type"] != "hello")
       fail(Fault::garbage, fmt::format("it answered the hello with a '{}' message",
@@ -160,10 +160,10 @@ bool RemoteRobot::logged_as_sent(const json& request) const {
           request[request["type"] == "trial" ? "trial_id" : "action_id"])
     return false;
   if (last != request)
-    throw core::InputError(fmt::format(
-        "{}: its last request has the id of this one but was another request: this log "
-        "belongs to another run",
-        options_.request_log->string()));
+    throw core::InputError(
+        fmt::format("{}: its last request has the id of this one but was another request: this log "
+                    "belongs to another run",
+                    options_.request_log->string()));
   return true;
 }
 
@@ -198,8 +198,8 @@ json RemoteRobot::request(Request request, const char* kind, std::uint64_t id) {
   // Sent by an earlier process without an answer that reached the journal: it may have run.
   request.resend = logged_as_sent(canonical);
   if (!request.resend && log_) {
-    json entry = {{"session", options_.session}, {"request", canonical},
-                  {"time", core::utc_timestamp()}};
+    json entry = {
+        {"session", options_.session}, {"request", canonical}, {"time", core::utc_timestamp()}};
     log_->append(entry.dump());
     last_request_ = entry;
   }
@@ -229,7 +229,8 @@ json RemoteRobot::request(Request request, const char* kind, std::uint64_t id) {
         try {
           error = decode_error(*reply);
         } catch (const MessageError& e) {
-          fail(Fault::garbage, fmt::format("a malformed error reply to {} {}: {}", kind, id, e.what()));
+          fail(Fault::garbage,
+               fmt::format("a malformed error reply to {} {}: {}", kind, id, e.what()));
         }
         if (error.code == code::no_record)
           fail(Fault::outcome_unknown,
@@ -249,12 +250,11 @@ json RemoteRobot::request(Request request, const char* kind, std::uint64_t id) {
              fmt::format("it refused {} {}: {} ({})", kind, id, error.message, error.code));
       }
       if (type != expected_type)
-        fail(Fault::garbage,
-             fmt::format("it answered {} {} with a '{}' message", kind, id, type));
+        fail(Fault::garbage, fmt::format("it answered {} {} with a '{}' message", kind, id, type));
       const json& answered = (*reply)[id_field];
       if (answered != id)
-        fail(Fault::wrong_reply, fmt::format("it answered {} {} with the answer of {} {}", kind,
-                                             id, kind, answered.dump()));
+        fail(Fault::wrong_reply, fmt::format("it answered {} {} with the answer of {} {}", kind, id,
+                                             kind, answered.dump()));
       return *reply;
     }
     // The request may have reached the robot: from now on, only ever resend it.
@@ -265,9 +265,9 @@ json RemoteRobot::request(Request request, const char* kind, std::uint64_t id) {
            fmt::format("{} while {} {} was under way, {} times; the robot may have run it. Resume "
                        "once the robot answers again: the same {} id is sent, with resend, and "
                        "a robot that ran it answers from its record",
-                       lost == Fault::closed ? "the connection closed"
-                                             : fmt::format("no answer within {} s",
-                                                           options_.reply_timeout),
+                       lost == Fault::closed
+                           ? "the connection closed"
+                           : fmt::format("no answer within {} s", options_.reply_timeout),
                        kind, id, resend + 1, kind));
   }
 }
@@ -283,7 +283,8 @@ adaptation::Measurement RemoteRobot::trial(std::span<const double> parameters,
   try {
     answer = decode_trial_answer(reply);
   } catch (const MessageError& e) {
-    fail(Fault::garbage, fmt::format("its answer to trial {} is malformed: {}", trial_id, e.what()));
+    fail(Fault::garbage,
+         fmt::format("its answer to trial {} is malformed: {}", trial_id, e.what()));
   }
   if (answer.replayed) ++replayed_;
   last_readings_ = answer.readings;

@@ -48,7 +48,7 @@ class RobotLinkError : public std::runtime_error {
 
 struct RemoteRobotOptions {
   std::optional<std::string> token;
-  std::string session;       // names the client's run; the same across its resumptions
+  std::string session;  // names the client's run; the same across its resumptions
   std::string client = "tres";
   // The last request sent, fsynced before sending (JSON lines): a later process that asks
   // the same trial again knows it may have run, and resends it instead of running it.

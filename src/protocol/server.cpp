@@ -95,9 +95,9 @@ void Server::serve() {
     ++accepted;
     std::lock_guard lock(clients_mutex_);
     if (clients_.size() >= options_.max_connections) {
-      connection->write_line(error_line(
-          code::busy, fmt::format("this robot serves at most {} connections at once",
-                                  options_.max_connections)));
+      connection->write_line(
+          error_line(code::busy, fmt::format("this robot serves at most {} connections at once",
+                                             options_.max_connections)));
       log(fmt::format("connection {} refused: {} connections already", accepted, clients_.size()));
       continue;
     }
@@ -118,8 +118,8 @@ void Server::handle(Client& client, std::uint64_t number) {
     if (read.status == ReadResult::Status::closed) break;
     if (read.status == ReadResult::Status::too_long) {
       client.connection.write_line(error_line(
-          code::line_too_long,
-          fmt::format("a line is at most {} bytes; closing this connection", options_.max_line_bytes)));
+          code::line_too_long, fmt::format("a line is at most {} bytes; closing this connection",
+                                           options_.max_line_bytes)));
       log(fmt::format("connection {}: line too long, closed", number));
       break;
     }
@@ -153,7 +153,8 @@ Server::Reply Server::dispatch(const json& m, std::optional<std::string>& sessio
               true};
     // Without a session of its own, a client's requests are recorded for its connection only.
     session = hello.session.empty() ? fmt::format("connection-{}", number) : hello.session;
-        log(fmt::format("connection {}: hello from '{}', session '{}'", number, hello.client, *session));
+    log(fmt::format("connection {}: hello from '{}', session '{}'", number, hello.client,
+                    *session));
     return {encode(description_)};
   }
   if (!session) return {error_line(code::hello_first, "send a hello first")};

@@ -39,8 +39,8 @@ class RobotService {
 };
 
 struct ServerOptions {
-  std::string host = "127.0.0.1";  // loopback unless told otherwise
-  std::uint16_t port = 0;          // 0: a free port (see Server::port)
+  std::string host = "127.0.0.1";    // loopback unless told otherwise
+  std::uint16_t port = 0;            // 0: a free port (see Server::port)
   std::optional<std::string> token;  // when set, a hello must carry it
   std::size_t max_connections = 16;
   std::size_t max_line_bytes = kMaxLineBytes;
