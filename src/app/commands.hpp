@@ -9,6 +9,7 @@ void add_campaign_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_model_command(CLI::App& app);
 void add_self_modeling_command(CLI::App& app);
+void add_robot_server_command(CLI::App& app);
 void add_summarize_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 
