@@ -20,6 +20,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL)  # offscreen rendering (src/render)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
 
@@ -32,12 +33,14 @@ add_subdirectory(src/adaptation)
 add_subdirectory(src/resilience)
 # The hexapod: it knows nothing of algorithms.
 add_subdirectory(src/hexapod)
+# Drawing trials for people to watch: above the hexapod, used by the program only.
+add_subdirectory(src/render)
 # The program on top: the command line and the experiment harness.
 add_subdirectory(src/app)
 
 # What tests and benchmarks link against.
 set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adaptation
-  tres_resilience tres_hexapod tres_app)
+  tres_resilience tres_hexapod tres_render tres_app)
 
 enable_testing()
 add_subdirectory(tests)

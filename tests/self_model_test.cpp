@@ -71,6 +71,7 @@ struct ExplodingPhysics {
   void drive(int, double, double) {}
   void step() { ++steps; }
   BodyState body_state() const { return {{steps > 300 ? std::nan("") : 0.0, 0, 0.17}, 0, 1, 0}; }
+  std::array<double, 4> body_quaternion() const { return {1, 0, 0, 0}; }
   bool foot_touches_floor(int) const { return true; }
   bool body_touches_floor() const { return false; }
   double timestep() const { return 0.005; }

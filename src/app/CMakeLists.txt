@@ -5,12 +5,14 @@ add_library(tres_app STATIC
   eval_command.cpp
   hexapod_bindings.cpp
   model_command.cpp
+  render_command.cpp
+  render_trial.cpp
   validate_command.cpp
   rollout_json.cpp
   summarize_command.cpp
 )
 target_include_directories(tres_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tres_app PUBLIC tres_resilience tres_adaptation tres_hexapod tres_stats
+target_link_libraries(tres_app PUBLIC tres_resilience tres_adaptation tres_hexapod tres_render tres_stats
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb)
 # config.json and result.json record the version that wrote them.
 target_compile_definitions(tres_app PRIVATE TRES_VERSION="${PROJECT_VERSION}")

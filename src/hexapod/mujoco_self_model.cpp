@@ -172,6 +172,10 @@ class MujocoPhysics {
             r[8],
             std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])};
   }
+  std::array<double, 4> body_quaternion() const {
+    const mjtNum* q = d_->xquat + 4 * body_;
+    return {q[0], q[1], q[2], q[3]};
+  }
   bool foot_touches_floor(int leg) const { return foot_contact_[leg]; }
   bool body_touches_floor() const { return body_contact_; }
   double timestep() const { return m_->opt.timestep; }

@@ -41,6 +41,8 @@ class MujocoHexapod {
   const std::string& mjcf() const { return mjcf_; }
   const BodyPlan& plan() const { return plan_; }
   const MujocoSettings& settings() const { return settings_; }
+  // The compiled model, read-only (MuJoCo's renderer copies it to draw this robot).
+  const mjModel_* model() const { return model_; }
 
  private:
   BodyPlan plan_;

@@ -116,6 +116,11 @@ class OdePhysics {
             .speed = std::hypot(v[0], v[1], v[2])};
   }
 
+  std::array<double, 4> body_quaternion() const {
+    const dReal* q = dBodyGetQuaternion(body_);
+    return {q[0], q[1], q[2], q[3]};
+  }
+
   bool foot_touches_floor(int leg) const { return feet_on_floor_[leg]; }
   bool body_touches_floor() const { return body_on_floor_; }
   double timestep() const { return settings_.timestep; }

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "hexapod/controller.hpp"
 
@@ -12,6 +13,14 @@ namespace tres::hexapod {
 
 struct PlanarPose {
   double x = 0, y = 0, yaw = 0;  // metres, metres, radians
+};
+
+// The whole robot at one instant, in generalized coordinates: enough to draw it again.
+struct RobotPose {
+  double time = 0;                                // trial time [s]; 0 when the trial starts
+  std::array<double, 3> position{};               // body centre, world frame [m]
+  std::array<double, 4> orientation{1, 0, 0, 0};  // body, world frame: unit quaternion w, x, y, z
+  std::array<double, kJoints> joint_angles{};     // [rad], index joint_index(leg, j); lost legs: 0
 };
 
 // contacts[leg][step] is 1 when the leg's foot touches the floor at the end of control step
@@ -28,6 +37,8 @@ struct Rollout {
   double max_tilt = 0;        // largest angle between the body's up axis and vertical [rad]
   bool body_touched_ground = false;
   bool tipped_over = false;  // max_tilt exceeded kTippedOverTilt
+  // Frames at TrialSchedule::pose_frame_rate from t = 0 to 3 s; empty unless it was asked for.
+  std::vector<RobotPose> poses;
   bool fell() const { return body_touched_ground || tipped_over; }
 };
 

@@ -5,7 +5,9 @@
 // same experiment by construction.
 #include <fmt/format.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "core/error.hpp"
 
@@ -28,8 +30,9 @@ concept HexapodPhysics = requires(P& p, const P& cp, int index, double value) {
   p.drive(index, value, value);  // joint, target velocity, torque bound
   p.step();                      // one physics step, contacts included
   { cp.body_state() } -> std::convertible_to<BodyState>;
-  { cp.foot_touches_floor(index) } -> std::convertible_to<bool>;  // during the last step
-  { cp.body_touches_floor() } -> std::convertible_to<bool>;       // during the last step
+  { cp.body_quaternion() } -> std::convertible_to<std::array<double, 4>>;  // w, x, y, z, world
+  { cp.foot_touches_floor(index) } -> std::convertible_to<bool>;           // during the last step
+  { cp.body_touches_floor() } -> std::convertible_to<bool>;                // during the last step
   { cp.timestep() } -> std::convertible_to<double>;
   { cp.failure() } -> std::convertible_to<const char*>;  // the engine's own alarm, or nullptr
 };
@@ -37,6 +40,9 @@ concept HexapodPhysics = requires(P& p, const P& cp, int index, double value) {
 struct TrialSchedule {
   double settle_time = 0.5;      // joints go to their t = 0 targets, robot comes to rest
   double blocked_torque = 50.0;  // a blocked joint is held by a torque no servo could overcome
+  // When set, Rollout::poses gets the robot's pose at this many frames per second of trial
+  // time, for drawing. Unset (the default, and the optimizer's case) records nothing.
+  std::optional<double> pose_frame_rate;
 };
 
 // Physics steps in one 30 ms control period; throws core::InputError unless the step
@@ -54,6 +60,37 @@ inline int substeps_per_control_period(double timestep) {
 inline double servo_velocity(const ServoSpec& servo, double target, double q) {
   return std::clamp(servo.position_gain * (target - q), -servo.max_speed, servo.max_speed);
 }
+
+// Records Rollout::poses: frame k shows the physics step nearest to trial time k / rate.
+class PoseRecorder {
+ public:
+  PoseRecorder(double frame_rate, double timestep) : rate_(frame_rate), timestep_(timestep) {
+    if (!(frame_rate > 0) || !std::isfinite(frame_rate))
+      throw core::InputError(
+          fmt::format("frame rate {} is not allowed: it must be a positive number", frame_rate));
+    frames_ = static_cast<int>(std::floor(kTrialDuration * frame_rate + 1e-9)) + 1;
+  }
+
+  // Called with the trial's physics steps done so far: 0 at the start, then after each step.
+  template <HexapodPhysics P>
+  void after_step(const P& physics, const BodyPlan& plan, int steps, std::vector<RobotPose>& out) {
+    const double t = steps * timestep_;
+    for (; next_ < frames_ && t >= next_ / rate_ - timestep_ / 2; ++next_) {
+      RobotPose pose;
+      pose.time = t;
+      const BodyState b = physics.body_state();
+      pose.position = {b.position.x, b.position.y, b.position.z};
+      pose.orientation = physics.body_quaternion();
+      for (int i = 0; i < kJoints; ++i)
+        if (plan.legs[i / kJointsPerLeg].present) pose.joint_angles[i] = physics.joint_angle(i);
+      out.push_back(pose);
+    }
+  }
+
+ private:
+  double rate_, timestep_;
+  int frames_ = 0, next_ = 0;
+};
 
 template <HexapodPhysics P>
 RolloutOutcome run_trial(P& physics, const BodyPlan& plan, const Controller& controller,
@@ -103,6 +140,11 @@ RolloutOutcome run_trial(P& physics, const BodyPlan& plan, const Controller& con
   r.start = {start.position.x, start.position.y, start.yaw};
   for (int i = 0; i < kJoints; ++i)
     if (plan.legs[i / kJointsPerLeg].present) hold[i] = physics.joint_angle(i);
+  std::optional<PoseRecorder> recorder;
+  if (schedule.pose_frame_rate) {
+    recorder.emplace(*schedule.pose_frame_rate, physics.timestep());
+    recorder->after_step(physics, plan, 0, r.poses);
+  }
 
   for (int step = 0; step < kControlSteps; ++step) {
     const JointTargets targets = joint_targets(controller, step * kControlPeriod);
@@ -112,6 +154,7 @@ RolloutOutcome run_trial(P& physics, const BodyPlan& plan, const Controller& con
       const BodyState b = physics.body_state();
       r.max_tilt = std::max(r.max_tilt, std::acos(std::clamp(b.up_z, -1.0, 1.0)));
       r.body_touched_ground = r.body_touched_ground || physics.body_touches_floor();
+      if (recorder) recorder->after_step(physics, plan, step * substeps + s + 1, r.poses);
     }
     const double t = (step + 1) * kControlPeriod;
     if (const char* why = diverged()) return Divergence{t, why};

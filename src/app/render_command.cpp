@@ -1,0 +1,82 @@
+// tres render: one 3 s trial drawn to a video (MP4, GIF) or a strip of frames (PNG).
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+#include "app/controller_source.hpp"
+#include "app/render_trial.hpp"
+#include "core/error.hpp"
+#include "hexapod/mujoco_self_model.hpp"
+#include "render/ffmpeg.hpp"
+
+namespace tres::app {
+namespace {
+
+using namespace tres::hexapod;
+
+struct RenderOptions {
+  std::string controller = "reference";
+  std::string damage = "none";
+  std::string on = "self-model";
+  std::string out;
+  render::VideoSettings video;
+};
+
+// The controller as the user named it, short enough for a panel's title.
+std::string controller_title(const std::string& given) {
+  constexpr std::size_t kMax = 32;
+  return given.size() <= kMax ? given : fmt::format("{}...", given.substr(0, kMax - 3));
+}
+
+void run_render(const RenderOptions& o) {
+  const Controller controller = load_controller(o.controller);
+  const Damage damage = parse_damage(o.damage);
+  const Engine engine = o.on == "robot" ? Engine::robot : Engine::self_model;
+  if (engine == Engine::self_model && !damage.none())
+    throw core::InputError(
+        "--damage applies to the robot only: the self-model is always the undamaged robot (use "
+        "--on robot)");
+  render::check(o.video);
+  render::output_format(o.out);  // refuses a bad extension before anything runs
+
+  render::TrialPanel panel = record_trial(engine, controller, damage, o.video);
+  panel.title = fmt::format("{}: {}", engine == Engine::robot ? "robot" : "self-model",
+                            controller_title(o.controller));
+  const std::string caption =
+      engine == Engine::robot ? fmt::format("damage {}", to_string(damage)) : "undamaged";
+  const MujocoHexapod scene(paper_hexapod(), damage);
+  render::render_trials(scene, {&panel, 1}, o.video, caption, o.out);
+  const double distance = panel.poses.back().position[0] - panel.start_x;
+  fmt::print("wrote {} ({} frames of {}x{} at {} fps; distance {:+.3f} m)\n", o.out,
+             panel.poses.size(), o.video.width, o.video.height, o.video.fps, distance);
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Draw one 3 s trial offscreen to an MP4 or GIF video, or a PNG strip of frames");
+  cmd->add_option("--controller", o->controller, std::string("Controller: ") + kControllerHelp)
+      ->capture_default_str();
+  cmd->add_option("--damage", o->damage,
+                  "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "
+                  "unpower:LEG[.jJ], block:LEG[.jJ], joined by '+', or FILE.json")
+      ->capture_default_str();
+  cmd->add_option("--on", o->on, "Whose trial to draw")
+      ->check(CLI::IsMember({"self-model", "robot"}))
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Output file: .mp4, .gif, or .png (a strip of frames)")
+      ->required();
+  cmd->add_option("--width", o->video.width, "Picture width [pixels], even")->capture_default_str();
+  cmd->add_option("--height", o->video.height, "Picture height [pixels], even")
+      ->capture_default_str();
+  cmd->add_option("--fps", o->video.fps, "Frames per second of trial time")->capture_default_str();
+  cmd->add_option("--strip-frames", o->video.strip_frames, "Frames in a PNG strip")
+      ->capture_default_str();
+  cmd->callback([o] { run_render(*o); });
+}
+
+}  // namespace tres::app
