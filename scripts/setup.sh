@@ -12,6 +12,8 @@ packages=(
   libopenmpi-dev openmpi-bin   # cluster campaigns
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libegl-dev libegl1 libegl-mesa0 libgl-dev libgl1-mesa-dri   # offscreen rendering (EGL, Mesa)
+  ffmpeg             # video and picture files of rendered trials
   python3 python3-matplotlib python3-scipy   # figures, statistics cross-checks
 )
 

@@ -21,6 +21,7 @@
 
 #include "adaptation/journal.hpp"
 #include "app/hexapod_bindings.hpp"
+#include "app/render_trial.hpp"
 #include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
@@ -816,7 +817,9 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
   if (o.threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   static_cast<std::size_t>(o.threads));
-  return execute(dir, config, resuming, hooks);
+  AdaptOutcome outcome = execute(dir, config, resuming, hooks);
+  if (o.render) render_adapt_result(outcome, config, hooks.progress);
+  return outcome;
 }
 
 }  // namespace tres::app

@@ -43,6 +43,7 @@ struct AdaptOptions {
   std::optional<std::string> out;
   std::optional<std::string> resume;
   long long threads = 0;  // oneTBB worker cap; 0: all cores
+  bool render = false;    // afterwards, draw the result next to the reference gait (render.*)
 };
 
 // Everything that fixes a run's outcome; config.json holds it.

@@ -15,6 +15,7 @@ struct AdaptArguments {
   std::uint64_t seed = 1;
   long long population = 0, generations = 0, transfer_every = 0, threads = 0;
   double reset_time = 0;
+  bool render = false;
 };
 
 template <class T>
@@ -61,6 +62,9 @@ void add_adapt_command(CLI::App& app) {
                                  "DIR/config.json, its finished trials from DIR/trials.jsonl");
   auto* reset_time = cmd->add_option("--reset-time", a->reset_time,
                                      "Robot time to put the robot back between trials [s] [10]");
+  cmd->add_flag("--render", a->render,
+                "Afterwards, draw the chosen gait next to the reference gait on the damaged robot: "
+                "render.mp4 and render.png in the run directory");
   cmd->callback([=] {
     AdaptOptions o;
     o.damage = given(damage, a->damage);
@@ -73,6 +77,7 @@ void add_adapt_command(CLI::App& app) {
     o.out = given(out, a->out);
     o.resume = given(resume, a->resume);
     o.threads = threads->count() > 0 ? a->threads : 0;
+    o.render = a->render;
     run_adapt(o);
   });
 }

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "app/hexapod_bindings.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 
 namespace tres::app {
@@ -42,6 +43,20 @@ std::vector<std::filesystem::path> render_comparison(const std::filesystem::path
   std::vector<std::filesystem::path> written = {run_dir / "render.mp4", run_dir / "render.png"};
   for (const auto& file : written) render::render_trials(scene, panels, settings, caption, file);
   return written;
+}
+
+void render_adapt_result(const AdaptOutcome& outcome, const AdaptConfig& config,
+                         std::FILE* progress) {
+  const auto parameters = outcome.result.at("controller").get<std::vector<double>>();
+  try {
+    const auto files = render_comparison(outcome.directory, config.damage, config.physics,
+                                         to_controller(parameters));
+    if (progress)
+      for (const auto& file : files) fmt::print(progress, "drawn: {}\n", file.string());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("the run is finished ({}), but drawing it failed: {}",
+                                         (outcome.directory / "result.json").string(), e.what()));
+  }
 }
 
 }  // namespace tres::app

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/adapt.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/ode_robot.hpp"
@@ -31,5 +32,11 @@ std::vector<std::filesystem::path> render_comparison(const std::filesystem::path
                                                      const hexapod::OdeSettings& physics,
                                                      const hexapod::Controller& chosen,
                                                      const render::VideoSettings& settings = {});
+
+// The hook of `tres adapt --render`: render_comparison of the run's result (result.json's
+// "controller") on its damaged robot; says what it wrote on `progress` (when not null).
+// Throws std::runtime_error saying that the run itself is finished when drawing fails.
+void render_adapt_result(const AdaptOutcome& outcome, const AdaptConfig& config,
+                         std::FILE* progress);
 
 }  // namespace tres::app

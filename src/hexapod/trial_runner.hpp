@@ -30,9 +30,10 @@ concept HexapodPhysics = requires(P& p, const P& cp, int index, double value) {
   p.drive(index, value, value);  // joint, target velocity, torque bound
   p.step();                      // one physics step, contacts included
   { cp.body_state() } -> std::convertible_to<BodyState>;
-  { cp.body_quaternion() } -> std::convertible_to<std::array<double, 4>>;  // w, x, y, z, world
-  { cp.foot_touches_floor(index) } -> std::convertible_to<bool>;           // during the last step
-  { cp.body_touches_floor() } -> std::convertible_to<bool>;                // during the last step
+  // The body's orientation, world frame: unit quaternion w, x, y, z.
+  { cp.body_quaternion() } -> std::convertible_to<std::array<double, 4>>;
+  { cp.foot_touches_floor(index) } -> std::convertible_to<bool>;  // during the last step
+  { cp.body_touches_floor() } -> std::convertible_to<bool>;       // during the last step
   { cp.timestep() } -> std::convertible_to<double>;
   { cp.failure() } -> std::convertible_to<const char*>;  // the engine's own alarm, or nullptr
 };
