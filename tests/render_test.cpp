@@ -225,7 +225,7 @@ TEST_F(RenderTest, AFailedEncodingLeavesNoFile) {
   EXPECT_THROW(render_trials(MujocoHexapod(paper_hexapod()), {&trial, 1}, s, "", file),
                std::runtime_error);
   EXPECT_FALSE(fs::exists(root_ / "missing-folder"));
-  EXPECT_THROW(check(VideoSettings{.width = 161}), core::InputError);
+  EXPECT_THROW(check_video_settings(VideoSettings{.width = 161}), core::InputError);
 }
 
 }  // namespace

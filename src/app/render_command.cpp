@@ -38,7 +38,7 @@ void run_render(const RenderOptions& o) {
     throw core::InputError(
         "--damage applies to the robot only: the self-model is always the undamaged robot (use "
         "--on robot)");
-  render::check(o.video);
+  render::check_video_settings(o.video);
   render::output_format(o.out);  // refuses a bad extension before anything runs
 
   render::TrialPanel panel = record_trial(engine, controller, damage, o.video);

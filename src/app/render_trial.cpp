@@ -14,7 +14,7 @@ using namespace tres::hexapod;
 
 render::TrialPanel record_trial(Engine engine, const Controller& controller, const Damage& damage,
                                 const render::VideoSettings& settings, const OdeSettings& physics) {
-  render::check(settings);
+  render::check_video_settings(settings);
   const TrialSchedule schedule = render::recording_schedule(settings);
   const RolloutOutcome outcome =
       engine == Engine::robot

@@ -184,8 +184,8 @@ void write_video(const hexapod::MujocoHexapod& robot, std::span<const TrialPanel
                  const std::filesystem::path& out) {
   const std::size_t frames = frame_count(panels);
   const int width = s.width * static_cast<int>(panels.size());
-  FfmpegWriter writer(out, width, s.height, s.fps);
   const OffscreenContext gl;
+  FfmpegWriter writer(out, width, s.height, s.fps);
   SceneRenderer renderer(robot, width, s.height);
   const auto lines = bottom_lines(caption, renderer.replay());
   for (std::size_t k = 0; k < frames; ++k) {
@@ -204,8 +204,8 @@ void write_strip(const hexapod::MujocoHexapod& robot, std::span<const TrialPanel
   const int columns = static_cast<int>(std::min<std::size_t>(s.strip_frames, frames));
   const int rows = static_cast<int>(panels.size());
   Image strip(columns * s.width, rows * s.height);
-  FfmpegWriter writer(out, strip.width, strip.height, s.fps);
   const OffscreenContext gl;
+  FfmpegWriter writer(out, strip.width, strip.height, s.fps);
   SceneRenderer renderer(robot, s.width, rows * s.height);
   const auto lines = bottom_lines(caption, renderer.replay());
   for (int c = 0; c < columns; ++c) {
@@ -223,7 +223,7 @@ void write_strip(const hexapod::MujocoHexapod& robot, std::span<const TrialPanel
 
 }  // namespace
 
-void check(const VideoSettings& s) {
+void check_video_settings(const VideoSettings& s) {
   if (s.width < 16 || s.height < 16 || s.width > 4096 || s.height > 4096 || s.width % 2 ||
       s.height % 2)
     throw core::InputError(fmt::format(
@@ -246,7 +246,7 @@ hexapod::TrialSchedule recording_schedule(const VideoSettings& settings) {
 void render_trials(const hexapod::MujocoHexapod& robot, std::span<const TrialPanel> panels,
                    const VideoSettings& settings, const std::string& caption,
                    const std::filesystem::path& out) {
-  check(settings);
+  check_video_settings(settings);
   if (output_format(out) == OutputFormat::png)
     write_strip(robot, panels, settings, caption, out);
   else

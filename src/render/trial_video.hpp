@@ -23,7 +23,7 @@ struct VideoSettings {
 };
 
 // Throws core::InputError for a size or frame rate that cannot be rendered.
-void check(const VideoSettings& settings);
+void check_video_settings(const VideoSettings& settings);
 
 // The schedule that records a trial's poses at the video's frame rate.
 hexapod::TrialSchedule recording_schedule(const VideoSettings& settings);
