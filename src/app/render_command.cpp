@@ -1,4 +1,5 @@
 // tres render: one 3 s trial drawn to a video (MP4, GIF) or a strip of frames (PNG).
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -49,8 +50,13 @@ void run_render(const RenderOptions& o) {
   const MujocoHexapod scene(paper_hexapod(), damage);
   render::render_trials(scene, {&panel, 1}, o.video, caption, o.out);
   const double distance = panel.poses.back().position[0] - panel.start_x;
-  fmt::print("wrote {} ({} frames of {}x{} at {} fps; distance {:+.3f} m)\n", o.out,
-             panel.poses.size(), o.video.width, o.video.height, o.video.fps, distance);
+  const std::size_t frames = panel.poses.size();
+  const std::string what =
+      render::output_format(o.out) == render::OutputFormat::png
+          ? fmt::format("a strip of {} frames", std::min<std::size_t>(o.video.strip_frames, frames))
+          : fmt::format("{} frames at {} fps", frames, o.video.fps);
+  fmt::print("wrote {} ({} of {}x{}; distance {:+.3f} m)\n", o.out, what, o.video.width,
+             o.video.height, distance);
 }
 
 }  // namespace
