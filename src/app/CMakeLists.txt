@@ -12,8 +12,8 @@ add_library(tres_app STATIC
   summarize_command.cpp
 )
 target_include_directories(tres_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tres_app PUBLIC tres_resilience tres_adaptation tres_hexapod tres_render tres_stats
-  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(tres_app PUBLIC tres_resilience tres_adaptation tres_hexapod tres_render
+  tres_stats CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb)
 # config.json and result.json record the version that wrote them.
 target_compile_definitions(tres_app PRIVATE TRES_VERSION="${PROJECT_VERSION}")
 
