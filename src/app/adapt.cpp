@@ -22,6 +22,7 @@
 #include "adaptation/journal.hpp"
 #include "app/hexapod_bindings.hpp"
 #include "app/robots.hpp"
+#include "app/render_trial.hpp"
 #include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
@@ -846,7 +847,9 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
   if (o.threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   static_cast<std::size_t>(o.threads));
-  return execute(dir, config, resuming, {o.robot_token, o.robot_timeout}, hooks);
+  AdaptOutcome outcome = execute(dir, config, resuming, {o.robot_token, o.robot_timeout}, hooks);
+  if (o.render) render_adapt_result(outcome, config, hooks.progress);
+  return outcome;
 }
 
 }  // namespace tres::app

@@ -48,6 +48,7 @@ struct AdaptOptions {
   // stored in config.json, so they may be given again with --resume.
   std::optional<std::string> robot, robot_token;
   std::optional<double> robot_timeout;
+  bool render = false;    // afterwards, draw the result next to the reference gait (render.*)
 };
 
 // Everything that fixes a run's outcome; config.json holds it.

@@ -16,6 +16,7 @@ struct AdaptArguments {
   std::uint64_t seed = 1;
   long long population = 0, generations = 0, transfer_every = 0, threads = 0;
   double reset_time = 0;
+  bool render = false;
 };
 
 template <class T>
@@ -71,6 +72,9 @@ void add_adapt_command(CLI::App& app) {
   auto* robot_timeout = cmd->add_option(
       "--robot-timeout", a->robot_timeout,
       "Seconds to wait for a remote robot's answer to a trial before reconnecting [600]");
+  cmd->add_flag("--render", a->render,
+                "Afterwards, draw the chosen gait next to the reference gait on the damaged robot: "
+                "render.mp4 and render.png in the run directory");
   cmd->callback([=] {
     AdaptOptions o;
     o.damage = given(damage, a->damage);
@@ -86,6 +90,7 @@ void add_adapt_command(CLI::App& app) {
     o.robot = given(robot, a->robot);
     o.robot_token = given(robot_token, a->robot_token);
     o.robot_timeout = given(robot_timeout, a->robot_timeout);
+    o.render = a->render;
     run_adapt(o);
   });
 }

@@ -121,6 +121,10 @@ class OdePhysics {
     const dReal* v = dBodyGetLinearVel(body_);
     return {{r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10]}, {v[0], v[1], v[2]}};
   }
+  std::array<double, 4> body_quaternion() const {
+    const dReal* q = dBodyGetQuaternion(body_);
+    return {q[0], q[1], q[2], q[3]};
+  }
 
   bool foot_touches_floor(int leg) const { return feet_on_floor_[leg]; }
   bool body_touches_floor() const { return body_on_floor_; }
