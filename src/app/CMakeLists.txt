@@ -5,6 +5,14 @@ add_library(tres_app STATIC
   eval_command.cpp
   hexapod_bindings.cpp
   model_command.cpp
+  report_command.cpp
+  report/analysis.cpp
+  report/campaign.cpp
+  report/figures.cpp
+  report/markdown.cpp
+  report/paper_values.cpp
+  report/report.cpp
+  report/tables.cpp
   validate_command.cpp
   rollout_json.cpp
   summarize_command.cpp
@@ -12,6 +20,14 @@ add_library(tres_app STATIC
 target_include_directories(tres_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tres_app PUBLIC tres_resilience tres_adaptation tres_hexapod tres_stats
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb)
+# tres report writes scripts/figures.py into every report: embed it at build time, and
+# reconfigure when it changes.
+set(TRES_FIGURES_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/figures.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRES_FIGURES_SCRIPT})
+file(READ ${TRES_FIGURES_SCRIPT} TRES_FIGURES_SCRIPT_TEXT)
+configure_file(report/figures_script.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/app/report/figures_script.hpp @ONLY)
+target_include_directories(tres_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # config.json and result.json record the version that wrote them.
 target_compile_definitions(tres_app PRIVATE TRES_VERSION="${PROJECT_VERSION}")
 

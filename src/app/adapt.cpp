@@ -312,7 +312,8 @@ void sync_directory(const fs::path& directory) {
   ::close(fd);
 }
 
-// Writes `path` whole or not at all: a temporary file, synced, renamed over it.
+}  // namespace
+
 void write_atomically(const fs::path& path, const std::string& text) {
   const DeferSignals defer;
   fs::path temporary = path;
@@ -335,6 +336,8 @@ void write_atomically(const fs::path& path, const std::string& text) {
     throw std::runtime_error(core::system_error_text("cannot rename to", path));
   sync_directory(path.has_parent_path() ? path.parent_path() : fs::path("."));
 }
+
+namespace {
 
 // A file derived from the run (generations.csv, transfers.jsonl): regenerated from scratch
 // by every session. Lines wait in memory until commit(), then the file is replaced in one

@@ -83,6 +83,10 @@ struct AdaptOutcome {
 // stops (its message says how to resume).
 AdaptOutcome run_adapt(const AdaptOptions& options, const AdaptHooks& hooks = {});
 
+// Writes `path` whole or not at all: a temporary file, synced, renamed over it. Throws
+// std::runtime_error with the system's reason.
+void write_atomically(const std::filesystem::path& path, const std::string& text);
+
 // The fields of result.json that depend on timing: all others are the same for the same
 // configuration, whatever the threads and however often the run was interrupted.
 inline constexpr std::array<const char*, 3> kTimingFields = {"compute_time_s", "wall_time_s",

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   tres::app::add_adapt_command(app);
   tres::app::add_eval_command(app);
   tres::app::add_model_command(app);
+  tres::app::add_report_command(app);
   tres::app::add_summarize_command(app);
   tres::app::add_validate_command(app);
   try {

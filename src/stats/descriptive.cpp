@@ -35,7 +35,12 @@ double quantile(std::span<const double> xs, double q) {
   const double position = q * static_cast<double>(sorted.size() - 1);
   const std::size_t below = static_cast<std::size_t>(std::floor(position));
   const std::size_t above = std::min(below + 1, sorted.size() - 1);
-  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+  const double low = sorted[below], high = sorted[above];
+  const double fraction = position - static_cast<double>(below);
+  // No interpolation at an order statistic or between equal ones: with infinite values (a
+  // ratio over a zero median) it would give NaN.
+  if (fraction == 0 || low == high) return low;
+  return low + fraction * (high - low);
 }
 
 double median(std::span<const double> xs) {

@@ -1,0 +1,129 @@
+#pragma once
+// The numbers of the report, computed from a Campaign with src/stats (medians, quartiles,
+// Wilcoxon tests): one struct per table or figure of the paper. Nothing here reads or
+// writes a file; the markdown, the CSV tables and the figures' data are made from these.
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/report/campaign.hpp"
+#include "stats/descriptive.hpp"
+
+namespace tres::app::report {
+
+inline const Variant kTResilience{"t-resilience", std::nullopt};
+inline const Variant kReferenceGait{"reference", std::nullopt};
+inline const Variant kPredefined{"predefined", std::nullopt};
+
+// "Local search", "T-Resilience", ...; unknown algorithms keep their name.
+std::string algorithm_label(const std::string& algorithm);
+// "Local search (tests)", "T-Resilience".
+std::string variant_label(const Variant& variant);
+// The compared variants in the paper's column order (Tables 3 and 6): local search tests,
+// time; policy gradient tests, time; self-modeling time, tests. Then any other variant found.
+std::vector<Variant> compared_variants(const Campaign& campaign);
+// Every variant drawn in Fig. 10, in its order (tests before time), T-Resilience last.
+std::vector<Variant> box_plot_variants(const Campaign& campaign);
+std::vector<std::string> groups(const Campaign& campaign);  // report order
+
+// A box as matplotlib draws it (Fig. 10 caption): hinges at the quartiles, whiskers at the
+// most extreme points within 1.5 box lengths, the points beyond as fliers.
+struct BoxStats {
+  stats::Quartiles quartiles;
+  double whisker_low = 0, whisker_high = 0;
+  std::vector<double> fliers;
+};
+BoxStats box_stats(const std::vector<double>& sample);  // throws on an empty sample
+
+// Ground-truth distances of the runs of one variant in one group.
+struct Cell {
+  std::vector<double> distances;  // runs with a ground truth
+  std::size_t without_truth = 0;  // finished runs whose true_displacement is null
+  std::size_t runs() const { return distances.size() + without_truth; }
+};
+std::map<std::pair<std::string, Variant>, Cell> cells(const Campaign& campaign);
+
+// Table 2: the reference gait in one group.
+struct ReferenceRow {
+  std::string group;
+  std::optional<double> true_distance;  // median over the group's reference-gait measurements
+  std::optional<double> estimate;       // median on-board estimate (reference runs only)
+  std::size_t reference_runs = 0, lost_estimates = 0;
+};
+
+// T-Resilience against one other variant (or the reference gait) in one group.
+struct Comparison {
+  std::size_t tresilience_runs = 0, other_runs = 0;
+  double tresilience_median = 0, other_median = 0;
+  std::optional<double> p_value;  // rank-sum; signed-rank against the reference gait
+  // Ratio of medians; +infinity ("+++" in the paper) when the other's median is <= 0.
+  double ratio() const;
+  double difference() const { return tresilience_median - other_median; }
+};
+
+// Tables 3 and 6: columns are the compared variants, then the reference gait (no variant).
+struct ComparisonTable {
+  std::vector<std::string> groups;
+  std::vector<std::optional<Variant>> columns;                      // nullopt: the reference gait
+  std::map<std::pair<std::string, std::size_t>, Comparison> cells;  // absent: not run
+  std::vector<std::optional<double>> global_ratio, global_difference;  // medians over groups
+};
+
+// Table 5 and Fig. 12: durations of one variant's runs (minutes). Duration is robot time
+// plus compute time: what the run would take with a real robot.
+struct DurationRow {
+  Variant variant;
+  std::size_t runs = 0;
+  double duration_min = 0, robot_min = 0, compute_min = 0, wall_min = 0, trials = 0;
+  double robot_share = 0;                    // median over runs of robot time / duration, in [0, 1]
+  std::vector<double> robot_minutes;         // per run, for Fig. 12 (b)
+  std::optional<double> robot_time_p_value;  // rank-sum against T-Resilience's robot time
+};
+
+// Fig. 11: predefined controllers in one group.
+struct PredefinedPanel {
+  std::string group;
+  std::vector<double> learned;      // on the robot they were learned for
+  std::vector<double> on_damaged;   // the same controllers on the damaged robot
+  bool best_per_run = false;        // on_damaged holds each run's result, not every candidate
+  std::vector<double> tresilience;  // T-Resilience on the damaged robot
+  std::optional<double> reference;  // reference gait's ground truth
+  std::optional<double> p_learned_vs_damaged, p_tresilience_vs_damaged;
+};
+
+// Section 5.2: one-sample signed-rank test of T-Resilience's median minus the reference gait
+// over the damaged groups.
+struct SignedRankSummary {
+  std::vector<std::pair<std::string, double>> differences;  // group, median - reference (m)
+  std::optional<double> statistic, p_value;
+  bool exact = false;
+};
+
+// Fig. 9: the run of median ground-truth distance, with the trajectories of ground_truth.json.
+struct TrajectoryPanel {
+  std::string group;
+  std::filesystem::path run;
+  double distance = 0;
+  std::vector<Pose> tresilience, reference;
+};
+
+struct Analysis {
+  std::vector<std::string> groups;
+  std::vector<Variant> box_variants;
+  std::map<std::pair<std::string, Variant>, Cell> cells;
+  std::vector<ReferenceRow> reference;
+  ComparisonTable comparisons;
+  std::vector<DurationRow> durations;
+  std::vector<std::string> duration_groups;  // the groups Fig. 12 pools
+  std::vector<PredefinedPanel> predefined;
+  SignedRankSummary signed_rank;
+  std::vector<TrajectoryPanel> trajectories;  // groups with a ground_truth.json only
+  std::vector<std::string> presets;           // distinct, sorted
+};
+
+Analysis analyze(const Campaign& campaign);
+
+}  // namespace tres::app::report

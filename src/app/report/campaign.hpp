@@ -1,0 +1,84 @@
+#pragma once
+// Gathering a campaign's data for `tres report`: every run directory under a campaign
+// directory (DIR/<run>/ or DIR/<folder>/<run>/), read once into plain records. Nothing here
+// computes a statistic or writes a file.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tres::app::report {
+
+// One trajectory pose at the end of a 30 ms control step, relative to the start (m, m, rad).
+struct Pose {
+  double x = 0, y = 0, yaw = 0;
+};
+
+// ground_truth.json: what the harness measured after the run (optional file).
+struct GroundTruthRecord {
+  std::optional<double> chosen_distance, reference_distance;
+  std::vector<Pose> chosen_trajectory, reference_trajectory;
+};
+
+// One of a predefined run's candidate controllers.
+struct Candidate {
+  std::optional<double> measured, true_distance, learned_true_distance;
+};
+
+// One point of T-Resilience's final front (pareto.json).
+struct ParetoPoint {
+  double self_performance = 0, predicted_discrepancy = 0;
+};
+
+// The algorithm and its budget variant ("tests" or "time"; none for one-variant algorithms).
+struct Variant {
+  std::string algorithm;
+  std::optional<std::string> budget;
+  bool operator==(const Variant&) const = default;
+  auto operator<=>(const Variant&) const = default;
+};
+
+struct RunRecord {
+  std::filesystem::path directory;
+  Variant variant;
+  std::string group;   // the paper's case letter, or the canonical damage
+  std::string damage;  // canonical
+  std::uint64_t seed = 0;
+  std::string preset;  // empty when config.json does not say
+  int trials = 0;
+  double robot_time_s = 0, compute_time_s = 0, wall_time_s = 0;
+  std::optional<double> measured;                // on-board estimate of the result; none: lost
+  std::optional<double> true_distance;           // ground truth of the result
+  std::optional<double> reference_distance;      // ground truth of the reference gait, same robot
+  std::optional<double> transferable_threshold;  // T-Resilience's final-choice bound (m)
+  std::optional<ParetoPoint> final_choice;
+  std::vector<Candidate> candidates;  // predefined runs
+  std::vector<ParetoPoint> pareto;    // T-Resilience runs
+  std::optional<GroundTruthRecord> ground_truth;
+};
+
+// A directory that looks like a run (it has a config.json) but cannot be used.
+struct SkippedRun {
+  std::filesystem::path directory;
+  std::string reason;  // "unfinished (no result.json)" or what is wrong with its files
+};
+
+struct Campaign {
+  std::filesystem::path root;
+  std::vector<RunRecord> runs;  // sorted by group, variant, seed
+  std::vector<SkippedRun> unfinished, unreadable;
+};
+
+// Reads every run directory under `root`. Throws core::InputError when root is not a
+// directory or holds no run directory at all.
+Campaign read_campaign(const std::filesystem::path& root);
+
+// "A".."G" when `damage_given` is a case letter or `damage` is a named case's canonical text;
+// otherwise `damage` itself.
+std::string case_group(const std::string& damage_given, const std::string& damage);
+
+// Groups in report order: the paper's cases A..G first, then other damages alphabetically.
+bool group_before(const std::string& a, const std::string& b);
+
+}  // namespace tres::app::report

@@ -1,0 +1,437 @@
+// report.md: one short function per table or figure, each followed by the paper's numbers.
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "app/report/paper_values.hpp"
+#include "app/report/report.hpp"
+#include "app/report/text.hpp"
+
+namespace tres::app::report {
+namespace {
+
+namespace fs = std::filesystem;
+using Rows = std::vector<std::vector<std::string>>;
+
+const std::vector<std::string> kPaperCases = {"A", "B", "C", "D", "E", "F"};
+const std::vector<std::optional<Variant>> kPaperColumns = {Variant{"local-search", "tests"},
+                                                           Variant{"local-search", "time"},
+                                                           Variant{"policy-gradient", "tests"},
+                                                           Variant{"policy-gradient", "time"},
+                                                           Variant{"self-modeling", "time"},
+                                                           Variant{"self-modeling", "tests"},
+                                                           std::nullopt};
+
+std::string column_label(const std::optional<Variant>& column) {
+  return column ? variant_label(*column) : "Reference gait";
+}
+
+std::string figure_block(const std::vector<FigureStatus>& figures, const std::string& name,
+                         const std::string& caption) {
+  const auto f = std::find_if(figures.begin(), figures.end(),
+                              [&](const FigureStatus& s) { return s.name == name; });
+  if (f == figures.end() || !f->has_data)
+    return fmt::format("*Figure not drawn: {}.*\n\n", f == figures.end() ? "no data" : f->note);
+  if (!f->drawn)
+    return fmt::format(
+        "*Figure not drawn (matplotlib unavailable or failed; its data is in "
+        "`figures/data/{}.json`).*\n\n",
+        name);
+  return fmt::format("![{}](figures/{}.png)\n\n*{}* ([SVG](figures/{}.svg))\n\n", caption, name,
+                     caption, name);
+}
+
+std::string header(const Campaign& campaign, const Analysis& a, const std::string& command) {
+  std::string presets;
+  for (const std::string& p : a.presets) presets += (presets.empty() ? "" : ", ") + p;
+  std::string text = fmt::format(
+      "# T-Resilience campaign report\n\n"
+      "Made by `tres report` from the run directories under `{}` alone; regenerate with\n\n"
+      "```sh\n{}\n```\n\n"
+      "- **{}** finished runs (preset{}: {}); **{}** unfinished and **{}** unreadable (listed "
+      "at the end, not used).\n"
+      "- Distances are **ground truth** in metres: the simulated robot's forward displacement "
+      "in 3 s (the paper's CODA motion capture). The algorithms saw only on-board "
+      "estimates.\n"
+      "- Beside each table and figure: the paper's numbers (Koos, Cully & Mouret 2013: real "
+      "robot, 5 replicates per cell, 10 in case G). {} marks a cell not run, never a zero.\n"
+      "- Tables as CSV in `tables/`, figure data in `figures/data/`; `python3 figures/plot.py "
+      "figures` redraws the figures.\n\n",
+      campaign.root.string(), command, campaign.runs.size(), a.presets.size() == 1 ? "" : "s",
+      presets.empty() ? "unknown" : presets, campaign.unfinished.size(), campaign.unreadable.size(),
+      kMissing);
+  return text;
+}
+
+std::string runs_per_cell(const Campaign& campaign, const Analysis& a) {
+  std::vector<Variant> columns = a.box_variants;
+  for (const Variant& v : {kReferenceGait, kPredefined})
+    if (std::any_of(campaign.runs.begin(), campaign.runs.end(),
+                    [&](const RunRecord& r) { return r.variant == v; }))
+      columns.push_back(v);
+  std::vector<std::string> head = {"case", "damage"};
+  for (const Variant& v : columns) head.push_back(variant_label(v));
+  Rows rows;
+  for (const std::string& g : a.groups) {
+    const auto first = std::find_if(campaign.runs.begin(), campaign.runs.end(),
+                                    [&](const RunRecord& r) { return r.group == g; });
+    std::vector<std::string> row = {g, "`" + first->damage + "`"};
+    for (const Variant& v : columns) {
+      const auto cell = a.cells.find({g, v});
+      row.push_back(cell == a.cells.end() ? kMissing : std::to_string(cell->second.runs()));
+    }
+    rows.push_back(row);
+  }
+  return "## Runs per cell\n\n" + markdown_table(head, rows) + "\n";
+}
+
+std::string table2(const Analysis& a) {
+  std::vector<std::string> head = {"Test case"};
+  Rows rows(4);
+  rows[0] = {"Ground truth (m)"};
+  rows[1] = {"On-board estimate (m)"};
+  rows[2] = {"Paper: CODA (m)"};
+  rows[3] = {"Paper: SLAM (m)"};
+  bool any_estimate = false;
+  for (const ReferenceRow& r : a.reference) {
+    head.push_back(r.group);
+    rows[0].push_back(fixed(r.true_distance, 3));
+    std::string estimate = fixed(r.estimate, 3);
+    if (r.lost_estimates > 0) estimate += fmt::format(" ({} lost)", r.lost_estimates);
+    rows[1].push_back(estimate);
+    any_estimate = any_estimate || r.estimate;
+    rows[2].push_back(fixed(paper::reference_true(r.group), 2));
+    rows[3].push_back(fixed(paper::reference_estimate(r.group), 2));
+  }
+  std::string text =
+      "## Table 2: the reference gait in every case\n\n"
+      "Median over the case's measurements of the reference gait (appendix C), one 3 s "
+      "trial each. The ground truth is the reference-gait runs' own when there are any, "
+      "otherwise the `reference_true_displacement` every run records.\n\n" +
+      markdown_table(head, rows) + "\n";
+  if (!any_estimate)
+    text +=
+        "No reference-gait run (`algorithm: reference`) in this campaign: no on-board "
+        "estimate.\n\n";
+  return text;
+}
+
+std::string fig9(const Analysis& a, const std::vector<FigureStatus>& figures) {
+  std::string text =
+      "## Fig. 9: median T-Resilience trajectory against the reference gait\n\n"
+      "Solid: the T-Resilience run of median ground-truth distance in each case; dashed: the "
+      "reference gait on the same damaged robot (body position at the end of each 30 ms "
+      "control step, from the runs' `ground_truth.json`). Paper: deviations of 10 to 20 cm "
+      "from the x axis; the reference gait turns about a quarter turn in cases B, C and E, "
+      "falls over in D and goes back and forth in F.\n\n";
+  text += figure_block(figures, "fig9_trajectories", "Fig. 9: median trajectories");
+  if (!a.trajectories.empty()) {
+    Rows rows;
+    for (const TrajectoryPanel& p : a.trajectories)
+      rows.push_back({p.group, "`" + p.run.filename().string() + "`", fixed(p.distance, 3)});
+    text += markdown_table({"case", "median run", "distance (m)"}, rows) + "\n";
+  }
+  return text;
+}
+
+std::string quartile_text(const Cell& cell) {
+  if (cell.distances.empty()) return kMissing;
+  const stats::Quartiles q = stats::quartiles(cell.distances);
+  return fmt::format("{:.2f} [{:.2f}, {:.2f}]", q.median, q.lower, q.upper);
+}
+
+std::string fig10(const Analysis& a, const std::vector<FigureStatus>& figures) {
+  std::string text =
+      "## Fig. 10: ground-truth distance per case and algorithm\n\n"
+      "Boxes: quartiles, whiskers to the most extreme point within 1.5 box lengths, every run "
+      "a dot. Dashed line: the reference gait's ground truth; solid line: its on-board "
+      "estimate. Variants: *tests* after about 25 robot trials, *time* after about the "
+      "duration of a T-Resilience run (appendix D).\n\n";
+  text += figure_block(figures, "fig10_distances", "Fig. 10: distance covered in 3 s (m)");
+  std::vector<std::string> head = {"case"};
+  for (const Variant& v : a.box_variants) head.push_back(variant_label(v));
+  Rows ours, theirs;
+  for (const std::string& g : a.groups) {
+    std::vector<std::string> row = {g}, paper_row = {g};
+    for (const Variant& v : a.box_variants) {
+      const auto cell = a.cells.find({g, v});
+      row.push_back(cell == a.cells.end() ? kMissing : quartile_text(cell->second));
+      paper_row.push_back(fixed(paper::median(g, v), 2));
+    }
+    ours.push_back(row);
+    theirs.push_back(paper_row);
+  }
+  text += "Median [lower quartile, upper quartile], m:\n\n" + markdown_table(head, ours) +
+          "\nThe paper's medians (m), derived from Table 2 (CODA) and Table 3 (b) to about a "
+          "centimetre (the paper states T-Resilience's as 30 to 65 cm in cases B-F):\n\n" +
+          markdown_table(head, theirs) + "\n";
+  return text;
+}
+
+std::vector<std::string> comparison_head(const ComparisonTable& t) {
+  std::vector<std::string> head = {"case"};
+  for (const auto& c : t.columns) head.push_back(column_label(c));
+  return head;
+}
+
+// Rows of a table over our comparisons; `cell` formats one Comparison.
+template <class Format, class Global>
+Rows comparison_rows(const ComparisonTable& t, Format cell, Global global) {
+  Rows rows;
+  for (const std::string& g : t.groups) {
+    std::vector<std::string> row = {g};
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+      const auto x = t.cells.find({g, c});
+      row.push_back(x == t.cells.end() ? kMissing : cell(x->second));
+    }
+    rows.push_back(row);
+  }
+  if constexpr (!std::is_same_v<Global, std::nullptr_t>) {
+    std::vector<std::string> row = {"global median"};
+    for (std::size_t c = 0; c < t.columns.size(); ++c) row.push_back(global(c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+template <class Lookup>
+std::string paper_table(Lookup lookup, bool with_global) {
+  std::vector<std::string> head = {"case"};
+  for (const auto& c : kPaperColumns) head.push_back(column_label(c));
+  Rows rows;
+  std::vector<std::string> cases = kPaperCases;
+  if (with_global) cases.push_back("global");
+  for (const std::string& g : cases) {
+    std::vector<std::string> row = {g == "global" ? "global median" : g};
+    for (const auto& c : kPaperColumns) row.push_back(lookup(g, c));
+    rows.push_back(row);
+  }
+  return markdown_table(head, rows);
+}
+
+std::string table3(const Analysis& a) {
+  const ComparisonTable& t = a.comparisons;
+  if (t.cells.empty())
+    return "## Table 3: T-Resilience against the others\n\nNo case has T-Resilience runs and "
+           "runs to compare them with.\n\n";
+  const Rows ratios = comparison_rows(
+      t, [](const Comparison& x) { return ratio_text(x.ratio()); },
+      [&](std::size_t c) { return ratio_text(t.global_ratio[c]); });
+  const Rows differences = comparison_rows(
+      t, [](const Comparison& x) { return centimetres_text(x.difference(), false); },
+      [&](std::size_t c) { return centimetres_text(t.global_difference[c], false); });
+  return "## Table 3: T-Resilience against the others\n\n"
+         "Ratio and difference of the medians of ground-truth distance, T-Resilience over "
+         "(minus) the column's. +++: the compared median is <= 0. Global median: the median "
+         "of the column over the cases (+++ counting as the largest).\n\n"
+         "(a) Ratios between median performance values\n\n" +
+         markdown_table(comparison_head(t), ratios) + "\nPaper:\n\n" +
+         paper_table([](const std::string& g,
+                        const std::optional<Variant>& c) { return ratio_text(paper::ratio(g, c)); },
+                     true) +
+         "\n(b) Differences between median performance values (cm)\n\n" +
+         markdown_table(comparison_head(t), differences) + "\nPaper:\n\n" +
+         paper_table(
+             [](const std::string& g, const std::optional<Variant>& c) {
+               return centimetres_text(paper::difference_cm(g, c), true);
+             },
+             true) +
+         "\n";
+}
+
+const DurationRow* duration_row(const Analysis& a, const Variant& v) {
+  for (const DurationRow& r : a.durations)
+    if (r.variant == v) return &r;
+  return nullptr;
+}
+
+// "time (tests)" as in the paper's Table 5; one value for one-variant algorithms.
+template <class Field>
+std::string time_and_tests(const Analysis& a, const std::string& algorithm, Field field) {
+  const DurationRow* single = duration_row(a, {algorithm, std::nullopt});
+  if (single) return field(*single);
+  const DurationRow* time = duration_row(a, {algorithm, "time"});
+  const DurationRow* tests = duration_row(a, {algorithm, "tests"});
+  return fmt::format("{} ({})", time ? field(*time) : kMissing, tests ? field(*tests) : kMissing);
+}
+
+std::vector<std::string> duration_algorithms(const Analysis& a) {
+  std::vector<std::string> order = {"local-search", "policy-gradient", "t-resilience",
+                                    "self-modeling"};
+  for (const DurationRow& r : a.durations)
+    if (std::find(order.begin(), order.end(), r.variant.algorithm) == order.end())
+      order.push_back(r.variant.algorithm);
+  std::erase_if(order, [&](const std::string& algorithm) {
+    return std::none_of(a.durations.begin(), a.durations.end(),
+                        [&](const DurationRow& r) { return r.variant.algorithm == algorithm; });
+  });
+  return order;
+}
+
+std::string groups_text(const std::vector<std::string>& groups) {
+  std::string text;
+  for (const std::string& g : groups) text += (text.empty() ? "" : ", ") + g;
+  return text;
+}
+
+std::string table5(const Analysis& a) {
+  Rows rows;
+  for (const std::string& algorithm : duration_algorithms(a)) {
+    const auto minutes = [](const DurationRow& r) { return fmt::format("{:.1f}", r.duration_min); };
+    const auto trials = [](const DurationRow& r) { return fmt::format("{:.0f}", r.trials); };
+    const auto robot = [](const DurationRow& r) { return fmt::format("{:.1f}", r.robot_min); };
+    const auto compute = [](const DurationRow& r) { return fmt::format("{:.1f}", r.compute_min); };
+    const auto wall = [](const DurationRow& r) { return fmt::format("{:.1f}", r.wall_min); };
+    const auto paper_of = [&](const std::optional<std::string>& budget, bool want_minutes) {
+      const auto d = paper::duration({algorithm, budget});
+      if (!d) return std::string(kMissing);
+      return fmt::format("{:.0f}", want_minutes ? d->minutes : d->trials);
+    };
+    const bool single = algorithm == "t-resilience";
+    const auto paper_cell = [&](bool want_minutes) {
+      if (single) return paper_of(std::nullopt, want_minutes);
+      return fmt::format("{} ({})", paper_of("time", want_minutes),
+                         paper_of("tests", want_minutes));
+    };
+    rows.push_back({algorithm_label(algorithm), time_and_tests(a, algorithm, minutes),
+                    time_and_tests(a, algorithm, trials), time_and_tests(a, algorithm, robot),
+                    time_and_tests(a, algorithm, compute), time_and_tests(a, algorithm, wall),
+                    paper_cell(true), paper_cell(false)});
+  }
+  return fmt::format(
+             "## Table 5: median duration and robot trials (appendix F)\n\n"
+             "\"time\" variant, the \"tests\" variant in parentheses; cases {}. Duration = "
+             "robot time (3 s and the reset per trial, as a real robot would take) + compute "
+             "time; the wall time of the simulation is given for reference (it spends no real "
+             "robot time).\n\n",
+             groups_text(a.duration_groups)) +
+         markdown_table(
+             {"Algorithm", "Median duration (min)", "Median trials", "Robot time (min)",
+              "Compute time (min)", "Wall time (min)", "Paper: duration (min)", "Paper: trials"},
+             rows) +
+         "\n";
+}
+
+std::string fig11(const Analysis& a, const std::vector<FigureStatus>& figures) {
+  std::string text =
+      "## Fig. 11: predefined controllers against T-Resilience\n\n"
+      "Controllers learned for the robot without its two middle legs, on that robot and on the "
+      "robot with its middle legs blocked (case G), against T-Resilience on the latter. Dashed: "
+      "the reference gait. Paper: medians 0.47 m (learned-for robot), 0.28 m (blocked legs; "
+      "p = 5.4e-4), T-Resilience 0.41 m (p = 0.063 against the predefined ones).\n\n";
+  if (a.predefined.empty()) return text + "No predefined-controller runs in this campaign.\n\n";
+  text += figure_block(figures, "fig11_predefined", "Fig. 11: predefined controllers (m)");
+  Rows rows;
+  const auto med = [](const std::vector<double>& xs) {
+    return xs.empty() ? std::string(kMissing) : fmt::format("{:.2f}", stats::median(xs));
+  };
+  for (const PredefinedPanel& p : a.predefined)
+    rows.push_back({p.group, med(p.learned), med(p.on_damaged), med(p.tresilience),
+                    p_text(p.p_learned_vs_damaged), p_text(p.p_tresilience_vs_damaged)});
+  rows.push_back({"paper (G)", fixed(paper::kPredefinedLearnedMedian, 2),
+                  fixed(paper::kPredefinedDamagedMedian, 2),
+                  fixed(paper::kTResilienceBlockedMedian, 2), p_text(paper::kPLearnedVsDamaged),
+                  p_text(paper::kPTResilienceVsPredefined)});
+  text += markdown_table({"case", "learned for (m)", "damaged robot (m)", "T-Resilience (m)",
+                          "p learned vs damaged", "p T-Resilience vs predefined"},
+                         rows) +
+          "\n";
+  if (std::any_of(a.predefined.begin(), a.predefined.end(),
+                  [](const PredefinedPanel& p) { return p.best_per_run; }))
+    text +=
+        "Runs without a `candidates` list: the damaged-robot box holds each run's best "
+        "controller, not every candidate.\n\n";
+  return text;
+}
+
+std::string fig12(const Analysis& a, const std::vector<FigureStatus>& figures) {
+  std::string text = fmt::format(
+      "## Fig. 12: robot time against optimization time\n\n"
+      "Median share of each run's duration spent on the robot (3 s trials and resets) and "
+      "computing, cases {} (as the paper: the cases where every algorithm ran). The paper also "
+      "counts SLAM sensing time; our simulated robot's sensing costs nothing, so there is no "
+      "sensing share. Paper: robot share 29% for T-Resilience, over 40% for local and policy "
+      "search, 1% for self-modeling; robot time 6.3, 8.5, 10.8 and 3.6 min.\n\n",
+      groups_text(a.duration_groups));
+  text += figure_block(figures, "fig12_time", "Fig. 12: distribution of duration");
+  Rows rows;
+  for (const DurationRow& r : a.durations)
+    rows.push_back({variant_label(r.variant), fmt::format("{:.1f}", r.duration_min),
+                    fmt::format("{:.0f}", 100 * r.robot_share),
+                    fmt::format("{:.0f}", 100 * (1 - r.robot_share)), "0",
+                    fmt::format("{:.1f}", r.robot_min), p_text(r.robot_time_p_value),
+                    fixed(paper::robot_share_percent(r.variant), 0),
+                    fixed(paper::robot_minutes(r.variant), 1)});
+  return text +
+         markdown_table({"Algorithm", "Median duration (min)", "Robot %", "Optimization %",
+                         "Sensing %", "Robot time (min)", "p robot time vs T-Resilience",
+                         "Paper: robot %", "Paper: robot time (min)"},
+                        rows) +
+         "\n";
+}
+
+std::string table6(const Analysis& a) {
+  const ComparisonTable& t = a.comparisons;
+  if (t.cells.empty()) return "## Table 6: Wilcoxon p-values\n\nNothing to compare.\n\n";
+  const Rows rows = comparison_rows(
+      t, [](const Comparison& x) { return p_text(x.p_value); }, nullptr);
+  return "## Table 6: statistical significance (appendix G)\n\n"
+         "Two-sided Wilcoxon rank-sum p-values, T-Resilience against each column's runs; "
+         "against the reference gait (a single value per case), the one-sample signed-rank "
+         "test of T-Resilience's distances minus it.\n\n" +
+         markdown_table(comparison_head(t), rows) + "\nPaper:\n\n" +
+         paper_table([](const std::string& g,
+                        const std::optional<Variant>& c) { return p_text(paper::p_value(g, c)); },
+                     false) +
+         "\n";
+}
+
+std::string signed_rank(const Analysis& a) {
+  const SignedRankSummary& s = a.signed_rank;
+  std::string text =
+      "## Section 5.2: T-Resilience against the reference gait over the damaged cases\n\n"
+      "One-sample Wilcoxon signed-rank test (two-sided) of T-Resilience's median minus the "
+      "reference gait's ground truth, one value per damaged case. Paper: faster in every case "
+      "B-F, p = 0.0625 (the smallest p-value 5 values allow).\n\n";
+  if (s.differences.empty()) return text + "No damaged case with T-Resilience runs.\n\n";
+  Rows rows;
+  for (const auto& [group, d] : s.differences) rows.push_back({group, centimetres_text(d, false)});
+  text += markdown_table({"case", "median − reference (cm)"}, rows) + "\n";
+  if (!s.p_value) return text + "Every difference is zero: no test.\n\n";
+  return text + fmt::format("n = {}, W = {:.1f}, p = {} ({}).\n\n", s.differences.size(),
+                            *s.statistic, p_text(s.p_value),
+                            s.exact ? "exact" : "normal approximation");
+}
+
+std::string pareto(const std::vector<FigureStatus>& figures) {
+  return "## Beyond the paper: T-Resilience's final Pareto fronts\n\n"
+         "Each T-Resilience run's final non-dominated set (`pareto.json`): self-model "
+         "performance F_self against the predicted discrepancy; stars, the final choice "
+         "(the best F_self within the transferability threshold, dotted).\n\n" +
+         figure_block(figures, "pareto_fronts", "Final Pareto fronts per case");
+}
+
+std::string skipped(const Campaign& campaign) {
+  std::string text = "## Unfinished and unreadable runs\n\n";
+  if (campaign.unfinished.empty() && campaign.unreadable.empty()) return text + "None.\n";
+  Rows rows;
+  for (const auto* list : {&campaign.unfinished, &campaign.unreadable})
+    for (const SkippedRun& s : *list)
+      rows.push_back({"`" + fs::relative(s.directory, campaign.root).string() + "`", s.reason});
+  return text + markdown_table({"run directory", "status"}, rows);
+}
+
+}  // namespace
+
+std::string markdown(const Campaign& campaign, const Analysis& a,
+                     const std::vector<FigureStatus>& figures, const std::string& command) {
+  return header(campaign, a, command) + runs_per_cell(campaign, a) + table2(a) + fig9(a, figures) +
+         fig10(a, figures) + table3(a) + table5(a) + fig11(a, figures) + fig12(a, figures) +
+         table6(a) + signed_rank(a) + pareto(figures) + skipped(campaign);
+}
+
+}  // namespace tres::app::report
