@@ -71,9 +71,9 @@ def draw_boxes(ax, boxes, highlight="T-Resilience"):
     """Boxes from precomputed statistics (Axes.bxp), every run drawn as a dot."""
     drawable = [b for b in boxes if "med" in b]
     positions = list(range(1, len(drawable) + 1))
-    artists = ax.bxp(drawable, positions=positions, widths=0.55, showfliers=True,
-                     patch_artist=True, medianprops={"color": "black", "linewidth": 1.4},
-                     flierprops={"marker": "x", "markersize": 4})
+    # Every run is drawn as a dot, so the fliers need no marker of their own.
+    artists = ax.bxp(drawable, positions=positions, widths=0.55, showfliers=False,
+                     patch_artist=True, medianprops={"color": "black", "linewidth": 1.4})
     for patch, box in zip(artists["boxes"], drawable):
         red = box["label"].startswith(highlight)
         patch.set_facecolor(TRESILIENCE if red else OTHERS)
@@ -129,22 +129,46 @@ def fig9_trajectories(directory):
     save(fig, directory, "fig9_trajectories")
 
 
+def common_limits(panels, keys=("reference_true", "reference_estimate")):
+    """One y range for every panel, as the paper's Fig. 10, so cases compare at a glance."""
+    values = [0.0]
+    for panel in panels:
+        for box in panel["boxes"]:
+            values += box["points"]
+        values += [panel[k] for k in keys if panel.get(k) is not None]
+    span = max(values) - min(values)
+    return min(values) - 0.08 * span, max(values) + 0.08 * span
+
+
+def figure_legend(fig, axes):
+    handles, labels = [], []
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            if label not in labels:
+                handles.append(handle)
+                labels.append(label)
+    if handles:
+        fig.legend(handles, labels, loc="lower center", ncol=len(handles), frameon=False,
+                   bbox_to_anchor=(0.5, -0.04))
+
+
 def fig10_distances(directory):
     panels = load(directory, "fig10_distances")
     if not panels:
         return
     widest = max(len(p["boxes"]) for p in panels)
     fig, axes = panel_grid(len(panels), width=max(3.0, 0.75 * widest + 1.2), height=3.6)
+    low, high = common_limits(panels)
     for ax, panel in zip(axes, panels):
         draw_boxes(ax, panel["boxes"])
-        handles = reference_lines(ax, panel)
+        reference_lines(ax, panel)
+        ax.set_ylim(low, high)
         ax.set_title(panel["title"])
         ax.set_ylabel("Forward displacement in 3 s (m)")
         ax.axhline(0, color="#bbbbbb", linewidth=0.5, zorder=0)
-        if handles:
-            ax.legend(handles=handles, loc="upper left", frameon=False)
     fig.suptitle("Fig. 10: ground-truth distance per case and algorithm", y=1.0)
     fig.tight_layout()
+    figure_legend(fig, axes)
     save(fig, directory, "fig10_distances")
 
 
@@ -155,14 +179,13 @@ def fig11_predefined(directory):
     fig, axes = panel_grid(len(panels), width=4.2, height=3.6)
     for ax, panel in zip(axes, panels):
         draw_boxes(ax, panel["boxes"])
-        if panel.get("reference_true") is not None:
-            ax.axhline(panel["reference_true"], color=REFERENCE, linestyle="--", linewidth=1,
-                       label="reference gait, ground truth")
-            ax.legend(loc="upper left", frameon=False)
+        reference_lines(ax, panel)
         ax.set_title(panel["title"])
         ax.set_ylabel("Forward displacement in 3 s (m)")
+        ax.axhline(0, color="#bbbbbb", linewidth=0.5, zorder=0)
     fig.suptitle("Fig. 11: predefined controllers against T-Resilience", y=1.0)
     fig.tight_layout()
+    figure_legend(fig, axes)
     save(fig, directory, "fig11_predefined")
 
 
@@ -186,6 +209,7 @@ def fig12_time(directory):
     shares.set_title("(a) Share of duration (median; no sensing time)")
     shares.legend(loc="upper center", bbox_to_anchor=(0.5, -0.28), ncol=2, frameon=False)
     draw_boxes(robot, [b["robot_box"] for b in bars])
+    robot.set_ylim(bottom=0)
     robot.set_ylabel("Experimental time (min)")
     robot.set_title("(b) Robot time per run")
     fig.suptitle("Fig. 12: robot time against optimization time, cases %s"

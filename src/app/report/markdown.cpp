@@ -26,6 +26,11 @@ const std::vector<std::optional<Variant>> kPaperColumns = {Variant{"local-search
                                                            Variant{"self-modeling", "tests"},
                                                            std::nullopt};
 
+// `text` as inline code (built with fmt: GCC 12 warns falsely on "lit" + std::string).
+std::string code(const std::string& text) {
+  return fmt::format("`{}`", text);
+}
+
 std::string column_label(const std::optional<Variant>& column) {
   return column ? variant_label(*column) : "Reference gait";
 }
@@ -47,7 +52,7 @@ std::string figure_block(const std::vector<FigureStatus>& figures, const std::st
 
 std::string header(const Campaign& campaign, const Analysis& a, const std::string& command) {
   std::string presets;
-  for (const std::string& p : a.presets) presets += (presets.empty() ? "" : ", ") + p;
+  for (const std::string& p : a.presets) presets.append(presets.empty() ? "" : ", ").append(p);
   std::string text = fmt::format(
       "# T-Resilience campaign report\n\n"
       "Made by `tres report` from the run directories under `{}` alone; regenerate with\n\n"
@@ -79,7 +84,7 @@ std::string runs_per_cell(const Campaign& campaign, const Analysis& a) {
   for (const std::string& g : a.groups) {
     const auto first = std::find_if(campaign.runs.begin(), campaign.runs.end(),
                                     [&](const RunRecord& r) { return r.group == g; });
-    std::vector<std::string> row = {g, "`" + first->damage + "`"};
+    std::vector<std::string> row = {g, code(first->damage)};
     for (const Variant& v : columns) {
       const auto cell = a.cells.find({g, v});
       row.push_back(cell == a.cells.end() ? kMissing : std::to_string(cell->second.runs()));
@@ -132,7 +137,7 @@ std::string fig9(const Analysis& a, const std::vector<FigureStatus>& figures) {
   if (!a.trajectories.empty()) {
     Rows rows;
     for (const TrajectoryPanel& p : a.trajectories)
-      rows.push_back({p.group, "`" + p.run.filename().string() + "`", fixed(p.distance, 3)});
+      rows.push_back({p.group, code(p.run.filename().string()), fixed(p.distance, 3)});
     text += markdown_table({"case", "median run", "distance (m)"}, rows) + "\n";
   }
   return text;
@@ -274,7 +279,7 @@ std::vector<std::string> duration_algorithms(const Analysis& a) {
 
 std::string groups_text(const std::vector<std::string>& groups) {
   std::string text;
-  for (const std::string& g : groups) text += (text.empty() ? "" : ", ") + g;
+  for (const std::string& g : groups) text.append(text.empty() ? "" : ", ").append(g);
   return text;
 }
 
@@ -421,7 +426,7 @@ std::string skipped(const Campaign& campaign) {
   Rows rows;
   for (const auto* list : {&campaign.unfinished, &campaign.unreadable})
     for (const SkippedRun& s : *list)
-      rows.push_back({"`" + fs::relative(s.directory, campaign.root).string() + "`", s.reason});
+      rows.push_back({code(fs::relative(s.directory, campaign.root).string()), s.reason});
   return text + markdown_table({"run directory", "status"}, rows);
 }
 

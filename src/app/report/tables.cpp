@@ -136,7 +136,7 @@ std::string predefined_csv(const Analysis& a) {
 std::string signed_rank_csv(const Analysis& a) {
   const SignedRankSummary& s = a.signed_rank;
   std::string cases;
-  for (const auto& [group, d] : s.differences) cases += (cases.empty() ? "" : " ") + group;
+  for (const auto& [group, d] : s.differences) cases.append(cases.empty() ? "" : " ").append(group);
   return csv_row({"cases", "n", "statistic", "p_value", "exact", "paper_p_value"}) +
          csv_row({cases, std::to_string(s.differences.size()), csv_number(s.statistic),
                   csv_number(s.p_value), s.exact ? "1" : "0", csv_number(paper::kSignedRankP)});

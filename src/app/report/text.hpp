@@ -35,11 +35,11 @@ inline std::string centimetres_text(const std::optional<double>& metres_or_cm, b
   return fmt::format("{:+.0f}", cm);
 }
 
-// A p-value: three decimals as the paper, scientific below 0.001.
+// A p-value: three significant digits (0.0625, not a rounded 0.062), scientific below 0.001.
 inline std::string p_text(const std::optional<double>& p) {
   if (!p) return kMissing;
   if (*p < 0.001) return fmt::format("{:.1e}", *p);
-  return fmt::format("{:.3f}", *p);
+  return fmt::format("{:.3g}", *p);
 }
 
 // Full precision for CSV files; empty for a missing value.
