@@ -12,6 +12,14 @@ add_library(tres_app STATIC
   robots.cpp
   render_command.cpp
   render_trial.cpp
+  report_command.cpp
+  report/analysis.cpp
+  report/campaign.cpp
+  report/figures.cpp
+  report/markdown.cpp
+  report/paper_values.cpp
+  report/report.cpp
+  report/tables.cpp
   validate_command.cpp
   rollout_json.cpp
   self_modeling_bindings.cpp
@@ -22,6 +30,14 @@ target_include_directories(tres_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tres_app PUBLIC tres_resilience tres_self_modeling tres_adaptation
   tres_protocol tres_hexapod tres_render tres_stats CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json TBB::tbb MPI::MPI_CXX)
+# tres report writes scripts/figures.py into every report: embed it at build time, and
+# reconfigure when it changes.
+set(TRES_FIGURES_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/figures.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRES_FIGURES_SCRIPT})
+file(READ ${TRES_FIGURES_SCRIPT} TRES_FIGURES_SCRIPT_TEXT)
+configure_file(report/figures_script.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/app/report/figures_script.hpp @ONLY)
+target_include_directories(tres_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # config.json and result.json record the version that wrote them.
 target_compile_definitions(tres_app PRIVATE TRES_VERSION="${PROJECT_VERSION}")
 

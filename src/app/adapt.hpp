@@ -96,7 +96,8 @@ struct AdaptOutcome {
 AdaptOutcome run_adapt(const AdaptOptions& options, const AdaptHooks& hooks = {});
 
 // Writes `path` whole or not at all: a temporary file, synced, renamed over it (signals
-// that would stop the program wait until it is done).
+// that would stop the program wait until it is done). Throws std::runtime_error with the
+// system's reason.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
 
 // The fields of result.json that depend on timing: all others are the same for the same

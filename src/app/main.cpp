@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   tres::app::add_self_modeling_command(app);
   tres::app::add_robot_server_command(app);
   tres::app::add_render_command(app);
+  tres::app::add_report_command(app);
   tres::app::add_summarize_command(app);
   tres::app::add_validate_command(app);
   try {
