@@ -7,6 +7,7 @@
 
 #include "app/campaign.hpp"
 #include "app/commands.hpp"
+#include "app/report/report.hpp"
 #include "core/error.hpp"
 
 namespace tres::app {
@@ -57,6 +58,12 @@ void add_campaign_command(CLI::App& app) {
     const CampaignOutcome mine = run_campaign(*o, cluster);
     const std::size_t failed = cluster.sum(mine.failed);
     cluster.barrier();
+    if (cluster.is_root()) {
+      const report::ReportOutcome written = report::write_report({o->out, std::nullopt});
+      fmt::print("report: {}\n", written.report.string());
+      if (written.plotting_failure)
+        fmt::print(stderr, "tres: figures not drawn: {}\n", *written.plotting_failure);
+    }
     if (failed > 0)
       throw std::runtime_error(fmt::format(
           "{} runs failed (their logs are in {}/logs); run the same command again to retry them",
