@@ -30,6 +30,7 @@ add_subdirectory(src/optimizer)
 add_subdirectory(src/regression)
 add_subdirectory(src/adaptation)
 add_subdirectory(src/resilience)
+add_subdirectory(src/baselines)
 # The hexapod: it knows nothing of algorithms.
 add_subdirectory(src/hexapod)
 # The program on top: the command line and the experiment harness.
@@ -37,7 +38,7 @@ add_subdirectory(src/app)
 
 # What tests and benchmarks link against.
 set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adaptation
-  tres_resilience tres_hexapod tres_app)
+  tres_resilience tres_baselines tres_hexapod tres_app)
 
 enable_testing()
 add_subdirectory(tests)

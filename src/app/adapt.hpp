@@ -1,8 +1,9 @@
 #pragma once
-// `tres adapt`: T-Resilience on the simulated damaged hexapod, as a library function so tests
-// can drive it. The harness owns the run directory (config.json, trials.jsonl, transfers.jsonl,
-// generations.csv, pareto.json, result.json; README.md, section "tres adapt") and the ground
-// truth; the algorithm sees only an adaptation::Robot and an adaptation::SelfModel.
+// `tres adapt`: an adaptation algorithm (T-Resilience or one of the paper's compared
+// algorithms, see adapt_algorithms.hpp) on the simulated damaged hexapod, as a library
+// function so tests can drive it. The harness owns the run directory (config.json,
+// trials.jsonl, result.json, and each algorithm's own files; README.md, section "tres adapt")
+// and the ground truth; the algorithm sees only an adaptation::Robot (and a self-model).
 #include <array>
 #include <cstdint>
 #include <cstdio>
@@ -11,10 +12,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "adaptation/robot.hpp"
+#include "baselines/local_search.hpp"
+#include "baselines/policy_gradient.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/simulated_robot.hpp"
@@ -23,8 +27,8 @@
 
 namespace tres::app {
 
-inline constexpr const char* kAlgorithm = "t-resilience";
-inline constexpr int kRunFormat = 1;  // version of the run directory's layout
+inline constexpr const char* kAlgorithm = "t-resilience";  // the default --algorithm
+inline constexpr int kRunFormat = 1;                       // version of the run directory's layout
 inline constexpr const char* kPresetNames = "paper | quick";
 
 // The one place presets are defined: "paper" is the paper's set-up (resilience::Params{}),
@@ -32,13 +36,29 @@ inline constexpr const char* kPresetNames = "paper | quick";
 // Throws core::InputError for any other name.
 resilience::Params preset_params(const std::string& preset);
 
+// The paper's two budgets (Table 5): "tests" (about 25 robot trials) and "time" (about the
+// running time of T-Resilience). Default "tests".
+inline constexpr const char* kBudgetNames = "tests | time";
+inline constexpr const char* kDefaultBudget = "tests";
+baselines::LocalSearchParams local_search_params(const std::string& budget);
+baselines::PolicyGradientParams policy_gradient_params(const std::string& budget);
+
+// Where `--algorithm predefined` reads its controllers unless --controllers is given
+// (produced by `tres predefined learn`, README "predefined controllers").
+inline constexpr const char* kDefaultPredefinedFile = "data/predefined-G.json";
+
 // What the command line asked. Unset fields come from the preset (new run) or from the run
 // directory (--resume, which accepts only `threads` besides itself).
 struct AdaptOptions {
+  std::optional<std::string> algorithm;  // default kAlgorithm
+  std::optional<std::string> budget;     // default kDefaultBudget
   std::optional<std::string> damage;
   std::optional<std::uint64_t> seed;
   std::optional<std::string> preset;
-  std::optional<long long> population, generations, transfer_every;
+  std::optional<long long> population, generations, transfer_every;  // t-resilience
+  std::optional<long long> trials;                                   // local-search
+  std::optional<long long> iterations, perturbations;                // policy-gradient
+  std::optional<std::string> controllers;                            // predefined: the file
   std::optional<double> reset_time;
   std::optional<std::string> out;
   std::optional<std::string> resume;
@@ -47,20 +67,32 @@ struct AdaptOptions {
 
 // Everything that fixes a run's outcome; config.json holds it.
 struct AdaptConfig {
+  std::string algorithm = kAlgorithm;
+  std::string budget = kDefaultBudget;
   std::string damage_given;  // as the user wrote it
   hexapod::Damage damage;
   std::uint64_t seed = 1;         // the algorithm's seed
   std::uint64_t sensor_seed = 0;  // the robot's sensor noise, derived from seed
-  std::string preset = "paper";
-  resilience::Params params;
+  std::string preset = "paper";   // t-resilience
+  resilience::Params params;      // t-resilience
+  baselines::LocalSearchParams local_search;
+  baselines::PolicyGradientParams policy_gradient;
+  std::string controllers_source;                   // predefined: the file they were read from
+  std::vector<adaptation::Parameters> controllers;  // reference: the gait; predefined: the file's
   hexapod::SensorSpec sensors;
   hexapod::OdeSettings physics;
   hexapod::MujocoSettings self_model;
   regression::NuSvrParams regression;
 };
 
+// The simulated robot of a run (damage, sensor seed, sensors and physics of `config`). Its
+// trials' ground truth goes to `truth`, which only the harness reads.
+std::unique_ptr<hexapod::SimulatedRobot> make_simulated_robot(const AdaptConfig& config,
+                                                              hexapod::GroundTruthLog& truth);
+
 // A new run's configuration; throws core::InputError naming the bad option.
 AdaptConfig new_run_config(const AdaptOptions& options);
+std::size_t planned_trials(const AdaptConfig& config);          // the run's exact robot trial count
 nlohmann::ordered_json config_json(const AdaptConfig& config);  // config.json's content
 // Throws core::InputError naming `what` (the file) and the missing or bad field.
 AdaptConfig config_from_json(const nlohmann::json& json, const std::string& what);

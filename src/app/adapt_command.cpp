@@ -1,9 +1,11 @@
-// tres adapt: T-Resilience on the damaged simulated robot (src/app/adapt.hpp does the work).
+// tres adapt: an adaptation algorithm on the damaged simulated robot (src/app/adapt.hpp does
+// the work).
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "app/adapt.hpp"
+#include "app/adapt_algorithms.hpp"
 #include "app/commands.hpp"
 
 namespace tres::app {
@@ -11,9 +13,10 @@ namespace {
 
 // Raw values from CLI11; only the options actually given become AdaptOptions fields.
 struct AdaptArguments {
-  std::string damage, preset, out, resume;
+  std::string algorithm, budget, damage, preset, out, resume, controllers;
   std::uint64_t seed = 1;
   long long population = 0, generations = 0, transfer_every = 0, threads = 0;
+  long long trials = 0, iterations = 0, perturbations = 0;
   double reset_time = 0;
 };
 
@@ -28,8 +31,16 @@ void add_adapt_command(CLI::App& app) {
   auto a = std::make_shared<AdaptArguments>();
   CLI::App* cmd = app.add_subcommand(
       "adapt",
-      "T-Resilience: find a new gait for the damaged robot in 25 + 1 robot trials (or continue "
-      "a stopped run with --resume)");
+      "Find a new gait for the damaged robot: T-Resilience (25 + 1 robot trials) or a compared "
+      "algorithm (or continue a stopped run with --resume)");
+  auto* algorithm = cmd->add_option(
+      "--algorithm", a->algorithm,
+      fmt::format("{} [{}]; self-modeling is not built yet", algorithm_names(), kAlgorithm));
+  auto* budget = cmd->add_option(
+      "--budget", a->budget,
+      "tests: about 25 robot trials (local-search 25, policy-gradient 2 iterations = 30); time: "
+      "about T-Resilience's running time (local-search 50, policy-gradient 4 iterations = 60); "
+      "paper's Table 5 [tests]");
   auto* damage =
       cmd->add_option("--damage", a->damage,
                       "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "
@@ -45,13 +56,24 @@ void add_adapt_command(CLI::App& app) {
                                  fmt::format("paper: {} (the paper's set-up); quick: {} (about a "
                                              "minute on two cores) [paper]",
                                              describe("paper"), describe("quick")));
-  auto* population = cmd->add_option("--population", a->population,
-                                     "Population size (at least 4; overrides the preset)");
+  auto* population =
+      cmd->add_option("--population", a->population,
+                      "t-resilience: population size (at least 4; overrides the preset)");
   auto* generations =
       cmd->add_option("--generations", a->generations, "Generations (overrides the preset)");
   auto* transfer_every = cmd->add_option(
       "--transfer-every", a->transfer_every,
       "A robot trial every this many generations, 1..generations (overrides the preset)");
+  auto* trials = cmd->add_option("--trials", a->trials,
+                                 "local-search: robot trials in all (overrides the budget)");
+  auto* iterations = cmd->add_option("--iterations", a->iterations,
+                                     "policy-gradient: iterations (overrides the budget)");
+  auto* perturbations = cmd->add_option("--perturbations", a->perturbations,
+                                        "policy-gradient: perturbations per iteration [15]");
+  auto* controllers =
+      cmd->add_option("--controllers", a->controllers,
+                      fmt::format("predefined: the controllers file (tres predefined learn) [{}]",
+                                  kDefaultPredefinedFile));
   auto* threads = cmd->add_option("--threads", a->threads,
                                   "Worker threads (0: all cores; the result is the same)");
   auto* out = cmd->add_option("--out", a->out,
@@ -63,12 +85,18 @@ void add_adapt_command(CLI::App& app) {
                                      "Robot time to put the robot back between trials [s] [10]");
   cmd->callback([=] {
     AdaptOptions o;
+    o.algorithm = given(algorithm, a->algorithm);
+    o.budget = given(budget, a->budget);
     o.damage = given(damage, a->damage);
     o.seed = given(seed, a->seed);
     o.preset = given(preset, a->preset);
     o.population = given(population, a->population);
     o.generations = given(generations, a->generations);
     o.transfer_every = given(transfer_every, a->transfer_every);
+    o.trials = given(trials, a->trials);
+    o.iterations = given(iterations, a->iterations);
+    o.perturbations = given(perturbations, a->perturbations);
+    o.controllers = given(controllers, a->controllers);
     o.reset_time = given(reset_time, a->reset_time);
     o.out = given(out, a->out);
     o.resume = given(resume, a->resume);

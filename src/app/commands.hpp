@@ -6,7 +6,9 @@ namespace tres::app {
 
 void add_adapt_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
 void add_model_command(CLI::App& app);
+void add_predefined_command(CLI::App& app);
 void add_summarize_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 

@@ -12,7 +12,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   tres::app::add_adapt_command(app);
   tres::app::add_eval_command(app);
+  tres::app::add_experiment_command(app);
   tres::app::add_model_command(app);
+  tres::app::add_predefined_command(app);
   tres::app::add_summarize_command(app);
   tres::app::add_validate_command(app);
   try {

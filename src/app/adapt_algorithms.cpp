@@ -1,0 +1,619 @@
+#include "app/adapt_algorithms.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "app/hexapod_bindings.hpp"
+#include "app/progress.hpp"
+#include "baselines/trials.hpp"
+#include "core/error.hpp"
+#include "core/parse.hpp"
+#include "hexapod/controller.hpp"
+#include "hexapod/mujoco_self_model.hpp"
+
+namespace tres::app {
+namespace fs = std::filesystem;
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+void confirm_journal(const adaptation::JournaledRobot& journal, std::size_t made,
+                     const fs::path& directory) {
+  if (journal.replayed() < journal.opened_with())
+    throw core::InputError(fmt::format(
+        "{} holds {} trials but this run made only {}: the journal belongs to another run",
+        (directory / "trials.jsonl").string(), journal.opened_with(), made));
+}
+
+adaptation::Parameters reference_parameters() {
+  const auto& gait = hexapod::reference_gait().parameters;
+  return adaptation::Parameters(gait.begin(), gait.end());
+}
+
+namespace {
+
+constexpr const char* kTransfersFile = "transfers.jsonl";
+constexpr const char* kGenerationsFile = "generations.csv";
+constexpr const char* kParetoFile = "pareto.json";
+constexpr const char* kGenerationsHeader =
+    "generation,trials,best_self_performance,best_predicted_discrepancy,evaluations,cache_hits,"
+    "elapsed_s";
+constexpr int kLevels = 5;  // the controller's grid, for the short form
+
+std::size_t at_least(const std::optional<long long>& value, std::size_t preset, const char* option,
+                     long long minimum) {
+  if (!value) return preset;
+  if (*value < minimum)
+    throw core::InputError(fmt::format("{} must be at least {} (got {})", option, minimum, *value));
+  return static_cast<std::size_t>(*value);
+}
+
+ordered_json no_fields(const AdaptConfig&) {
+  return ordered_json::object();
+}
+
+// =======================================================================================
+// T-Resilience
+
+void configure_t_resilience(const AdaptOptions& o, AdaptConfig& config) {
+  config.preset = o.preset.value_or("paper");
+  config.params = preset_params(config.preset);
+  config.params.population = at_least(o.population, config.params.population, "--population", 4);
+  config.params.generations =
+      at_least(o.generations, config.params.generations, "--generations", 1);
+  config.params.transfer_every =
+      at_least(o.transfer_every, config.params.transfer_every, "--transfer-every", 1);
+  if (config.params.transfer_every > config.params.generations)
+    throw core::InputError(fmt::format(
+        "--transfer-every ({}) must not exceed --generations ({}): there would be no transfer "
+        "during the run",
+        config.params.transfer_every, config.params.generations));
+  resilience::validate(config.params);
+}
+
+std::size_t t_resilience_trials(const AdaptConfig& c) {
+  return resilience::planned_trials(c.params);
+}
+
+ordered_json t_resilience_head(const AdaptConfig& c) {
+  ordered_json j;
+  j["preset"] = c.preset;
+  j["params"] = {{"population", c.params.population},
+                 {"generations", c.params.generations},
+                 {"transfer_every", c.params.transfer_every},
+                 {"levels", c.params.levels},
+                 {"mutation_probability", c.params.mutation_probability},
+                 {"transferable_threshold", c.params.transferable_threshold}};
+  return j;
+}
+
+ordered_json t_resilience_tail(const AdaptConfig& c) {
+  ordered_json j;
+  j["self_model"] = {{"engine", "mujoco"},
+                     {"timestep", c.self_model.timestep},
+                     {"servo_velocity_gain", c.self_model.servo_velocity_gain}};
+  j["regression"] = {{"type", "linear-nu-svr"},
+                     {"descriptor", "foot contacts, 6 x 100"},
+                     {"nu", c.regression.nu},
+                     {"c", c.regression.c},
+                     {"tolerance", c.regression.tolerance},
+                     {"cache_mb", c.regression.cache_mb},
+                     {"shrinking", c.regression.shrinking}};
+  return j;
+}
+
+void read_t_resilience(const ConfigReader& r, AdaptConfig& c) {
+  c.preset = r.get<std::string>("preset");
+  c.params.population = r.get<std::size_t>("params.population");
+  c.params.generations = r.get<std::size_t>("params.generations");
+  c.params.transfer_every = r.get<std::size_t>("params.transfer_every");
+  c.params.levels = r.get<int>("params.levels");
+  c.params.mutation_probability = r.get<double>("params.mutation_probability");
+  c.params.transferable_threshold = r.get<double>("params.transferable_threshold");
+  resilience::validate(c.params);
+  c.self_model.timestep = r.get<double>("self_model.timestep");
+  c.self_model.servo_velocity_gain = r.get<double>("self_model.servo_velocity_gain");
+  c.regression.nu = r.get<double>("regression.nu");
+  c.regression.c = r.get<double>("regression.c");
+  c.regression.tolerance = r.get<double>("regression.tolerance");
+  c.regression.cache_mb = r.get<double>("regression.cache_mb");
+  c.regression.shrinking = r.get<bool>("regression.shrinking");
+}
+
+std::string t_resilience_header(const AdaptConfig& config) {
+  const std::size_t planned = resilience::planned_trials(config.params);
+  return fmt::format(
+      ", preset {}\n  population {}, {} generations, a robot trial every {} generations: {} "
+      "trials ({} + the final choice)",
+      config.preset, config.params.population, config.params.generations,
+      config.params.transfer_every, planned, planned - 1);
+}
+
+class Harness final : public resilience::Observer {
+ public:
+  Harness(const AdaptConfig& config, const fs::path& dir, const adaptation::JournaledRobot& journal,
+          std::FILE* out)
+      : config_(config),
+        journal_(journal),
+        out_(out),
+        tty_(out && ::isatty(::fileno(out))),
+        planned_(resilience::planned_trials(config.params)),
+        generations_(dir / kGenerationsFile, std::string(kGenerationsHeader)),
+        transfers_(dir / kTransfersFile, std::nullopt),
+        start_(std::chrono::steady_clock::now()) {
+    // Nothing to confirm in an empty journal: regenerate at once.
+    if (journal.opened_with() == 0) commit();
+  }
+
+  void on_generation(const resilience::GenerationReport& r) override {
+    const double elapsed = seconds();
+    const bool finite = std::isfinite(r.best_self_performance);
+    generations_.add(fmt::format(
+        "{},{},{},{},{},{},{:.3f}", r.generation, r.trials,
+        finite ? fmt::format("{}", r.best_self_performance) : "",
+        r.best_predicted_discrepancy ? fmt::format("{}", *r.best_predicted_discrepancy) : "",
+        r.evaluations, r.cache_hits, elapsed));
+    if (!out_) return;
+    last_ = r;
+    const std::size_t step = std::max<std::size_t>(1, r.generations / 10);
+    if (tty_) {
+      if (elapsed - last_draw_ < 0.1 && r.generation != r.generations) return;
+      last_draw_ = elapsed;
+      fmt::print(out_, "\r{}\x1b[K", progress_line(r, elapsed));
+      drawn_ = true;
+    } else if (r.generation % step == 0 || r.generation == r.generations) {
+      fmt::print(out_, "{}\n", progress_line(r, elapsed));
+    }
+    std::fflush(out_);
+  }
+
+  void on_transfer(const resilience::Transfer& t) override {
+    ordered_json line;
+    line["trial_id"] = t.trial_id;
+    line["generation"] = t.generation;
+    line["controller"] = t.parameters;
+    line["self_performance"] = t.self_performance;
+    line["predicted_discrepancy"] = optional_json(t.predicted_discrepancy);
+    line["performance"] = optional_json(t.measurement.performance);
+    line["lost_reason"] = t.measurement.lost_reason;
+    line["discrepancy"] = optional_json(t.discrepancy);
+    line["final_choice"] = t.final_choice;
+    transfers_.add(line.dump());
+    // The journal has now confirmed every trial it held: this is the run it belongs to.
+    if (t.trial_id >= journal_.opened_with()) commit();
+    if (!out_) return;
+    const bool replayed = t.trial_id <= journal_.opened_with();
+    std::string text =
+        fmt::format("{} {:>2}/{} gen {:>4}  {}  F_self {:+.3f}", t.final_choice ? "final" : "trial",
+                    t.trial_id, planned_, t.generation,
+                    short_form(t.parameters, config_.params.levels), t.self_performance);
+    text += t.predicted_discrepancy ? fmt::format("  predicted {:.3f}", *t.predicted_discrepancy)
+                                    : std::string("  predicted -");
+    if (t.measurement.performance)
+      text += fmt::format("  estimate {:+.3f}  discrepancy {:.3f}", *t.measurement.performance,
+                          *t.discrepancy);
+    else
+      text += fmt::format("  lost: {}", t.measurement.lost_reason);
+    if (replayed) text += "  (from journal)";
+    if (tty_ && drawn_) {
+      fmt::print(out_, "\r{}\x1b[K\n", text);
+      if (last_) {
+        last_->trials = t.trial_id;
+        fmt::print(out_, "{}\x1b[K", progress_line(*last_, seconds()));
+      }
+    } else {
+      fmt::print(out_, "{}\n", text);
+    }
+    std::fflush(out_);
+  }
+
+  // Ends the progress line on a terminal.
+  void finish_line() {
+    if (out_ && tty_ && drawn_) fmt::print(out_, "\n");
+    drawn_ = false;
+  }
+
+  void commit() {
+    generations_.commit();
+    transfers_.commit();
+  }
+  bool committed() const { return generations_.committed(); }
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::string progress_line(const resilience::GenerationReport& r, double elapsed) const {
+    const double rate = elapsed > 0 ? r.evaluations / elapsed : 0;
+    const double eta =
+        r.generation > 0 ? elapsed / r.generation * (r.generations - r.generation) : 0;
+    return fmt::format(
+        "gen {:>4}/{}  trials {:>2}/{}  best F_self {:+.3f}  best predicted discrepancy {}  "
+        "{:.0f} eval/s  ETA {}",
+        r.generation, r.generations, r.trials, planned_, r.best_self_performance,
+        r.best_predicted_discrepancy ? fmt::format("{:.3f}", *r.best_predicted_discrepancy) : "-",
+        rate, clock_text(eta));
+  }
+
+  const AdaptConfig& config_;
+  const adaptation::JournaledRobot& journal_;
+  std::FILE* out_;
+  bool tty_;
+  std::size_t planned_;
+  DerivedFile generations_, transfers_;
+  std::chrono::steady_clock::time_point start_;
+  std::optional<resilience::GenerationReport> last_;
+  double last_draw_ = -1;
+  bool drawn_ = false;
+};
+
+ordered_json pareto_json(const resilience::Result& result) {
+  ordered_json pareto = ordered_json::array();
+  for (const resilience::ParetoEntry& e : result.pareto)
+    pareto.push_back({{"controller", e.parameters},
+                      {"self_performance", e.self_performance},
+                      {"predicted_discrepancy", optional_json(e.predicted_discrepancy)}});
+  return pareto;
+}
+
+AlgorithmOutcome run_t_resilience(RunContext& run) {
+  const AdaptConfig& config = run.config;
+  const hexapod::MujocoHexapod model(hexapod::paper_hexapod(), {}, config.self_model);
+  const HexapodSelfModel self_model(model);
+  regression::LinearNuSvr regression(config.regression);
+  Harness harness(config, run.directory, run.robot, run.out);
+  resilience::Result result;
+  try {
+    result =
+        resilience::run(config.params, self_model, run.robot, regression, config.seed, &harness);
+  } catch (...) {
+    harness.finish_line();
+    throw;
+  }
+  harness.finish_line();
+  confirm_journal(run.robot, result.transfers.size(), run.directory);
+  harness.commit();
+
+  AlgorithmOutcome outcome;
+  outcome.best = result.best;
+  outcome.best_measured = result.best_measured;
+  outcome.best_trial = result.best_trial;
+  outcome.trials = result.transfers.size();
+  outcome.robot_time = result.robot_time;
+  outcome.settings["preset"] = config.preset;
+  outcome.settings["population"] = config.params.population;
+  outcome.settings["generations"] = config.params.generations;
+  outcome.settings["transfer_every"] = config.params.transfer_every;
+  const resilience::Transfer& best = result.transfers.at(result.best_trial - 1);
+  const resilience::Transfer& final_transfer = result.transfers.back();
+  outcome.about_best["self_performance"] = best.self_performance;
+  outcome.details["final_choice"] = {
+      {"trial_id", final_transfer.trial_id},
+      {"controller", final_transfer.parameters},
+      {"self_performance", final_transfer.self_performance},
+      {"predicted_discrepancy", optional_json(final_transfer.predicted_discrepancy)},
+      {"measured_displacement", optional_json(final_transfer.measurement.performance)}};
+  outcome.details["pareto_size"] = result.pareto.size();
+  outcome.details["evaluations"] = result.evaluations;
+  outcome.details["cache_hits"] = result.cache_hits;
+  outcome.files.emplace_back(kParetoFile, pareto_json(result).dump(2) + "\n");
+  return outcome;
+}
+
+// =======================================================================================
+// The compared algorithms: every trial on a line, the common outcome from baselines::Result.
+
+class TrialPrinter final : public baselines::Observer {
+ public:
+  TrialPrinter(const adaptation::JournaledRobot& journal, std::FILE* out, std::size_t planned,
+               std::size_t per_iteration = 0)
+      : journal_(journal), out_(out), planned_(planned), per_iteration_(per_iteration) {}
+
+  void on_trial(const baselines::Trial& t) override {
+    if (t.new_best) best_ = t.measurement.performance;
+    if (!out_) return;
+    std::string text = fmt::format("trial {:>2}/{}", t.trial_id, planned_);
+    if (per_iteration_ > 0)
+      text += fmt::format("  iteration {}/{}", (t.trial_id - 1) / per_iteration_ + 1,
+                          planned_ / per_iteration_);
+    text += fmt::format("  {}", short_form(t.parameters, kLevels));
+    text += t.measurement.performance
+                ? fmt::format("  estimate {:+.3f}", *t.measurement.performance)
+                : fmt::format("  lost: {}", t.measurement.lost_reason);
+    text += fmt::format("  best {}", best_ ? fmt::format("{:+.3f}", *best_) : std::string("-"));
+    if (t.new_best) text += " (new)";
+    if (t.trial_id <= journal_.opened_with()) text += "  (from journal)";
+    fmt::print(out_, "{}\n", text);
+    std::fflush(out_);
+  }
+
+ private:
+  const adaptation::JournaledRobot& journal_;
+  std::FILE* out_;
+  std::size_t planned_, per_iteration_;
+  std::optional<double> best_;
+};
+
+AlgorithmOutcome common_outcome(const baselines::Result& result) {
+  AlgorithmOutcome outcome;
+  outcome.best = result.best;
+  outcome.best_measured = result.best_measured;
+  outcome.best_trial = result.best_trial;
+  outcome.trials = result.trials.size();
+  outcome.robot_time = result.robot_time;
+  return outcome;
+}
+
+void finish_baseline(RunContext& run, const baselines::Result& result) {
+  confirm_journal(run.robot, result.trials.size(), run.directory);
+}
+
+// ---- local search
+
+void configure_local_search(const AdaptOptions& o, AdaptConfig& config) {
+  config.local_search = local_search_params(config.budget);
+  config.local_search.trials = at_least(o.trials, config.local_search.trials, "--trials", 1);
+  baselines::validate(config.local_search);
+}
+std::size_t local_search_trials(const AdaptConfig& c) {
+  return baselines::planned_trials(c.local_search);
+}
+ordered_json local_search_head(const AdaptConfig& c) {
+  ordered_json j;
+  j["params"] = {{"trials", c.local_search.trials},
+                 {"levels", c.local_search.levels},
+                 {"step", c.local_search.step}};
+  return j;
+}
+void read_local_search(const ConfigReader& r, AdaptConfig& c) {
+  c.local_search.trials = r.get<std::size_t>("params.trials");
+  c.local_search.levels = r.get<int>("params.levels");
+  c.local_search.step = r.get<double>("params.step");
+  baselines::validate(c.local_search);
+}
+std::string local_search_header(const AdaptConfig& c) {
+  return fmt::format(
+      ", budget {}\n  {} trials: a random controller, then perturbations of the best "
+      "(deviations of -{}, 0, +{} per parameter)",
+      c.budget, c.local_search.trials, c.local_search.step, c.local_search.step);
+}
+AlgorithmOutcome run_local_search(RunContext& run) {
+  TrialPrinter printer(run.robot, run.out, local_search_trials(run.config));
+  const baselines::LocalSearchResult result =
+      baselines::local_search(run.config.local_search, hexapod::kControllerParameters, run.robot,
+                              run.config.seed, &printer);
+  finish_baseline(run, result);
+  AlgorithmOutcome outcome = common_outcome(result);
+  outcome.details["accepted_trials"] = result.accepted;
+  return outcome;
+}
+
+// ---- policy gradient
+
+void configure_policy_gradient(const AdaptOptions& o, AdaptConfig& config) {
+  config.policy_gradient = policy_gradient_params(config.budget);
+  auto& p = config.policy_gradient;
+  p.iterations = at_least(o.iterations, p.iterations, "--iterations", 1);
+  p.perturbations = at_least(o.perturbations, p.perturbations, "--perturbations", 1);
+  baselines::validate(p);
+}
+std::size_t policy_gradient_trials(const AdaptConfig& c) {
+  return baselines::planned_trials(c.policy_gradient);
+}
+ordered_json policy_gradient_head(const AdaptConfig& c) {
+  const auto& p = c.policy_gradient;
+  ordered_json j;
+  j["params"] = {{"iterations", p.iterations},
+                 {"perturbations", p.perturbations},
+                 {"levels", p.levels},
+                 {"step", p.step}};
+  return j;
+}
+void read_policy_gradient(const ConfigReader& r, AdaptConfig& c) {
+  auto& p = c.policy_gradient;
+  p.iterations = r.get<std::size_t>("params.iterations");
+  p.perturbations = r.get<std::size_t>("params.perturbations");
+  p.levels = r.get<int>("params.levels");
+  p.step = r.get<double>("params.step");
+  baselines::validate(p);
+}
+std::string policy_gradient_header(const AdaptConfig& c) {
+  const auto& p = c.policy_gradient;
+  return fmt::format(", budget {}\n  {} iterations of {} perturbations: {} trials", c.budget,
+                     p.iterations, p.perturbations, baselines::planned_trials(p));
+}
+AlgorithmOutcome run_policy_gradient(RunContext& run) {
+  const auto& p = run.config.policy_gradient;
+  TrialPrinter printer(run.robot, run.out, baselines::planned_trials(p), p.perturbations);
+  const baselines::PolicyGradientResult result = baselines::policy_gradient(
+      p, hexapod::kControllerParameters, run.robot, run.config.seed, &printer);
+  finish_baseline(run, result);
+  AlgorithmOutcome outcome = common_outcome(result);
+  ordered_json iterations = ordered_json::array();
+  for (const baselines::PolicyIteration& i : result.iterations)
+    iterations.push_back(
+        {{"controller", i.controller}, {"trials", i.trials}, {"updated", i.updated}});
+  outcome.details["iterations"] = iterations;
+  outcome.details["final_controller"] = result.final_controller;
+  return outcome;
+}
+
+// ---- reference gait and predefined controllers: tried once each, no adaptation
+
+ordered_json controllers_head(const AdaptConfig& c) {
+  ordered_json j;
+  if (!c.controllers_source.empty()) j["source"] = c.controllers_source;
+  j["params"] = {{"controllers", c.controllers}};
+  return j;
+}
+std::size_t controllers_trials(const AdaptConfig& c) {
+  return c.controllers.size();
+}
+std::vector<adaptation::Parameters> read_controller_list(const json& list,
+                                                         const std::string& what) {
+  if (!list.is_array() || list.empty())
+    throw core::InputError(fmt::format("{}: not a non-empty list of controllers", what));
+  std::vector<adaptation::Parameters> controllers;
+  for (const json& item : list) {
+    if (!item.is_array())
+      throw core::InputError(fmt::format("{}: a controller is not a list of numbers", what));
+    adaptation::Parameters p;
+    for (const json& value : item) {
+      if (!value.is_number())
+        throw core::InputError(fmt::format("{}: a controller value is not a number", what));
+      p.push_back(value.get<double>());
+    }
+    try {
+      to_controller(p);  // 24 values in [0, 1]
+    } catch (const core::InputError& e) {
+      throw core::InputError(
+          fmt::format("{}: controller {}: {}", what, controllers.size() + 1, e.what()));
+    }
+    controllers.push_back(std::move(p));
+  }
+  return controllers;
+}
+void read_controllers(const ConfigReader& r, AdaptConfig& c) {
+  c.controllers = read_controller_list(r.get<json>("params.controllers"), "params.controllers");
+  if (c.algorithm == "predefined") c.controllers_source = r.get<std::string>("source");
+}
+AlgorithmOutcome run_controllers(RunContext& run) {
+  TrialPrinter printer(run.robot, run.out, run.config.controllers.size());
+  const baselines::Result result =
+      baselines::try_controllers(run.robot, run.config.controllers, &printer);
+  finish_baseline(run, result);
+  AlgorithmOutcome outcome = common_outcome(result);
+  if (run.config.algorithm == "predefined") {
+    ordered_json candidates = ordered_json::array();
+    for (const baselines::Trial& t : result.trials)
+      candidates.push_back({{"trial_id", t.trial_id},
+                            {"controller", t.parameters},
+                            {"measured_displacement", optional_json(t.measurement.performance)},
+                            {"lost_reason", t.measurement.lost_reason}});
+    outcome.details["candidates"] = candidates;
+  }
+  return outcome;
+}
+
+void configure_reference(const AdaptOptions&, AdaptConfig& config) {
+  config.controllers = {reference_parameters()};
+}
+std::string reference_header(const AdaptConfig&) {
+  return "\n  one trial of the reference tripod gait (appendix C), no adaptation";
+}
+
+void configure_predefined(const AdaptOptions& o, AdaptConfig& config) {
+  config.controllers_source = o.controllers.value_or(kDefaultPredefinedFile);
+  config.controllers = read_controllers_file(config.controllers_source);
+}
+std::string predefined_header(const AdaptConfig& c) {
+  return fmt::format(
+      "\n  {} predefined controllers from {}, each tried once; the best measured is the result",
+      c.controllers.size(), c.controllers_source);
+}
+
+// ---- Bongard's self-modeling: a slot for the code being built on branch wip-selfmodel
+
+[[noreturn]] void self_modeling_not_built() {
+  throw core::InputError(
+      "--algorithm self-modeling (Bongard's self-modeling, appendix D.3) is not built yet; use "
+      "t-resilience, local-search, policy-gradient, reference or predefined");
+}
+void configure_self_modeling(const AdaptOptions&, AdaptConfig&) {
+  self_modeling_not_built();
+}
+std::size_t self_modeling_trials(const AdaptConfig& c) {
+  return c.budget == "tests" ? 25 : 11;  // Table 5: actions on the robot
+}
+void read_self_modeling(const ConfigReader&, AdaptConfig&) {
+  self_modeling_not_built();
+}
+std::string self_modeling_header(const AdaptConfig&) {
+  return "";
+}
+AlgorithmOutcome run_self_modeling(RunContext&) {
+  self_modeling_not_built();
+}
+
+}  // namespace
+
+std::vector<adaptation::Parameters> read_controllers_file(const std::string& path) {
+  if (!fs::exists(path))
+    throw core::InputError(fmt::format(
+        "--controllers '{}': there is no such file (make it with: tres predefined learn --out {})",
+        path, path));
+  const json file = core::read_json_file(path, "predefined controllers");
+  if (!file.is_object() || !file.contains("controllers") || !file["controllers"].is_array())
+    throw core::InputError(
+        fmt::format("{}: not a predefined-controllers file (no list 'controllers')", path));
+  json list = json::array();
+  for (const json& entry : file["controllers"]) {
+    if (!entry.is_object() || !entry.contains("controller"))
+      throw core::InputError(
+          fmt::format("{}: an entry of 'controllers' has no 'controller'", path));
+    list.push_back(entry["controller"]);
+  }
+  return read_controller_list(list, path);
+}
+
+const std::vector<Algorithm>& algorithms() {
+  static const std::vector<Algorithm> table = {
+      {kAlgorithm, "T-Resilience", configure_t_resilience, t_resilience_trials, t_resilience_head,
+       t_resilience_tail, read_t_resilience, t_resilience_header, run_t_resilience},
+      {"local-search", "stochastic local search", configure_local_search, local_search_trials,
+       local_search_head, no_fields, read_local_search, local_search_header, run_local_search},
+      {"policy-gradient", "policy gradient (Kohl & Stone)", configure_policy_gradient,
+       policy_gradient_trials, policy_gradient_head, no_fields, read_policy_gradient,
+       policy_gradient_header, run_policy_gradient},
+      {"self-modeling", "self-modeling (Bongard)", configure_self_modeling, self_modeling_trials,
+       no_fields, no_fields, read_self_modeling, self_modeling_header, run_self_modeling},
+      {"reference", "reference gait", configure_reference, controllers_trials, controllers_head,
+       no_fields, read_controllers, reference_header, run_controllers},
+      {"predefined", "predefined controllers", configure_predefined, controllers_trials,
+       controllers_head, no_fields, read_controllers, predefined_header, run_controllers},
+  };
+  return table;
+}
+
+std::string algorithm_names() {
+  std::string names;
+  for (const Algorithm& a : algorithms())
+    names += (names.empty() ? "" : " | ") + std::string(a.name);
+  return names;
+}
+
+const Algorithm& find_algorithm(const std::string& name) {
+  for (const Algorithm& a : algorithms())
+    if (name == a.name) return a;
+  throw core::InputError(
+      fmt::format("--algorithm '{}' is not an algorithm: use one of {}", name, algorithm_names()));
+}
+
+void refuse_foreign_options(const AdaptOptions& o, const std::string& algorithm) {
+  struct Owned {
+    bool given;
+    const char* option;
+    const char* owner;
+  };
+  const Owned owned[] = {
+      {o.preset.has_value(), "--preset", kAlgorithm},
+      {o.population.has_value(), "--population", kAlgorithm},
+      {o.generations.has_value(), "--generations", kAlgorithm},
+      {o.transfer_every.has_value(), "--transfer-every", kAlgorithm},
+      {o.trials.has_value(), "--trials", "local-search"},
+      {o.iterations.has_value(), "--iterations", "policy-gradient"},
+      {o.perturbations.has_value(), "--perturbations", "policy-gradient"},
+      {o.controllers.has_value(), "--controllers", "predefined"},
+  };
+  for (const Owned& item : owned)
+    if (item.given && algorithm != item.owner)
+      throw core::InputError(fmt::format("{} applies to --algorithm {} only, not to {}",
+                                         item.option, item.owner, algorithm));
+}
+
+}  // namespace tres::app

@@ -1,0 +1,81 @@
+#pragma once
+// The algorithms of `tres adapt`, one small adapter each: how its options and budget become
+// its configuration, what config.json records of it, how many robot trials it makes, and how
+// it runs on the harness's journaled robot. The harness (adapt.cpp) does everything common:
+// the run directory, resume, ground truth, result.json. Adding an algorithm = one entry in
+// algorithms() (adapt_algorithms.cpp) and one run function.
+#include <cstddef>
+#include <cstdio>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "adaptation/journal.hpp"
+#include "app/adapt.hpp"
+#include "app/run_directory.hpp"
+
+namespace tres::app {
+
+// What an adapter has to work with during a run.
+struct RunContext {
+  const AdaptConfig& config;
+  const std::filesystem::path& directory;
+  adaptation::JournaledRobot& robot;  // the algorithm's only way to the robot
+  std::FILE* out;                     // progress; nullptr: nowhere
+};
+
+// What every algorithm returns; the harness adds ground truth and writes result.json as
+// algorithm, damage, seed, budget, <settings>, trials, planned_trials, robot_time_s,
+// controller, best_trial, <about_best>, measured_displacement, true_displacement,
+// reference_true_displacement, <details>, tres_version and the timing fields.
+struct AlgorithmOutcome {
+  adaptation::Parameters best;          // the tried controller with the best measurement
+  std::optional<double> best_measured;  // its on-board estimate; empty when all were lost
+  std::uint64_t best_trial = 0;
+  std::size_t trials = 0;  // robot trials made
+  double robot_time = 0;   // their durations' sum [s]
+  nlohmann::ordered_json settings = nlohmann::ordered_json::object();
+  nlohmann::ordered_json about_best = nlohmann::ordered_json::object();
+  nlohmann::ordered_json details = nlohmann::ordered_json::object();
+  std::vector<std::pair<std::string, std::string>> files;  // extra files: name, content
+};
+
+struct Algorithm {
+  const char* name;
+  const char* title;  // for the header line
+  // Fills the algorithm's part of a new run's config from the options (core::InputError
+  // naming the bad option).
+  void (*configure)(const AdaptOptions&, AdaptConfig&);
+  std::size_t (*planned_trials)(const AdaptConfig&);
+  // config.json: fields after "budget" (at least "params") and after "robot".
+  nlohmann::ordered_json (*config_head)(const AdaptConfig&);
+  nlohmann::ordered_json (*config_tail)(const AdaptConfig&);
+  void (*read_config)(const ConfigReader&, AdaptConfig&);  // the inverse of both
+  std::string (*header)(const AdaptConfig&);               // second line of the progress header
+  AlgorithmOutcome (*run)(RunContext&);
+};
+
+const std::vector<Algorithm>& algorithms();
+// core::InputError listing the known names when there is no such algorithm.
+const Algorithm& find_algorithm(const std::string& name);
+std::string algorithm_names();  // "t-resilience | local-search | ..."
+
+// Throws core::InputError when the journal holds more trials than the run made (it belongs to
+// another run).
+void confirm_journal(const adaptation::JournaledRobot& journal, std::size_t made,
+                     const std::filesystem::path& directory);
+
+// The options that belong to one algorithm only: giving one with another algorithm is an
+// error naming both.
+void refuse_foreign_options(const AdaptOptions& options, const std::string& algorithm);
+
+// The reference gait of the hexapod as parameters (appendix C).
+adaptation::Parameters reference_parameters();
+// Reads a predefined-controllers file (`tres predefined learn`), core::InputError naming it.
+std::vector<adaptation::Parameters> read_controllers_file(const std::string& path);
+
+}  // namespace tres::app

@@ -1,0 +1,118 @@
+#include "app/run_directory.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <csignal>
+#include <stdexcept>
+
+#include "core/clock.hpp"
+
+namespace tres::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+// While alive, SIGINT, SIGTERM and SIGHUP wait: a file being replaced is never left half
+// done by Ctrl-C. The signal is delivered (default action) when the guard ends.
+class DeferSignals {
+ public:
+  DeferSignals() {
+    pending_ = 0;
+    struct sigaction deferring {};
+    deferring.sa_handler = [](int signal) { pending_ = signal; };
+    sigemptyset(&deferring.sa_mask);
+    for (std::size_t i = 0; i < kSignals.size(); ++i)
+      sigaction(kSignals[i], &deferring, &previous_[i]);
+  }
+  ~DeferSignals() {
+    for (std::size_t i = 0; i < kSignals.size(); ++i)
+      sigaction(kSignals[i], &previous_[i], nullptr);
+    if (pending_) std::raise(pending_);
+  }
+  DeferSignals(const DeferSignals&) = delete;
+  DeferSignals& operator=(const DeferSignals&) = delete;
+
+ private:
+  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
+  static inline volatile std::sig_atomic_t pending_ = 0;
+  std::array<struct sigaction, 3> previous_{};
+};
+
+void sync_directory(const fs::path& directory) {
+  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void write_atomically(const fs::path& path, const std::string& text) {
+  const DeferSignals defer;
+  fs::path temporary = path;
+  temporary += ".tmp";
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(core::system_error_text("cannot create", temporary));
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      ::close(fd);
+      throw std::runtime_error(core::system_error_text("cannot write", temporary));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw std::runtime_error(core::system_error_text("cannot write", temporary));
+  if (::rename(temporary.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(core::system_error_text("cannot rename to", path));
+  sync_directory(path.has_parent_path() ? path.parent_path() : fs::path("."));
+}
+
+bool empty_directory(const fs::path& path) {
+  return fs::is_directory(path) && fs::directory_iterator(path) == fs::directory_iterator();
+}
+
+std::string file_name_part(const std::string& damage) {
+  std::string text = damage.ends_with(".json") ? fs::path(damage).stem().string() : damage;
+  for (char& c : text)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '+' &&
+        c != '_')
+      c = '_';
+  if (text.size() > 60) text.resize(60);
+  if (text.empty() || text.front() == '.' || text.front() == '-') text = "_" + text;
+  return text;
+}
+
+fs::path create_run_directory(const std::optional<std::string>& out, const std::string& base_name) {
+  if (out) {
+    const fs::path dir = *out;
+    if (fs::exists(dir)) {
+      if (!empty_directory(dir))
+        throw core::InputError(fmt::format(
+            "--out '{}' exists and is not an empty directory: choose a new one, or continue "
+            "that run with --resume",
+            dir.string()));
+    } else {
+      std::error_code error;
+      fs::create_directories(dir, error);
+      if (error)
+        throw core::InputError(
+            fmt::format("--out '{}': cannot create it ({})", dir.string(), error.message()));
+    }
+    return dir;
+  }
+  const std::string base = "runs/" + base_name;
+  fs::create_directories("runs");
+  for (int attempt = 1;; ++attempt) {
+    const fs::path dir = attempt == 1 ? base : fmt::format("{}-{}", base, attempt);
+    if (fs::create_directory(dir)) return dir;
+  }
+}
+
+}  // namespace tres::app
