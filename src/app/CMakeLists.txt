@@ -1,11 +1,13 @@
 add_library(tres_app STATIC
   adapt.cpp
   adapt_algorithms.cpp
+  appendix_e.cpp
   adapt_command.cpp
   controller_source.cpp
   eval_command.cpp
   hexapod_bindings.cpp
   model_command.cpp
+  predefined.cpp
   predefined_command.cpp
   experiment_command.cpp
   progress.cpp

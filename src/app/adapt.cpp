@@ -217,6 +217,23 @@ std::unique_ptr<hexapod::SimulatedRobot> make_simulated_robot(const AdaptConfig&
 
 namespace {
 
+std::optional<double> true_distance(const hexapod::GroundTruthLog& log) {
+  const auto* rollout = std::get_if<hexapod::Rollout>(&log.last().outcome);
+  return rollout ? std::optional(rollout->x_displacement) : std::nullopt;
+}
+
+}  // namespace
+
+std::optional<double> true_displacement(const AdaptConfig& config,
+                                        const adaptation::Parameters& parameters,
+                                        std::uint64_t trial_id) {
+  hexapod::GroundTruthLog log;
+  make_simulated_robot(config, log)->run(to_controller(parameters), trial_id);
+  return true_distance(log);
+}
+
+namespace {
+
 AdaptConfig read_run_directory(const fs::path& dir) {
   if (!fs::is_directory(dir))
     throw core::InputError(fmt::format("--resume '{}': there is no such directory", dir.string()));
@@ -240,11 +257,6 @@ struct GroundTruth {
   std::optional<double> chosen, reference;  // empty when the physics diverged
   std::optional<double> chosen_estimate;    // the re-run's on-board reading
 };
-
-std::optional<double> true_distance(const hexapod::GroundTruthLog& log) {
-  const auto* rollout = std::get_if<hexapod::Rollout>(&log.last().outcome);
-  return rollout ? std::optional(rollout->x_displacement) : std::nullopt;
-}
 
 // Only the harness reads ground truth, after the algorithm has finished. The chosen controller
 // runs again on a fresh robot with the same damage, sensor seed and trial id: the ODE physics

@@ -90,6 +90,13 @@ struct AdaptConfig {
 std::unique_ptr<hexapod::SimulatedRobot> make_simulated_robot(const AdaptConfig& config,
                                                               hexapod::GroundTruthLog& truth);
 
+// Ground truth (the harness's motion capture) of trial `trial_id` of `parameters` on a fresh
+// simulated robot of `config`: what that trial really did (ODE is deterministic). Empty when
+// the physics diverged. Only harnesses call this, never an algorithm.
+std::optional<double> true_displacement(const AdaptConfig& config,
+                                        const adaptation::Parameters& parameters,
+                                        std::uint64_t trial_id);
+
 // A new run's configuration; throws core::InputError naming the bad option.
 AdaptConfig new_run_config(const AdaptOptions& options);
 std::size_t planned_trials(const AdaptConfig& config);          // the run's exact robot trial count
