@@ -27,9 +27,10 @@ using adaptation::Parameters;
 static_assert(std::is_same_v<decltype(&local_search),
                              LocalSearchResult (*)(const LocalSearchParams&, std::size_t,
                                                    adaptation::Robot&, std::uint64_t, Observer*)>);
-static_assert(std::is_same_v<decltype(&policy_gradient),
-                             PolicyGradientResult (*)(const PolicyGradientParams&, std::size_t,
-                                                      adaptation::Robot&, std::uint64_t, Observer*)>);
+static_assert(
+    std::is_same_v<decltype(&policy_gradient),
+                   PolicyGradientResult (*)(const PolicyGradientParams&, std::size_t,
+                                            adaptation::Robot&, std::uint64_t, Observer*)>);
 
 // A robot whose performance is a known function; `lose` says which trial ids lose track.
 class FunctionRobot final : public adaptation::Robot {
@@ -218,11 +219,11 @@ TEST(PolicyGradient, AveragesPerParameterByHand) {
   EXPECT_DOUBLE_EQ(*a0.zero, 0.3);   // 0.3
   EXPECT_DOUBLE_EQ(*a0.minus, 0.1);  // 0.1; the lost 0.25 adds nothing
   const ParameterAverages a1 = averages_of(1, c, tried);
-  EXPECT_FALSE(a1.plus);                                 // 1 + 0.25 is clamped to 1
-  EXPECT_DOUBLE_EQ(*a1.zero, (0.4 + 0.3) / 2);           // 0.35
-  EXPECT_DOUBLE_EQ(*a1.minus, (0.2 + 0.1) / 2);          // 0.15
-  EXPECT_EQ(updated_value(c[0], a0, 0.25), 0.75);        // A0 = A+ is not greater: up
-  EXPECT_EQ(updated_value(c[1], a1, 0.25), 1.0);         // A0 > A-: unchanged
+  EXPECT_FALSE(a1.plus);                           // 1 + 0.25 is clamped to 1
+  EXPECT_DOUBLE_EQ(*a1.zero, (0.4 + 0.3) / 2);     // 0.35
+  EXPECT_DOUBLE_EQ(*a1.minus, (0.2 + 0.1) / 2);    // 0.15
+  EXPECT_EQ(updated_value(c[0], a0, 0.25), 0.75);  // A0 = A+ is not greater: up
+  EXPECT_EQ(updated_value(c[1], a1, 0.25), 1.0);   // A0 > A-: unchanged
 }
 
 TEST(PolicyGradient, FollowsAlgorithm3AndClimbsALinearSlope) {
@@ -246,8 +247,8 @@ TEST(PolicyGradient, FollowsAlgorithm3AndClimbsALinearSlope) {
       expect_perturbation_of(tried.back().parameters, it.controller);
     }
     for (std::size_t j = 0; j < 3; ++j)
-      EXPECT_EQ(it.updated[j], updated_value(it.controller[j], averages_of(j, it.controller, tried),
-                                             0.25))
+      EXPECT_EQ(it.updated[j],
+                updated_value(it.controller[j], averages_of(j, it.controller, tried), 0.25))
           << "iteration " << i << " parameter " << j;
     if (i + 1 < result.iterations.size()) {
       EXPECT_EQ(result.iterations[i + 1].controller, it.updated);

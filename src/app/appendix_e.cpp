@@ -8,8 +8,8 @@
 #include <optional>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
 
 #include "adaptation/self_model_robot.hpp"
 #include "app/hexapod_bindings.hpp"
@@ -34,9 +34,9 @@ constexpr std::array<const char*, 2> kAlgorithms = {"local-search", "policy-grad
 // The paper's medians (appendix E), where it gives them.
 std::optional<double> paper_median(const std::string& algorithm, long long evaluations) {
   static const std::map<std::pair<std::string, long long>, double> values = {
-      {{"local-search", 25}, 0.23},     {{"local-search", 50}, 0.30},
-      {{"local-search", 20000}, 0.66},  {{"policy-gradient", 30}, 0.06},
-      {{"policy-gradient", 60}, 0.13},  {{"policy-gradient", 20000}, 0.50}};
+      {{"local-search", 25}, 0.23},    {{"local-search", 50}, 0.30},
+      {{"local-search", 20000}, 0.66}, {{"policy-gradient", 30}, 0.06},
+      {{"policy-gradient", 60}, 0.13}, {{"policy-gradient", 20000}, 0.50}};
   const auto it = values.find({algorithm, evaluations});
   return it == values.end() ? std::nullopt : std::optional(it->second);
 }

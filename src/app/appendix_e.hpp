@@ -11,10 +11,10 @@
 namespace tres::app {
 
 struct AppendixEOptions {
-  long long runs = 40;            // per algorithm
+  long long runs = 40;             // per algorithm
   long long evaluations = 100000;  // per run
-  std::uint64_t seed = 1;         // run r of algorithm a: derive_seed(derive_seed(seed, a), r)
-  std::string out;                // the directory
+  std::uint64_t seed = 1;          // run r of algorithm a: derive_seed(derive_seed(seed, a), r)
+  std::string out;                 // the directory
 };
 
 // The paper's checkpoints (Fig. 15 and its text), up to `evaluations`, and `evaluations`.

@@ -20,7 +20,8 @@
 namespace tres::app {
 
 nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& o, std::FILE* progress) {
-  if (o.count < 1) throw core::InputError(fmt::format("--count must be at least 1 (got {})", o.count));
+  if (o.count < 1)
+    throw core::InputError(fmt::format("--count must be at least 1 (got {})", o.count));
   AdaptOptions adapt;
   adapt.damage = o.learned_on;
   adapt.preset = o.preset;
@@ -59,8 +60,7 @@ nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& o, std::FI
     regression::LinearNuSvr regression(config.regression);
     const resilience::Result result =
         resilience::run(config.params, self_model, robot, regression, config.seed);
-    const std::optional<double> truth =
-        true_displacement(config, result.best, result.best_trial);
+    const std::optional<double> truth = true_displacement(config, result.best, result.best_trial);
     file["controllers"].push_back({{"run", run},
                                    {"seed", config.seed},
                                    {"controller", result.best},

@@ -29,7 +29,6 @@ struct PredefinedLearnOptions {
 // and controllers [{run, seed, controller, measured_displacement, true_displacement}]
 // (true_displacement: ground truth on the robot it was learned on, as the paper's Fig. 11
 // right box). core::InputError for bad options.
-nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& options,
-                                        std::FILE* progress);
+nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& options, std::FILE* progress);
 
 }  // namespace tres::app

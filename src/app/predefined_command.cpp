@@ -29,9 +29,9 @@ void add_predefined_command(CLI::App& app) {
   learn->add_option("--out", a->out, "The file to write (JSON)")->required();
   learn->add_option("--count", a->options.count, "Controllers to learn (one run each) [10]");
   learn->add_option("--seed", a->options.seed, "Seed: run i uses derive_seed(seed, i) [1]");
-  learn->add_option("--preset", a->options.preset,
-                    fmt::format("T-Resilience preset of each learning run: {} [paper]",
-                                kPresetNames));
+  learn->add_option(
+      "--preset", a->options.preset,
+      fmt::format("T-Resilience preset of each learning run: {} [paper]", kPresetNames));
   auto* population = learn->add_option("--population", a->population, "Override the preset");
   auto* generations = learn->add_option("--generations", a->generations, "Override the preset");
   auto* transfer_every =

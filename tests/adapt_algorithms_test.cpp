@@ -1,0 +1,278 @@
+// tres adapt with every algorithm: exact trial budgets per --budget, a complete run directory
+// and result.json for each, resume of a local search, option errors, the predefined
+// controllers' learning and the appendix-E command on tiny presets.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/adapt.hpp"
+#include "app/adapt_algorithms.hpp"
+#include "app/appendix_e.hpp"
+#include "app/predefined.hpp"
+#include "core/error.hpp"
+
+namespace tres::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string read_text(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+std::size_t line_count(const fs::path& path) {
+  std::istringstream text(read_text(path));
+  std::size_t n = 0;
+  for (std::string line; std::getline(text, line);) ++n;
+  return n;
+}
+json read_json(const fs::path& path) {
+  return json::parse(read_text(path));
+}
+json without_timing(json result) {
+  for (const char* field : kTimingFields) result.erase(field);
+  return result;
+}
+
+class CrashingRobot final : public adaptation::Robot {
+ public:
+  CrashingRobot(adaptation::Robot& inner, std::size_t limit) : inner_(&inner), limit_(limit) {}
+  adaptation::Measurement trial(std::span<const double> p, std::uint64_t id) override {
+    if (calls_ >= limit_) throw std::runtime_error("simulated crash");
+    ++calls_;
+    return inner_->trial(p, id);
+  }
+
+ private:
+  adaptation::Robot* inner_;
+  std::size_t limit_, calls_ = 0;
+};
+
+AdaptHooks quiet() {
+  AdaptHooks hooks;
+  hooks.progress = nullptr;
+  return hooks;
+}
+
+class AdaptAlgorithmsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ =
+        fs::temp_directory_path() /
+        fmt::format("tres-algorithms-{}-{}",
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  AdaptOptions options(const std::string& algorithm, const std::string& name) const {
+    AdaptOptions o;
+    o.algorithm = algorithm;
+    o.damage = "C";
+    o.seed = 3;
+    o.out = (root_ / name).string();
+    return o;
+  }
+  // A predefined-controllers file with the reference gait and one other controller.
+  fs::path controllers_file() const {
+    json file;
+    file["controllers"] = json::array();
+    file["controllers"].push_back({{"controller", reference_parameters()}});
+    file["controllers"].push_back({{"controller", std::vector<double>(24, 0.5)}});
+    const fs::path path = root_ / "predefined.json";
+    std::ofstream(path) << file.dump();
+    return path;
+  }
+
+  fs::path root_;
+};
+
+TEST_F(AdaptAlgorithmsTest, TrialBudgetsAreTable5s) {
+  auto planned = [&](const std::string& algorithm, const std::string& budget) {
+    AdaptOptions o = options(algorithm, "unused");
+    o.budget = budget;
+    if (algorithm == "predefined") o.controllers = controllers_file().string();
+    return planned_trials(new_run_config(o));
+  };
+  EXPECT_EQ(planned("t-resilience", "tests"), 26u);
+  EXPECT_EQ(planned("t-resilience", "time"), 26u);
+  EXPECT_EQ(planned("local-search", "tests"), 25u);
+  EXPECT_EQ(planned("local-search", "time"), 50u);
+  EXPECT_EQ(planned("policy-gradient", "tests"), 30u);
+  EXPECT_EQ(planned("policy-gradient", "time"), 60u);
+  EXPECT_EQ(planned("reference", "tests"), 1u);
+  EXPECT_EQ(planned("predefined", "time"), 2u);
+  EXPECT_FALSE(fs::exists(root_ / "unused"));
+}
+
+TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
+  struct Case {
+    AdaptOptions o;
+    std::size_t trials;
+  };
+  std::vector<Case> cases;
+  cases.push_back({options("local-search", "ls"), 3});
+  cases.back().o.trials = 3;
+  cases.push_back({options("policy-gradient", "pg"), 4});
+  cases.back().o.iterations = 2;
+  cases.back().o.perturbations = 2;
+  cases.back().o.budget = "time";
+  cases.push_back({options("reference", "ref"), 1});
+  cases.push_back({options("predefined", "pre"), 2});
+  cases.back().o.controllers = controllers_file().string();
+  for (const Case& c : cases) {
+    SCOPED_TRACE(*c.o.algorithm);
+    const AdaptOutcome outcome = run_adapt(c.o, quiet());
+    const fs::path dir = outcome.directory;
+    const json result = read_json(dir / "result.json");
+    EXPECT_EQ(result, outcome.result);
+    for (const char* field :
+         {"algorithm", "damage", "seed", "budget", "trials", "planned_trials", "robot_time_s",
+          "compute_time_s", "controller", "best_trial", "measured_displacement",
+          "true_displacement", "reference_true_displacement", "tres_version", "wall_time_s",
+          "finished"})
+      EXPECT_TRUE(result.contains(field)) << field;
+    EXPECT_EQ(result["algorithm"], *c.o.algorithm);
+    EXPECT_EQ(result["budget"], c.o.budget.value_or("tests"));
+    EXPECT_EQ(result["trials"], c.trials);
+    EXPECT_EQ(result["planned_trials"], c.trials);
+    EXPECT_EQ(line_count(dir / "trials.jsonl"), c.trials);
+    EXPECT_EQ(outcome.recorded, c.trials);
+    EXPECT_DOUBLE_EQ(result["robot_time_s"].get<double>(), c.trials * 13.0);
+    EXPECT_NEAR(result["reference_true_displacement"].get<double>(), 0.119, 0.005);  // Table 2
+    // The result is the best measured trial, as journaled.
+    const std::size_t best = result["best_trial"];
+    std::istringstream journal(read_text(dir / "trials.jsonl"));
+    std::string line;
+    for (std::size_t i = 0; i < best; ++i) std::getline(journal, line);
+    const json trial = json::parse(line);
+    EXPECT_EQ(trial["parameters"], result["controller"]);
+    EXPECT_EQ(trial["performance"], result["measured_displacement"]);
+    const json config = read_json(dir / "config.json");
+    EXPECT_EQ(config["algorithm"], *c.o.algorithm);
+    EXPECT_EQ(config["planned_trials"], c.trials);
+    EXPECT_EQ(config_from_json(config, "config.json").algorithm, *c.o.algorithm);
+    EXPECT_FALSE(fs::exists(dir / "generations.csv"));
+    EXPECT_FALSE(fs::exists(dir / "pareto.json"));
+  }
+  // The reference run is the reference gait, and its ground truth is the reference's.
+  const json reference = read_json(root_ / "ref" / "result.json");
+  EXPECT_EQ(reference["controller"], json(reference_parameters()));
+  EXPECT_EQ(reference["true_displacement"], reference["reference_true_displacement"]);
+  EXPECT_EQ(read_json(root_ / "pre" / "result.json")["candidates"].size(), 2u);
+  EXPECT_EQ(read_json(root_ / "pg" / "result.json")["iterations"].size(), 2u);
+}
+
+TEST_F(AdaptAlgorithmsTest, ResumedLocalSearchGivesTheUninterruptedResult) {
+  AdaptOptions o = options("local-search", "whole");
+  o.trials = 4;
+  const AdaptOutcome whole = run_adapt(o, quiet());
+  o.out = (root_ / "stopped").string();
+  AdaptHooks crash = quiet();
+  crash.decorate_robot = [](adaptation::Robot& inner) {
+    return std::make_unique<CrashingRobot>(inner, 2);
+  };
+  EXPECT_THROW(run_adapt(o, crash), std::runtime_error);
+  EXPECT_EQ(line_count(root_ / "stopped" / "trials.jsonl"), 2u);
+  AdaptOptions resume;
+  resume.resume = (root_ / "stopped").string();
+  const AdaptOutcome resumed = run_adapt(resume, quiet());
+  EXPECT_EQ(resumed.replayed, 2u);
+  EXPECT_EQ(resumed.recorded, 2u);
+  EXPECT_EQ(without_timing(resumed.result), without_timing(whole.result));
+}
+
+TEST_F(AdaptAlgorithmsTest, BadOptionsAreClearErrors) {
+  auto refused = [&](AdaptOptions o, const std::string& expected) {
+    try {
+      run_adapt(o, quiet());
+      ADD_FAILURE() << "accepted; expected an error about " << expected;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused(options("map-elites", "bad"), "--algorithm 'map-elites' is not an algorithm");
+  AdaptOptions o = options("local-search", "bad");
+  o.budget = "fast";
+  refused(o, "--budget 'fast'");
+  o = options("local-search", "bad");
+  o.population = 20;
+  refused(o, "--population applies to --algorithm t-resilience only");
+  o = options("t-resilience", "bad");
+  o.trials = 20;
+  refused(o, "--trials applies to --algorithm local-search only");
+  o = options("local-search", "bad");
+  o.trials = 0;
+  refused(o, "--trials must be at least 1");
+  o = options("policy-gradient", "bad");
+  o.perturbations = 0;
+  refused(o, "--perturbations");
+  o = options("predefined", "bad");
+  o.controllers = (root_ / "missing.json").string();
+  refused(o, "tres predefined learn");
+  std::ofstream(root_ / "broken.json") << R"({"controllers": [{"controller": [0.5, 2]}]})";
+  o.controllers = (root_ / "broken.json").string();
+  refused(o, "controller 1");
+  refused(options("self-modeling", "bad"), "not built yet");
+  EXPECT_FALSE(fs::exists(root_ / "bad")) << "a refused run created its directory";
+}
+
+TEST_F(AdaptAlgorithmsTest, PredefinedLearningIsDeterministicAndFeedsTheAlgorithm) {
+  PredefinedLearnOptions o;
+  o.population = 4;
+  o.generations = 2;
+  o.transfer_every = 2;
+  o.count = 2;
+  const nlohmann::ordered_json file = learn_predefined(o, nullptr);
+  EXPECT_EQ(file["learned_on"], "lose:1+lose:4");
+  ASSERT_EQ(file["controllers"].size(), 2u);
+  EXPECT_NE(file["controllers"][0]["seed"], file["controllers"][1]["seed"]);
+  for (const auto& entry : file["controllers"]) {
+    EXPECT_EQ(entry["controller"].size(), 24u);
+    EXPECT_TRUE(entry.contains("true_displacement"));
+  }
+  const fs::path path = root_ / "learned.json";
+  std::ofstream(path) << file.dump(2);
+  EXPECT_EQ(read_controllers_file(path.string()).size(), 2u);
+  o.count = 0;
+  EXPECT_THROW(learn_predefined(o, nullptr), core::InputError);
+}
+
+TEST_F(AdaptAlgorithmsTest, AppendixEWritesItsTableAndKeepsFinishedRuns) {
+  EXPECT_EQ(appendix_e_checkpoints(100000),
+            (std::vector<long long>{25, 30, 50, 60, 1000, 20000, 100000}));
+  EXPECT_EQ(appendix_e_checkpoints(40), (std::vector<long long>{25, 30, 40}));
+  AppendixEOptions o;
+  o.runs = 1;
+  o.evaluations = 30;
+  o.out = (root_ / "e").string();
+  run_appendix_e(o, nullptr);
+  const fs::path run = root_ / "e" / "runs" / "local-search-001.json";
+  ASSERT_TRUE(fs::exists(run));
+  ASSERT_TRUE(fs::exists(root_ / "e" / "runs" / "policy-gradient-001.json"));
+  const json curve = read_json(run)["best_so_far"];
+  EXPECT_LE(curve["25"].get<double>(), curve["30"].get<double>());  // best so far never drops
+  const std::string before = read_text(run);
+  run_appendix_e(o, nullptr);  // nothing left to run: the finished run is kept as it is
+  EXPECT_EQ(read_text(run), before);
+  const std::string csv = read_text(root_ / "e" / "appendix-e.csv");
+  EXPECT_NE(csv.find("local-search,25,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("policy-gradient,30,1,"), std::string::npos) << csv;
+  o.evaluations = 31;  // other settings in the same directory are refused
+  EXPECT_THROW(run_appendix_e(o, nullptr), core::InputError);
+}
+
+}  // namespace
+}  // namespace tres::app
