@@ -52,18 +52,20 @@ void add_adapt_command(CLI::App& app) {
     return fmt::format("population {}, {} generations, a robot trial every {}", p.population,
                        p.generations, p.transfer_every);
   };
-  auto* preset = cmd->add_option("--preset", a->preset,
-                                 fmt::format("paper: {} (the paper's set-up); quick: {} (about a "
-                                             "minute on two cores) [paper]",
-                                             describe("paper"), describe("quick")));
+  auto* preset = cmd->add_option(
+      "--preset", a->preset,
+      fmt::format("t-resilience: paper: {} (the paper's set-up); quick: {} (about a "
+                  "minute on two cores) [paper]",
+                  describe("paper"), describe("quick")));
   auto* population =
       cmd->add_option("--population", a->population,
                       "t-resilience: population size (at least 4; overrides the preset)");
-  auto* generations =
-      cmd->add_option("--generations", a->generations, "Generations (overrides the preset)");
+  auto* generations = cmd->add_option("--generations", a->generations,
+                                      "t-resilience: generations (overrides the preset)");
   auto* transfer_every = cmd->add_option(
       "--transfer-every", a->transfer_every,
-      "A robot trial every this many generations, 1..generations (overrides the preset)");
+      "t-resilience: a robot trial every this many generations, 1..generations (overrides "
+      "the preset)");
   auto* trials = cmd->add_option("--trials", a->trials,
                                  "local-search: robot trials in all (overrides the budget)");
   auto* iterations = cmd->add_option("--iterations", a->iterations,
