@@ -35,6 +35,7 @@ add_subdirectory(src/resilience)
 add_subdirectory(src/self_modeling)
 # The robot protocol: a remote robot and the server loop (docs/robot-protocol.md).
 add_subdirectory(src/protocol)
+add_subdirectory(src/baselines)
 # The hexapod: it knows nothing of algorithms.
 add_subdirectory(src/hexapod)
 # Drawing trials for people to watch: above the hexapod, used by the program only.
@@ -44,7 +45,8 @@ add_subdirectory(src/app)
 
 # What tests and benchmarks link against.
 set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adaptation
-  tres_resilience tres_self_modeling tres_protocol tres_hexapod tres_render tres_app)
+  tres_resilience tres_baselines tres_self_modeling tres_protocol tres_hexapod tres_render
+  tres_app)
 
 enable_testing()
 add_subdirectory(tests)

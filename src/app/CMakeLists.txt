@@ -1,5 +1,7 @@
 add_library(tres_app STATIC
   adapt.cpp
+  adapt_algorithms.cpp
+  appendix_e.cpp
   adapt_command.cpp
   campaign.cpp
   campaign_command.cpp
@@ -20,6 +22,11 @@ add_library(tres_app STATIC
   report/paper_values.cpp
   report/report.cpp
   report/tables.cpp
+  predefined.cpp
+  predefined_command.cpp
+  experiment_command.cpp
+  progress.cpp
+  run_directory.cpp
   validate_command.cpp
   rollout_json.cpp
   self_modeling_bindings.cpp
@@ -27,7 +34,7 @@ add_library(tres_app STATIC
   summarize_command.cpp
 )
 target_include_directories(tres_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tres_app PUBLIC tres_resilience tres_self_modeling tres_adaptation
+target_link_libraries(tres_app PUBLIC tres_resilience tres_baselines tres_self_modeling tres_adaptation
   tres_protocol tres_hexapod tres_render tres_stats CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json TBB::tbb MPI::MPI_CXX)
 # tres report writes scripts/figures.py into every report: embed it at build time, and

@@ -11,6 +11,7 @@
 #include <tbb/parallel_for_each.h>
 
 #include "app/adapt.hpp"
+#include "app/run_directory.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "core/rng.hpp"

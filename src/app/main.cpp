@@ -13,11 +13,13 @@ int main(int argc, char** argv) {
   tres::app::add_adapt_command(app);
   tres::app::add_campaign_command(app);
   tres::app::add_eval_command(app);
+  tres::app::add_experiment_command(app);
   tres::app::add_model_command(app);
   tres::app::add_self_modeling_command(app);
   tres::app::add_robot_server_command(app);
   tres::app::add_render_command(app);
   tres::app::add_report_command(app);
+  tres::app::add_predefined_command(app);
   tres::app::add_summarize_command(app);
   tres::app::add_validate_command(app);
   try {

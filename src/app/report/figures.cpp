@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/adapt.hpp"
+#include "app/run_directory.hpp"
 #include "app/report/figures_script.hpp"
 #include "app/report/report.hpp"
 

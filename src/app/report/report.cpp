@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "app/adapt.hpp"
+#include "app/run_directory.hpp"
 
 namespace tres::app::report {
 

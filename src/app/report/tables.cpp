@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/adapt.hpp"
+#include "app/run_directory.hpp"
 #include "app/report/paper_values.hpp"
 #include "app/report/report.hpp"
 #include "app/report/text.hpp"
