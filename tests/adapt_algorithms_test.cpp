@@ -112,6 +112,8 @@ TEST_F(AdaptAlgorithmsTest, TrialBudgetsAreTable5s) {
   EXPECT_EQ(planned("local-search", "time"), 50u);
   EXPECT_EQ(planned("policy-gradient", "tests"), 30u);
   EXPECT_EQ(planned("policy-gradient", "time"), 60u);
+  EXPECT_EQ(planned("self-modeling", "tests"), 26u);  // 25 actions, then one gait trial
+  EXPECT_EQ(planned("self-modeling", "time"), 12u);
   EXPECT_EQ(planned("reference", "tests"), 1u);
   EXPECT_EQ(planned("predefined", "time"), 2u);
   EXPECT_FALSE(fs::exists(root_ / "unused"));
@@ -173,6 +175,30 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
   EXPECT_EQ(reference["true_displacement"], reference["reference_true_displacement"]);
   EXPECT_EQ(read_json(root_ / "pre" / "result.json")["candidates"].size(), 2u);
   EXPECT_EQ(read_json(root_ / "pg" / "result.json")["iterations"].size(), 2u);
+}
+
+TEST_F(AdaptAlgorithmsTest, SelfModelingRunsItsActionsThenOneGaitTrial) {
+  AdaptOptions o = options("self-modeling", "sm");
+  o.budget = "time";  // 11 actions
+  o.preset = "quick";
+  EXPECT_EQ(planned_trials(new_run_config(o)), 12u);
+  const AdaptOutcome outcome = run_adapt(o, quiet());
+  const json result = read_json(outcome.directory / "result.json");
+  EXPECT_EQ(result["trials"], 12);
+  EXPECT_EQ(result["action_trials"], 11);
+  EXPECT_EQ(result["gait_trials"], 1);
+  EXPECT_EQ(result["actions"].size(), 11u);
+  EXPECT_EQ(line_count(outcome.directory / "trials.jsonl"), 1u);  // the gait trial
+  EXPECT_EQ(result["best_trial"], 1);
+  EXPECT_TRUE(result["true_displacement"].is_number());
+  const json truth = read_json(outcome.directory / "ground_truth.json");
+  EXPECT_EQ(truth["chosen"]["true_displacement"], result["true_displacement"]);
+  EXPECT_EQ(truth["reference"]["trajectory"].size(), 100u);
+  // A real robot cannot replay its actions yet: refused before anything is written.
+  AdaptOptions remote = options("self-modeling", "remote");
+  remote.robot = "tcp://127.0.0.1:9";
+  EXPECT_THROW(run_adapt(remote, quiet()), core::InputError);
+  EXPECT_FALSE(fs::exists(root_ / "remote"));
 }
 
 TEST_F(AdaptAlgorithmsTest, ResumedLocalSearchGivesTheUninterruptedResult) {

@@ -17,6 +17,7 @@
 #include "app/progress.hpp"
 #include "app/render_trial.hpp"
 #include "app/robots.hpp"
+#include "app/rollout_json.hpp"
 #include "app/run_directory.hpp"
 #include "core/clock.hpp"
 #include "core/error.hpp"
@@ -85,6 +86,7 @@ constexpr std::uint64_t kSensorStream = 0x5e5507;
 constexpr const char* kConfigFile = "config.json";
 constexpr const char* kTrialsFile = "trials.jsonl";
 constexpr const char* kResultFile = "result.json";
+constexpr const char* kGroundTruthFile = "ground_truth.json";
 
 }  // namespace
 
@@ -278,7 +280,24 @@ struct GroundTruth {
   bool known = false;                       // false for a robot the harness cannot simulate
   std::optional<double> chosen, reference;  // empty when the physics diverged
   std::optional<double> chosen_estimate;    // the re-run's on-board reading
+  nlohmann::json chosen_trajectory, reference_trajectory;  // [[x, y, yaw]...]; null: diverged
 };
+
+nlohmann::json true_trajectory(const hexapod::GroundTruthLog& log) {
+  const auto* rollout = std::get_if<hexapod::Rollout>(&log.last().outcome);
+  return rollout ? trajectory_json(*rollout) : nlohmann::json(nullptr);
+}
+
+// ground_truth.json: what the motion capture saw of the chosen controller and of the
+// reference gait (the report's Fig. 9). Written by the harness only, after the run.
+ordered_json ground_truth_json(const GroundTruth& truth) {
+  ordered_json j;
+  j["chosen"] = {{"true_displacement", optional_json(truth.chosen)},
+                 {"trajectory", truth.chosen_trajectory}};
+  j["reference"] = {{"true_displacement", optional_json(truth.reference)},
+                    {"trajectory", truth.reference_trajectory}};
+  return j;
+}
 
 // Only the harness reads ground truth, after the algorithm has finished. The chosen controller
 // runs again on a fresh robot with the same damage, sensor seed and trial id: the ODE physics
@@ -290,8 +309,8 @@ GroundTruth ground_truth(const std::optional<SimulatedRobotSpec>& robot,
   if (!robot) return truth;
   truth.known = true;
   auto fresh_robot = [&](hexapod::GroundTruthLog& log) {
-    return hexapod::SimulatedRobot(hexapod::paper_hexapod(), robot->damage, robot->sensor_seed,
-                                   log, robot->sensors, robot->physics);
+    return hexapod::SimulatedRobot(hexapod::paper_hexapod(), robot->damage, robot->sensor_seed, log,
+                                   robot->sensors, robot->physics);
   };
   tbb::parallel_invoke(
       [&] {
@@ -299,11 +318,13 @@ GroundTruth ground_truth(const std::optional<SimulatedRobotSpec>& robot,
         truth.chosen_estimate =
             fresh_robot(log).run(to_controller(chosen), chosen_trial).displacement;
         truth.chosen = true_distance(log);
+        truth.chosen_trajectory = true_trajectory(log);
       },
       [&] {
         hexapod::GroundTruthLog log;
         fresh_robot(log).run(hexapod::reference_gait(), 0);
         truth.reference = true_distance(log);
+        truth.reference_trajectory = true_trajectory(log);
       });
   return truth;
 }
@@ -407,6 +428,8 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
                result.best_trial, metres(truth.chosen_estimate), metres(result.best_measured));
 
   for (const auto& [name, text] : result.files) write_atomically(dir / name, text);
+  if (truth.known)
+    write_atomically(dir / kGroundTruthFile, ground_truth_json(truth).dump(1) + "\n");
 
   const double compute_seconds = algorithm_seconds - timed.seconds();
   const ordered_json r = result_json(

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/robot.hpp"
+#include "app/self_modeling_bindings.hpp"
 #include "baselines/local_search.hpp"
 #include "baselines/policy_gradient.hpp"
 #include "hexapod/damage.hpp"
@@ -67,7 +68,7 @@ struct AdaptOptions {
   // stored in config.json, so they may be given again with --resume.
   std::optional<std::string> robot, robot_token;
   std::optional<double> robot_timeout;
-  bool render = false;    // afterwards, draw the result next to the reference gait (render.*)
+  bool render = false;  // afterwards, draw the result next to the reference gait (render.*)
 };
 
 // Everything that fixes a run's outcome; config.json holds it.
@@ -90,6 +91,7 @@ struct AdaptConfig {
   regression::NuSvrParams regression;
   std::optional<std::string> robot_address;  // tcp://HOST:PORT; empty: the built-in robot
   std::string robot_session;                 // the run's key in the remote robot's record
+  SelfModelingSettings self_modeling;        // self-modeling
 };
 
 // The sensor-noise seed of a run's simulated robot, derived from the run's seed: the built-in

@@ -11,6 +11,7 @@
 
 #include "app/hexapod_bindings.hpp"
 #include "app/progress.hpp"
+#include "app/self_modeling_bindings.hpp"
 #include "baselines/trials.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
@@ -517,27 +518,117 @@ std::string predefined_header(const AdaptConfig& c) {
       c.controllers.size(), c.controllers_source);
 }
 
-// ---- Bongard's self-modeling: a slot for the code being built on branch wip-selfmodel
+// ---- Bongard's self-modeling (appendix D.3): one-leg actions read by the accelerometer,
+// then one gait trial of the controller optimized in the best model.
 
-[[noreturn]] void self_modeling_not_built() {
-  throw core::InputError(
-      "--algorithm self-modeling (Bongard's self-modeling, appendix D.3) is not built yet; use "
-      "t-resilience, local-search, policy-gradient, reference or predefined");
+// The gait trial is the self-modeling run's trial `actions + 1` (actions are 1..actions);
+// the journal holds gait trials only, numbered from 1.
+class GaitTrialNumbering final : public adaptation::Robot {
+ public:
+  GaitTrialNumbering(adaptation::Robot& journal, std::size_t actions)
+      : journal_(&journal), actions_(actions) {}
+  adaptation::Measurement trial(std::span<const double> parameters,
+                                std::uint64_t trial_id) override {
+    return journal_->trial(parameters, trial_id - actions_);
+  }
+
+ private:
+  adaptation::Robot* journal_;
+  std::size_t actions_;
+};
+
+self_modeling::Budget budget_of(const AdaptConfig& c) {
+  return c.budget == "time" ? self_modeling::Budget::time : self_modeling::Budget::tests;
 }
-void configure_self_modeling(const AdaptOptions&, AdaptConfig&) {
-  self_modeling_not_built();
+
+// "quick": the same robot budget (25 or 11 actions, one gait trial), far less computing.
+void shrink_for_quick(self_modeling::Params& p) {
+  p.model_population = 12;
+  p.generations_per_action = 4;
+  p.controller_population = 20;
+  p.controller_generations = 40;
+}
+
+void configure_self_modeling(const AdaptOptions& o, AdaptConfig& config) {
+  if (config.robot_address)
+    throw core::InputError(
+        "--algorithm self-modeling runs on the built-in simulated robot only: its one-leg "
+        "actions are not journaled yet, so a resumed run would repeat them on a real robot");
+  config.preset = o.preset.value_or("paper");
+  if (config.preset != "paper" && config.preset != "quick")
+    throw core::InputError(
+        fmt::format("--preset '{}' is not a preset: use one of {}", config.preset, kPresetNames));
+  config.self_modeling = self_modeling_settings(budget_of(config));
+  if (config.preset == "quick") shrink_for_quick(config.self_modeling.params);
+  self_modeling::validate(config.self_modeling.params);
 }
 std::size_t self_modeling_trials(const AdaptConfig& c) {
-  return c.budget == "tests" ? 25 : 11;  // Table 5: actions on the robot
+  return c.self_modeling.params.actions + 1;  // the actions, then one gait trial
 }
-void read_self_modeling(const ConfigReader&, AdaptConfig&) {
-  self_modeling_not_built();
+ordered_json self_modeling_head(const AdaptConfig& c) {
+  const self_modeling::Params& p = c.self_modeling.params;
+  ordered_json j;
+  j["preset"] = c.preset;
+  j["params"] = {{"actions", p.actions},
+                 {"model_population", p.model_population},
+                 {"generations_per_action", p.generations_per_action},
+                 {"model_mutation", p.model_mutation},
+                 {"controller_population", p.controller_population},
+                 {"controller_generations", p.controller_generations},
+                 {"controller_levels", p.controller_levels},
+                 {"controller_mutation", p.controller_mutation}};
+  return j;
 }
-std::string self_modeling_header(const AdaptConfig&) {
-  return "";
+void read_self_modeling(const ConfigReader& r, AdaptConfig& c) {
+  c.preset = r.get<std::string>("preset");
+  c.self_modeling = self_modeling_settings(budget_of(c));
+  self_modeling::Params& p = c.self_modeling.params;
+  p.actions = r.get<std::size_t>("params.actions");
+  p.model_population = r.get<std::size_t>("params.model_population");
+  p.generations_per_action = r.get<std::size_t>("params.generations_per_action");
+  p.model_mutation = r.get<double>("params.model_mutation");
+  p.controller_population = r.get<std::size_t>("params.controller_population");
+  p.controller_generations = r.get<std::size_t>("params.controller_generations");
+  p.controller_levels = r.get<int>("params.controller_levels");
+  p.controller_mutation = r.get<double>("params.controller_mutation");
+  self_modeling::validate(p);
 }
-AlgorithmOutcome run_self_modeling(RunContext&) {
-  self_modeling_not_built();
+std::string self_modeling_header(const AdaptConfig& c) {
+  const self_modeling::Params& p = c.self_modeling.params;
+  return fmt::format(
+      ", budget {}, preset {}\n  {} one-leg actions ({} candidate models, {} generations "
+      "each), then one gait trial of the best controller of the best model",
+      c.budget, c.preset, p.actions, p.model_population, p.generations_per_action);
+}
+AlgorithmOutcome run_self_modeling(RunContext& run) {
+  const self_modeling::Params& p = run.config.self_modeling.params;
+  // The actions' ground truth stays here, unread.
+  hexapod::GroundTruthLog unread_truth;
+  const auto simulated = make_simulated_robot(run.config, unread_truth);
+  HexapodActionRobot actions(*simulated, run.config.self_modeling.schedule);
+  GaitTrialNumbering gait(run.robot, p.actions);
+  const self_modeling::Result r =
+      app::run_self_modeling(run.config.self_modeling, run.config.seed, gait, actions);
+  confirm_journal(run.robot, r.gait_trials, run.directory);
+  AlgorithmOutcome outcome;
+  outcome.best = r.controller;
+  outcome.best_measured = r.measurement.performance;
+  outcome.best_trial = r.gait_trial_id - p.actions;  // its number in the journal
+  outcome.trials = r.action_trials + r.gait_trials;
+  outcome.robot_time = r.robot_time;
+  outcome.about_best["self_performance"] = r.self_performance;
+  outcome.details["model"] = r.model;
+  outcome.details["model_error"] = r.model_error;
+  ordered_json done = ordered_json::array();
+  for (const self_modeling::ActionRecord& a : r.actions)
+    done.push_back(
+        {{"trial_id", a.trial_id}, {"action", a.action}, {"disagreement", a.disagreement}});
+  outcome.details["actions"] = done;
+  outcome.details["action_trials"] = r.action_trials;
+  outcome.details["gait_trials"] = r.gait_trials;
+  outcome.details["model_predictions"] = r.model_predictions;
+  outcome.details["model_simulations"] = r.model_simulations;
+  return outcome;
 }
 
 }  // namespace
@@ -571,7 +662,7 @@ const std::vector<Algorithm>& algorithms() {
        policy_gradient_trials, policy_gradient_head, no_fields, read_policy_gradient,
        policy_gradient_header, run_policy_gradient},
       {"self-modeling", "self-modeling (Bongard)", configure_self_modeling, self_modeling_trials,
-       no_fields, no_fields, read_self_modeling, self_modeling_header, run_self_modeling},
+       self_modeling_head, no_fields, read_self_modeling, self_modeling_header, run_self_modeling},
       {"reference", "reference gait", configure_reference, controllers_trials, controllers_head,
        no_fields, read_controllers, reference_header, run_controllers},
       {"predefined", "predefined controllers", configure_predefined, controllers_trials,
@@ -601,7 +692,8 @@ void refuse_foreign_options(const AdaptOptions& o, const std::string& algorithm)
     const char* owner;
   };
   const Owned owned[] = {
-      {o.preset.has_value(), "--preset", kAlgorithm},
+      // --preset also sizes self-modeling's computing (its robot budget stays the paper's).
+      {o.preset.has_value() && algorithm != "self-modeling", "--preset", kAlgorithm},
       {o.population.has_value(), "--population", kAlgorithm},
       {o.generations.has_value(), "--generations", kAlgorithm},
       {o.transfer_every.has_value(), "--transfer-every", kAlgorithm},

@@ -186,7 +186,8 @@ AdaptOptions adapt_options(const CampaignOptions& o, const CampaignRun& run, con
   }
   a.damage = std::string(1, run.case_letter);
   a.seed = run.seed;
-  a.preset = o.preset;
+  // Only these two take a preset: it sizes their computing, never their robot budget.
+  if (run.algorithm == "t-resilience" || run.algorithm == "self-modeling") a.preset = o.preset;
   a.algorithm = run.algorithm;
   a.budget = run.budget;
   if (run.algorithm == "t-resilience") {

@@ -12,9 +12,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/run_directory.hpp"
 #include "app/report/figures_script.hpp"
 #include "app/report/report.hpp"
+#include "app/run_directory.hpp"
 
 extern char** environ;
 

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "app/run_directory.hpp"
 #include "app/report/paper_values.hpp"
 #include "app/report/report.hpp"
 #include "app/report/text.hpp"
+#include "app/run_directory.hpp"
 
 namespace tres::app::report {
 namespace {
