@@ -251,7 +251,12 @@ TEST_F(AdaptAlgorithmsTest, BadOptionsAreClearErrors) {
   std::ofstream(root_ / "broken.json") << R"({"controllers": [{"controller": [0.5, 2]}]})";
   o.controllers = (root_ / "broken.json").string();
   refused(o, "controller 1");
-  refused(options("self-modeling", "bad"), "not built yet");
+  o = options("self-modeling", "bad");
+  o.trials = 5;
+  refused(o, "--trials applies to --algorithm local-search only");
+  o = options("self-modeling", "bad");
+  o.preset = "slow";
+  refused(o, "--preset 'slow' is not a preset");
   EXPECT_FALSE(fs::exists(root_ / "bad")) << "a refused run created its directory";
 }
 

@@ -35,9 +35,8 @@ void add_adapt_command(CLI::App& app) {
       "adapt",
       "Find a new gait for the damaged robot: T-Resilience (25 + 1 robot trials) or a compared "
       "algorithm (or continue a stopped run with --resume)");
-  auto* algorithm = cmd->add_option(
-      "--algorithm", a->algorithm,
-      fmt::format("{} [{}]; self-modeling is not built yet", algorithm_names(), kAlgorithm));
+  auto* algorithm = cmd->add_option("--algorithm", a->algorithm,
+                                    fmt::format("{} [{}]", algorithm_names(), kAlgorithm));
   auto* budget = cmd->add_option(
       "--budget", a->budget,
       "tests: about 25 robot trials (local-search 25, policy-gradient 2 iterations = 30); time: "
