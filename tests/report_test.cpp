@@ -91,7 +91,8 @@ struct CampaignWriter {
                    {"measured_displacement", spec.measured},
                    {"true_displacement", spec.true_distance},
                    {"reference_true_displacement", 0.236}};
-    if (!spec.budget.empty()) result["budget"] = spec.budget;
+    // As tres adapt writes it: every run has a budget, "tests" unless told otherwise.
+    result["budget"] = spec.budget.empty() ? "tests" : spec.budget;
     if (spec.algorithm == "t-resilience") {
       result["final_choice"] = {{"self_performance", 0.4}, {"predicted_discrepancy", 0.05}};
       write_json(dir / "pareto.json", json::array({{{"controller", controller()},
