@@ -29,6 +29,12 @@ const std::vector<CampaignAlgorithm> kCampaignAlgorithms = {
     {"reference", false, "ABCDEFG"},    {"predefined", false, "G"},
 };
 
+bool has_budget_variants(const std::string& algorithm) {
+  for (const CampaignAlgorithm& a : kCampaignAlgorithms)
+    if (algorithm == a.name) return a.has_budget_variants;
+  return false;
+}
+
 namespace {
 
 constexpr const char* kCampaignFile = "campaign.json";

@@ -46,6 +46,8 @@ struct CampaignAlgorithm {
   const char* cases;         // the paper's cases for it
 };
 extern const std::vector<CampaignAlgorithm> kCampaignAlgorithms;
+// Whether `algorithm` runs in two variants ("tests" and "time"); false for unknown names.
+bool has_budget_variants(const std::string& algorithm);
 
 // The campaign's runs, in a fixed order; throws core::InputError for bad options.
 std::vector<CampaignRun> plan_campaign(const CampaignOptions& options);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/campaign.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "hexapod/damage.hpp"
@@ -104,11 +105,9 @@ RunRecord read_run(const fs::path& directory) {
   RunRecord run;
   run.directory = directory;
   run.variant.algorithm = result.at("algorithm").get<std::string>();
-  // tres adapt records a budget for every run, but only these algorithms have two variants.
-  const bool has_variants = run.variant.algorithm == "local-search" ||
-                            run.variant.algorithm == "policy-gradient" ||
-                            run.variant.algorithm == "self-modeling";
-  if (has_variants && result.contains("budget") && !result.at("budget").is_null())
+  // tres adapt records a budget for every run; it names a variant only where there are two.
+  if (has_budget_variants(run.variant.algorithm) && result.contains("budget") &&
+      !result.at("budget").is_null())
     run.variant.budget = result.at("budget").get<std::string>();
   run.damage = result.at("damage").get<std::string>();
   run.seed = result.at("seed").get<std::uint64_t>();
