@@ -234,8 +234,7 @@ AdaptConfig config_from_json(const json& j, const std::string& what) {
 
 std::unique_ptr<hexapod::SimulatedRobot> make_simulated_robot(const AdaptConfig& c,
                                                               hexapod::GroundTruthLog& truth) {
-  return std::make_unique<hexapod::SimulatedRobot>(hexapod::paper_hexapod(), c.damage,
-                                                   c.sensor_seed, truth, c.sensors, c.physics);
+  return build_simulated_robot(simulated_robot_spec(c), truth);
 }
 
 namespace {
@@ -308,21 +307,18 @@ GroundTruth ground_truth(const std::optional<SimulatedRobotSpec>& robot,
   GroundTruth truth;
   if (!robot) return truth;
   truth.known = true;
-  auto fresh_robot = [&](hexapod::GroundTruthLog& log) {
-    return hexapod::SimulatedRobot(hexapod::paper_hexapod(), robot->damage, robot->sensor_seed, log,
-                                   robot->sensors, robot->physics);
-  };
   tbb::parallel_invoke(
       [&] {
         hexapod::GroundTruthLog log;
-        truth.chosen_estimate =
-            fresh_robot(log).run(to_controller(chosen), chosen_trial).displacement;
+        truth.chosen_estimate = build_simulated_robot(*robot, log)
+                                    ->run(to_controller(chosen), chosen_trial)
+                                    .displacement;
         truth.chosen = true_distance(log);
         truth.chosen_trajectory = true_trajectory(log);
       },
       [&] {
         hexapod::GroundTruthLog log;
-        fresh_robot(log).run(hexapod::reference_gait(), 0);
+        build_simulated_robot(*robot, log)->run(hexapod::reference_gait(), 0);
         truth.reference = true_distance(log);
         truth.reference_trajectory = true_trajectory(log);
       });

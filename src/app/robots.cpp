@@ -30,9 +30,7 @@ constexpr const char* kRequestLogFile = "robot-requests.jsonl";
 class BuiltInRobot final : public adaptation::Robot {
  public:
   explicit BuiltInRobot(const SimulatedRobotSpec& s)
-      : simulated_(hexapod::paper_hexapod(), s.damage, s.sensor_seed, unread_truth_, s.sensors,
-                   s.physics),
-        robot_(simulated_) {}
+      : simulated_(build_simulated_robot(s, unread_truth_)), robot_(*simulated_) {}
   adaptation::Measurement trial(std::span<const double> parameters,
                                 std::uint64_t trial_id) override {
     return robot_.trial(parameters, trial_id);
@@ -40,7 +38,7 @@ class BuiltInRobot final : public adaptation::Robot {
 
  private:
   hexapod::GroundTruthLog unread_truth_;
-  hexapod::SimulatedRobot simulated_;
+  std::unique_ptr<hexapod::SimulatedRobot> simulated_;
   HexapodRobot robot_;
 };
 
@@ -61,6 +59,12 @@ double number_field(const json& j, const char* object, const char* name) {
 
 SimulatedRobotSpec simulated_robot_spec(const AdaptConfig& c) {
   return {c.damage, c.sensor_seed, c.sensors, c.physics};
+}
+
+std::unique_ptr<hexapod::SimulatedRobot> build_simulated_robot(const SimulatedRobotSpec& s,
+                                                               hexapod::GroundTruthLog& truth) {
+  return std::make_unique<hexapod::SimulatedRobot>(hexapod::paper_hexapod(), s.damage,
+                                                   s.sensor_seed, truth, s.sensors, s.physics);
 }
 
 ordered_json simulation_json(const SimulatedRobotSpec& s) {

@@ -30,6 +30,10 @@ struct SimulatedRobotSpec {
 };
 
 SimulatedRobotSpec simulated_robot_spec(const AdaptConfig& config);  // the built-in robot's
+// The one way a simulated robot is built from its spec; its trials' ground truth goes to
+// `truth`, which only harnesses read.
+std::unique_ptr<hexapod::SimulatedRobot> build_simulated_robot(const SimulatedRobotSpec& spec,
+                                                               hexapod::GroundTruthLog& truth);
 // The "simulation" object of a simulated server's hello, and back (core::InputError naming
 // the field when it is malformed).
 nlohmann::ordered_json simulation_json(const SimulatedRobotSpec& spec);
