@@ -1,3 +1,4 @@
+#include <array>
 #include <cmath>
 #include <type_traits>
 #include <variant>
@@ -166,6 +167,47 @@ TEST(CandidateModel, PredictsTheTiltOfPushingDownAndItsAbsence) {
   ASSERT_TRUE(r.orientation);
   EXPECT_NEAR(r.orientation->roll, without[0]->roll, 0.01);
   EXPECT_NEAR(r.orientation->pitch, without[0]->pitch, 0.01);
+}
+
+// A noise-free robot that is one of the candidate models: its readings are that model's
+// predictions, so the family holds the exact answer and what is tested is the search.
+class CandidateRobot final : public adaptation::ActionRobot {
+ public:
+  CandidateRobot(const self_modeling::ModelFamily& family, self_modeling::ModelGenome truth)
+      : family_(&family), truth_(std::move(truth)) {}
+  std::size_t action_count() const override { return family_->action_count(); }
+  adaptation::ActionMeasurement act(std::size_t action, std::uint64_t) override {
+    const std::array<std::size_t, 1> one = {action};
+    return {family_->predict(truth_, one)[0], "", 1.0};
+  }
+
+ private:
+  const self_modeling::ModelFamily* family_;
+  self_modeling::ModelGenome truth_;
+};
+
+// Leg 2 removed, on a robot whose physics are the candidates' own: the answer is in the family
+// and 1 gene away from the initial model. 10 actions x 10 generations of 24 models (the
+// paper: 25 x 80 of 36). Measured at these sizes: seeds 1, 2 and 4 find leg 2 removed, seed 3
+// keeps it with all three motors off (readings within 4e-5 rad^2 of the answer).
+TEST(SelfModeling, IdentifiesARemovedLegInAShortRun) {
+  const hexapod::CandidateModels models(hexapod::paper_hexapod());
+  const app::HexapodModelFamily family(models);
+  constexpr int kLost = 2;
+  self_modeling::ModelGenome truth = family.initial_model();
+  truth[kLost * hexapod::kModelGenesPerLeg] = 0;  // femur length 0: the leg is gone
+  CandidateRobot robot(family, truth);
+  hexapod::GroundTruthLog log;
+  hexapod::SimulatedRobot gait_robot(hexapod::paper_hexapod(), hexapod::parse_damage("lose:2"), 1,
+                                     log);
+  app::HexapodRobot gait(gait_robot);
+  app::SelfModelingSettings s = tiny(10, 10);
+  s.params.model_population = 24;
+  const self_modeling::Result r = self_modeling::run(s.params, family, robot, gait, 1);
+  const hexapod::CandidateParameters chosen = hexapod::candidate_from_genome(r.model);
+  for (int leg = 0; leg < hexapod::kLegs; ++leg)
+    EXPECT_EQ(chosen.legs[leg].tibia_present(), leg != kLost) << "leg " << leg;
+  EXPECT_LT(r.model_error, 1e-4);
 }
 
 }  // namespace

@@ -180,8 +180,9 @@ std::vector<int> canonical_candidate_genome(std::span<const int> genome) {
   std::vector<int> canonical(genome.begin(), genome.end());
   for (int leg = 0; leg < kLegs; ++leg) {
     int* g = canonical.data() + leg * kModelGenesPerLeg;
-    if (!c.legs[leg].femur_present()) g[1] = 0, g[3] = 0;  // no tibia, nothing for j1 to move
-    if (!c.legs[leg].tibia_present()) g[4] = 0;            // nothing for j2 to move
+    // no tibia, nothing for j1 to move
+    if (!c.legs[leg].femur_present()) g[1] = kNominalLengthLevel, g[3] = 1;
+    if (!c.legs[leg].tibia_present()) g[4] = 1;  // nothing for j2 to move
   }
   return canonical;
 }
@@ -216,6 +217,7 @@ std::string candidate_mjcf(const RobotDescription& robot, const CandidateParamet
       R"(<mujoco model="hexapod-candidate">
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="{dt}" integrator="Euler" jacobian="sparse" cone="pyramidal"/>
+  <size nstack="{nstack}"/>
   <default>
     <geom contype="0" conaffinity="0" condim="3" friction="{mu} 0.005 0.0001"/>
     <joint type="hinge" limited="true" range="{lo} {hi}" armature="{armature}"/>
@@ -235,12 +237,13 @@ std::string candidate_mjcf(const RobotDescription& robot, const CandidateParamet
 {pairs}  </contact>
 </mujoco>
 )",
-      fmt::arg("dt", settings.timestep), fmt::arg("mu", plan.ground_friction),
-      fmt::arg("lo", -servo.joint_limit), fmt::arg("hi", servo.joint_limit),
-      fmt::arg("armature", servo.armature), fmt::arg("z", plan.standing_height + 0.001),
-      fmt::arg("bx", plan.body.size_x / 2), fmt::arg("by", plan.body.size_y / 2),
-      fmt::arg("bz", plan.body.size_z / 2), fmt::arg("bm", plan.body.mass), fmt::arg("legs", legs),
-      fmt::arg("actuators", actuators), fmt::arg("pairs", pairs));
+      fmt::arg("dt", settings.timestep), fmt::arg("nstack", kMujocoStackNumbers),
+      fmt::arg("mu", plan.ground_friction), fmt::arg("lo", -servo.joint_limit),
+      fmt::arg("hi", servo.joint_limit), fmt::arg("armature", servo.armature),
+      fmt::arg("z", plan.standing_height + 0.001), fmt::arg("bx", plan.body.size_x / 2),
+      fmt::arg("by", plan.body.size_y / 2), fmt::arg("bz", plan.body.size_z / 2),
+      fmt::arg("bm", plan.body.mass), fmt::arg("legs", legs), fmt::arg("actuators", actuators),
+      fmt::arg("pairs", pairs));
 }
 
 // ---------------------------------------------------------------- CandidateModel

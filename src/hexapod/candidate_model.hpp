@@ -46,8 +46,9 @@ std::vector<int> candidate_gene_levels();
 std::vector<int> nominal_candidate_genome();
 // Throws core::InputError unless the genome has 30 genes within their levels.
 CandidateParameters candidate_from_genome(std::span<const int> genome);
-// The same model with the genes of deleted parts (and of their motors) set to fixed values,
-// so that models that differ only there compare equal.
+// The same model with the genes of deleted parts (and of their motors) set to their nominal
+// values, so that models that differ only there compare equal, and a lost leg is one gene
+// away from the undamaged robot.
 std::vector<int> canonical_candidate_genome(std::span<const int> genome);
 
 // MJCF of a candidate, deleted parts left out; names as hexapod_mjcf, floor contact pairs on

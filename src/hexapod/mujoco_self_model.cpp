@@ -64,6 +64,7 @@ std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings) {
        torque = {kv} (v - qdot), |torque| <= {torque}). -->
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="{dt}" integrator="Euler" jacobian="sparse" cone="pyramidal"/>
+  <size nstack="{nstack}"/>
   <default>
     <geom contype="0" conaffinity="0" condim="3" friction="{mu} 0.005 0.0001" rgba="0.75 0.6 0.3 1"/>
     <joint type="hinge" limited="true" range="{lo} {hi}" armature="{armature}"/>
@@ -86,12 +87,13 @@ std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings) {
 )",
       fmt::arg("gain", servo.position_gain), fmt::arg("speed", servo.max_speed),
       fmt::arg("kv", settings.servo_velocity_gain), fmt::arg("torque", servo.max_torque),
-      fmt::arg("dt", settings.timestep), fmt::arg("mu", plan.ground_friction),
-      fmt::arg("lo", -servo.joint_limit), fmt::arg("hi", servo.joint_limit),
-      fmt::arg("armature", servo.armature), fmt::arg("z", plan.standing_height + 0.001),
-      fmt::arg("bx", plan.body.size_x / 2), fmt::arg("by", plan.body.size_y / 2),
-      fmt::arg("bz", plan.body.size_z / 2), fmt::arg("bm", plan.body.mass), fmt::arg("legs", legs),
-      fmt::arg("actuators", actuators), fmt::arg("pairs", pairs));
+      fmt::arg("dt", settings.timestep), fmt::arg("nstack", kMujocoStackNumbers),
+      fmt::arg("mu", plan.ground_friction), fmt::arg("lo", -servo.joint_limit),
+      fmt::arg("hi", servo.joint_limit), fmt::arg("armature", servo.armature),
+      fmt::arg("z", plan.standing_height + 0.001), fmt::arg("bx", plan.body.size_x / 2),
+      fmt::arg("by", plan.body.size_y / 2), fmt::arg("bz", plan.body.size_z / 2),
+      fmt::arg("bm", plan.body.mass), fmt::arg("legs", legs), fmt::arg("actuators", actuators),
+      fmt::arg("pairs", pairs));
 }
 
 namespace {

@@ -27,6 +27,11 @@ struct MujocoSettings {
   double servo_velocity_gain = 0.5;  // [N.m.s/rad]
 };
 
+// Scratch memory of one mjData, in numbers: MuJoCo's automatic size is 1.4 million (11 MB,
+// zeroed on every mj_makeData and copied by mj_copyData) while a hexapod step uses at most
+// about 3,600 (measured over T-Resilience and self-modeling runs). Its size changes no result.
+inline constexpr int kMujocoStackNumbers = 100000;
+
 // MJCF text of the robot described by `plan` (joints named legL_jJ, feet legL_foot).
 std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings);
 

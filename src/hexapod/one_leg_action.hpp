@@ -34,10 +34,15 @@ OneLegAction one_leg_action(int id);
 // "leg 3, (2,b)" style name, for logs.
 std::string action_name(int id);
 
+// The accelerometer is read once the body is still, as one would on the robot: reading at a
+// fixed time catches the robot of some damages still tipping over, and the two engines do not
+// tip at the same speed (measured: a 0.2 rad difference in one reading at 0.75 s, gone at 2 s).
 struct ActionSchedule {
   double settle_time = 0.5;      // the robot stands at rest (all joints 0) before the action
-  double action_time = 0.75;     // the leg moves (<= 0.25 s at 6.28 rad/s) and the body settles
-  double read_window = 0.1;      // the accelerometer is read over the action's last 0.1 s
+  double move_time = 0.5;        // the leg moves (<= 0.25 s at 6.28 rad/s); no reading before
+  double max_action_time = 2.0;  // read then, still or not
+  double read_window = 0.1;      // the reading is the mean over the last 0.1 s ...
+  double rest_speed = 0.002;     // ... once the body centre moved slower than this throughout [m/s]
   double sample_period = 0.01;   // one accelerometer sample every 10 ms (ADXL345 at 100 Hz)
   double blocked_torque = 50.0;  // as TrialSchedule: a blocked joint does not move
 };
@@ -57,6 +62,7 @@ concept ActionPhysics = HexapodPhysics<P> && requires(const P& cp) {
 // specific force per sample (body frame, in g), each the mean over its sample period.
 struct AccelerometerTrace {
   std::vector<Vec3> samples;
+  double action_time = 0;  // from the start of the action to the end of the reading [s]
 };
 
 // Roll and pitch of the body from a specific force in the body frame (at rest it is the
@@ -98,20 +104,54 @@ const char* settle_at_rest(P& physics, const BodyPlan& plan, const ActionSchedul
   return physics.failure();
 }
 
+namespace detail {
+// The servo commands of one step of a one-leg action: the action's leg goes to `targets`,
+// every other present leg holds 0; unpowered joints give no torque, blocked ones hold `hold`.
+template <ActionPhysics P>
+void drive_action_step(P& physics, const BodyPlan& plan, const JointTargets& targets,
+                       const JointTargets& hold, double blocked_torque) {
+  const ServoSpec& servo = plan.servo;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    if (!plan.legs[leg].present) continue;
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const int i = leg * kJointsPerLeg + j;
+      const double q = physics.joint_angle(i);
+      switch (plan.legs[leg].joints[j].condition) {
+        case JointCondition::working:
+          physics.drive(i, servo_velocity(servo, targets[i], q), servo.max_torque);
+          break;
+        case JointCondition::unpowered:
+          physics.drive(i, 0.0, 0.0);
+          break;
+        case JointCondition::blocked:
+          physics.drive(i, servo_velocity(servo, hold[i], q), blocked_torque);
+          break;
+      }
+    }
+  }
+}
+
+inline double speed(const Vec3& v) {
+  return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+}
+}  // namespace detail
+
 // From a settled robot: the action's leg goes to its targets, every other servo holds 0, with
-// the damage applied (unpowered joints give no torque, blocked ones stay where they are).
-// Empty when the simulation failed.
+// the damage applied. After move_time, the reading is taken as soon as the body centre has
+// been still (below rest_speed) for a whole read window, or at max_action_time. Empty when
+// the simulation failed.
 template <ActionPhysics P>
 std::optional<AccelerometerTrace> perform_one_leg_action(P& physics, const BodyPlan& plan,
                                                          const OneLegAction& action,
                                                          const ActionSchedule& schedule) {
   const ServoSpec& servo = plan.servo;
   const double dt = physics.timestep();
-  const int steps = static_cast<int>(std::lround(schedule.action_time / dt));
+  const int min_steps = static_cast<int>(std::lround(schedule.move_time / dt));
+  const int max_steps =
+      std::max(min_steps, static_cast<int>(std::lround(schedule.max_action_time / dt)));
   const int per_sample = std::max(1, static_cast<int>(std::lround(schedule.sample_period / dt)));
-  const int samples =
+  const std::size_t window =
       std::max(1, static_cast<int>(std::lround(schedule.read_window / (per_sample * dt))));
-  const int first_read = steps - samples * per_sample;
   JointTargets targets{}, hold{};
   for (int j = 0; j < kJointsPerLeg; ++j)
     targets[action.leg * kJointsPerLeg + j] =
@@ -120,40 +160,28 @@ std::optional<AccelerometerTrace> perform_one_leg_action(P& physics, const BodyP
     if (plan.legs[i / kJointsPerLeg].present) hold[i] = physics.joint_angle(i);
 
   AccelerometerTrace trace;
-  BodyKinematics window_start = physics.body_kinematics();
-  for (int s = 0; s < steps; ++s) {
-    for (int leg = 0; leg < kLegs; ++leg) {
-      if (!plan.legs[leg].present) continue;
-      for (int j = 0; j < kJointsPerLeg; ++j) {
-        const int i = leg * kJointsPerLeg + j;
-        const double q = physics.joint_angle(i);
-        switch (plan.legs[leg].joints[j].condition) {
-          case JointCondition::working:
-            physics.drive(i, servo_velocity(servo, targets[i], q), servo.max_torque);
-            break;
-          case JointCondition::unpowered:
-            physics.drive(i, 0.0, 0.0);
-            break;
-          case JointCondition::blocked:
-            physics.drive(i, servo_velocity(servo, hold[i], q), schedule.blocked_torque);
-            break;
-        }
-      }
-    }
+  std::size_t still = 0;  // consecutive samples, up to the last, taken with the body still
+  BodyKinematics sample_start = physics.body_kinematics();
+  for (int s = 1; s <= max_steps; ++s) {
+    detail::drive_action_step(physics, plan, targets, hold, schedule.blocked_torque);
     physics.step();
     if (physics.failure()) return std::nullopt;
-    if (s + 1 > first_read && (s + 1 - first_read) % per_sample == 0) {
-      const BodyKinematics now = physics.body_kinematics();
-      const double span = per_sample * dt;
-      const Vec3 a{(now.velocity.x - window_start.velocity.x) / span,
-                   (now.velocity.y - window_start.velocity.y) / span,
-                   (now.velocity.z - window_start.velocity.z) / span};
-      const Vec3 f = detail::specific_force_in_body(now, a);
-      if (!std::isfinite(f.x + f.y + f.z)) return std::nullopt;
-      trace.samples.push_back(f);
-    }
-    if ((s + 1 - first_read) % per_sample == 0) window_start = physics.body_kinematics();
+    if (s % per_sample != 0) continue;
+    const BodyKinematics now = physics.body_kinematics();
+    const double span = per_sample * dt;
+    const Vec3 a{(now.velocity.x - sample_start.velocity.x) / span,
+                 (now.velocity.y - sample_start.velocity.y) / span,
+                 (now.velocity.z - sample_start.velocity.z) / span};
+    const Vec3 f = detail::specific_force_in_body(now, a);
+    if (!std::isfinite(f.x + f.y + f.z)) return std::nullopt;
+    trace.samples.push_back(f);
+    still = detail::speed(now.velocity) < schedule.rest_speed ? still + 1 : 0;
+    sample_start = now;
+    trace.action_time = s * dt;
+    if (s >= min_steps && still >= window) break;
   }
+  if (trace.samples.size() > window)
+    trace.samples.erase(trace.samples.begin(), trace.samples.end() - window);
   return trace;
 }
 

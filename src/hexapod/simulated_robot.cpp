@@ -28,7 +28,9 @@ ActionReading SimulatedRobot::act(int action, std::uint64_t trial_id,
   const OneLegAction what = one_leg_action(action);
   std::optional<AccelerometerTrace> trace = physics_.perform(what, schedule);
   ActionReading reading;
-  reading.duration = schedule.settle_time + schedule.action_time + sensors_.action_reset_time;
+  reading.duration = schedule.settle_time +
+                     (trace ? trace->action_time : schedule.max_action_time) +
+                     sensors_.action_reset_time;
   if (trace)
     reading.orientation = read_accelerometer(*trace, accelerometer_, accelerometer_offset_,
                                              core::derive_seed(seed_, trial_id));

@@ -45,8 +45,8 @@ namespace {
 using adaptation::Orientation;
 using optimizer::ObjectiveVector;
 
-// Each gene has its own number of levels; a mutated gene moves one level up or down, a move
-// past either end leaves it where it is (as DiscreteMutation). Mutation only.
+// Each gene has its own number of levels; a mutated gene takes another of its levels, drawn
+// uniformly, so that a length can go to 0 (the part deleted) in one mutation. Mutation only.
 class LevelMutation {
  public:
   LevelMutation(std::vector<int> levels, double gene_probability)
@@ -57,9 +57,9 @@ class LevelMutation {
   }
   void mutate(ModelGenome& genome, core::Rng& rng) const {
     for (std::size_t g = 0; g < genome.size(); ++g) {
-      if (!rng.chance(p_)) continue;
-      const int moved = genome[g] + (rng.chance(0.5) ? 1 : -1);
-      if (moved >= 0 && moved < levels_[g]) genome[g] = moved;
+      if (levels_[g] < 2 || !rng.chance(p_)) continue;
+      const int other = static_cast<int>(rng.below(levels_[g] - 1));
+      genome[g] = other < genome[g] ? other : other + 1;
     }
   }
   std::vector<double> unit(const ModelGenome& genome) const {
@@ -126,7 +126,7 @@ class SelfModeling {
   optimizer::Problem<ModelGenome> model_problem() {
     optimizer::Problem<ModelGenome> p;
     p.evaluate = [this](const ModelGenome& g) -> std::optional<ObjectiveVector> {
-      return ObjectiveVector{-error_of(g)};
+      return ObjectiveVector{-error_of(g), -double(changes_of(g))};
     };
     p.population_objectives = [this](const ModelOptimizer::Population& population) {
       std::vector<std::vector<double>> points;
@@ -177,6 +177,14 @@ class SelfModeling {
       sum += predicted[k] ? squared_error(*predicted[k], recorded_readings_[k])
                           : unpredicted_action_error();
     return sum / predicted.size();
+  }
+
+  // Parsimony: how many genes of the canonical model differ from the initial model's.
+  std::size_t changes_of(const ModelGenome& genome) const {
+    const ModelGenome canonical = family_.canonical(genome);
+    std::size_t changes = 0;
+    for (std::size_t g = 0; g < canonical.size(); ++g) changes += canonical[g] != initial_[g];
+    return changes;
   }
 
   struct Choice {
@@ -255,13 +263,15 @@ class SelfModeling {
     observer_->on_model_generation(r);
   }
 
-  // The lowest error; the first in population order among equals.
+  // The lowest error; among equals the fewest changes, then the first in population order.
   std::pair<ModelGenome, double> best_individual() const {
     std::optional<std::pair<ModelGenome, double>> best;
+    double best_changes = 0;
     for (const auto& individual : models_.population()) {
       if (!individual.valid) continue;
-      const double error = -individual.objectives[0];
-      if (!best || error < best->second) best = {individual.genome, error};
+      const double error = -individual.objectives[0], changes = -individual.objectives[1];
+      if (!best || error < best->second || (error == best->second && changes < best_changes))
+        best = {individual.genome, error}, best_changes = changes;
     }
     if (!best) throw std::runtime_error("self-modeling: no model of the population is valid");
     return *best;
@@ -349,6 +359,7 @@ class SelfModeling {
   std::uint64_t seed_;
   Observer* observer_;
   LevelMutation variation_;
+  ModelGenome initial_ = family_.canonical(family_.initial_model());
   std::unique_ptr<PredictionCache> cache_ = std::make_unique<PredictionCache>();
   ModelOptimizer models_;
   core::Rng ties_;  // which of equally disputed actions: a stream of its own

@@ -7,6 +7,12 @@
 // set. After the last action, controllers are optimized in the best model with NSGA-II and
 // the best of the front (largest displacement in that model) is tried once on the robot.
 //
+// The models are evolved by NSGA-II on three objectives: the prediction error, the number of
+// genes changed from the initial model (parsimony: without it, genes no action has tested yet
+// drift at random and the chosen model is changed everywhere), and diversity (mean distance
+// to the others, which keeps the models disagreeing where no action has looked yet). The
+// chosen model has the lowest error, the fewest changes among equals.
+//
 // Generic: it knows a ModelFamily, an ActionRobot and a Robot, nothing of legs. It writes
 // nothing: progress goes to an Observer, the outcome is the returned Result.
 #include <cstddef>
@@ -49,7 +55,7 @@ struct Params {
   std::size_t actions = 25;  // robot actions (`time` variant: 11)
   std::size_t model_population = 36;
   std::size_t generations_per_action = 80;  // 25 x 80 = 2000 model generations
-  double model_mutation = 0.10;             // per gene and offspring: one level up or down
+  double model_mutation = 0.10;             // per gene and offspring: another level
   std::size_t controller_population = 100;
   std::size_t controller_generations = 1000;
   int controller_levels = 5;  // each controller parameter in {0, 0.25, ..., 1}
