@@ -614,8 +614,10 @@ AlgorithmOutcome run_self_modeling(RunContext& run) {
   const auto simulated = make_simulated_robot(run.config, unread_truth);
   HexapodActionRobot actions(*simulated, run.config.self_modeling.schedule);
   GaitTrialNumbering gait(run.robot, p.actions);
-  const self_modeling::Result r =
-      app::run_self_modeling(run.config.self_modeling, run.config.seed, gait, actions);
+  std::optional<SelfModelingPrinter> progress;
+  if (run.out) progress.emplace(run.out);
+  const self_modeling::Result r = app::run_self_modeling(
+      run.config.self_modeling, run.config.seed, gait, actions, progress ? &*progress : nullptr);
   confirm_journal(run.robot, r.gait_trials, run.directory);
   AlgorithmOutcome outcome;
   outcome.best = r.controller;

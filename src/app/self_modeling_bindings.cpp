@@ -2,6 +2,8 @@
 
 #include <variant>
 
+#include <fmt/format.h>
+
 #include "app/hexapod_bindings.hpp"
 #include "core/error.hpp"
 
@@ -26,6 +28,38 @@ class CandidateSelfModel final : public adaptation::SelfModel {
 };
 
 }  // namespace
+
+SelfModelingPrinter::SelfModelingPrinter(std::FILE* out) : out_(out) {}
+
+double SelfModelingPrinter::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void SelfModelingPrinter::on_action(const self_modeling::ActionRecord& a) {
+  const auto& o = a.measurement.orientation;
+  fmt::print(
+      out_, "action {:2} after generation {:4}: {:<14} disagreement {:.2e} rad^2 -> {}\n",
+      a.trial_id, a.generation, hexapod::action_name(static_cast<int>(a.action)), a.disagreement,
+      o ? fmt::format("roll {:+.4f} pitch {:+.4f} rad", o->roll, o->pitch) : a.measurement.failure);
+  std::fflush(out_);
+}
+
+void SelfModelingPrinter::on_model_generation(const self_modeling::ModelGenerationReport& r) {
+  if (r.generation % 80 != 0 && r.generation != r.generations) return;
+  fmt::print(out_,
+             "  model generation {}/{}: best error {:.3e} rad^2, {} predictions ({} simulated), "
+             "{:.0f} s\n",
+             r.generation, r.generations, r.best_error, r.predictions, r.simulated, elapsed());
+  std::fflush(out_);
+}
+
+void SelfModelingPrinter::on_controller_generation(
+    const self_modeling::ControllerGenerationReport& r) {
+  if (r.generation % 100 != 0 && r.generation != r.generations) return;
+  fmt::print(out_, "  controller generation {}/{}: best in model {:.3f} m, {:.0f} s\n",
+             r.generation, r.generations, r.best_self_performance, elapsed());
+  std::fflush(out_);
+}
 
 std::vector<int> HexapodModelFamily::gene_levels() const {
   return hexapod::candidate_gene_levels();

@@ -2,7 +2,9 @@
 // The hexapod as Bongard's self-modeling sees it: the candidate MuJoCo models of appendix
 // D.3 as a self_modeling::ModelFamily, the simulated robot's one-leg actions and
 // accelerometer as an adaptation::ActionRobot, and the one entry point the harness calls.
+#include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <span>
@@ -54,6 +56,21 @@ struct SelfModelingSettings {
 };
 // The paper's settings for the budget (`tests`: 25 actions, `time`: 11).
 SelfModelingSettings self_modeling_settings(self_modeling::Budget budget);
+
+// Progress of a run as lines on `out`: every action, the model search once per action
+// period, the controller search every 100 generations, with the time since construction.
+class SelfModelingPrinter final : public self_modeling::Observer {
+ public:
+  explicit SelfModelingPrinter(std::FILE* out = stdout);
+  void on_action(const self_modeling::ActionRecord& a) override;
+  void on_model_generation(const self_modeling::ModelGenerationReport& r) override;
+  void on_controller_generation(const self_modeling::ControllerGenerationReport& r) override;
+
+ private:
+  double elapsed() const;
+  std::FILE* out_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
 
 // The harness's entry: Algorithm 4 with the hexapod's candidate models. `action_robot` does
 // the one-leg actions (trial ids 1..actions), `gait_robot` the final controller trial

@@ -27,29 +27,6 @@ struct Options {
   bool noise_free = false;
 };
 
-class PrintProgress final : public self_modeling::Observer {
- public:
-  void on_action(const self_modeling::ActionRecord& a) override {
-    const auto& o = a.measurement.orientation;
-    fmt::print("action {:2} after generation {:4}: {:<14} disagreement {:.2e} rad^2 -> {}\n",
-               a.trial_id, a.generation, hexapod::action_name(static_cast<int>(a.action)),
-               a.disagreement,
-               o ? fmt::format("roll {:+.4f} pitch {:+.4f} rad", o->roll, o->pitch)
-                 : a.measurement.failure);
-  }
-  void on_model_generation(const self_modeling::ModelGenerationReport& r) override {
-    if (r.generation % 80 == 0 || r.generation == r.generations)
-      fmt::print(
-          "  model generation {}/{}: best error {:.3e} rad^2, {} predictions ({} simulated)\n",
-          r.generation, r.generations, r.best_error, r.predictions, r.simulated);
-  }
-  void on_controller_generation(const self_modeling::ControllerGenerationReport& r) override {
-    if (r.generation % 100 == 0 || r.generation == r.generations)
-      fmt::print("  controller generation {}/{}: best in model {:.3f} m\n", r.generation,
-                 r.generations, r.best_self_performance);
-  }
-};
-
 std::string describe_model(const self_modeling::ModelGenome& genome) {
   const hexapod::CandidateParameters c = hexapod::candidate_from_genome(genome);
   std::string text;
@@ -91,7 +68,7 @@ void run_command(const Options& o) {
       o.noise_free ? hexapod::AccelerometerSpec::ideal() : hexapod::AccelerometerSpec{});
   HexapodRobot gait(robot);
   HexapodActionRobot actions(robot, s.schedule);
-  PrintProgress progress;
+  SelfModelingPrinter progress;
   const auto start = std::chrono::steady_clock::now();
   const self_modeling::Result r = run_self_modeling(s, o.seed, gait, actions, &progress);
   const double seconds =
