@@ -36,6 +36,8 @@ class ModelFamily {
   virtual std::vector<int> gene_levels() const = 0;  // number of levels of each gene
   virtual ModelGenome initial_model() const = 0;     // e.g. the undamaged robot
   // Models that behave identically map to one genome (for caching); identity by default.
+  // Genes that do not matter should take the initial model's values: parsimony counts the
+  // canonical genes that differ from the initial model's.
   virtual ModelGenome canonical(const ModelGenome& genome) const { return genome; }
   virtual std::size_t action_count() const = 0;
   // The orientation the model predicts after each action, empty where its simulation failed.
