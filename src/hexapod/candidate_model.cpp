@@ -212,8 +212,7 @@ std::string candidate_mjcf(const RobotDescription& robot, const CandidateParamet
     }
     legs += open + close;
   }
-  const ServoSpec& servo = plan.servo;
-  return fmt::format(
+  return fmt::vformat(
       R"(<mujoco model="hexapod-candidate">
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="{dt}" integrator="Euler" jacobian="sparse" cone="pyramidal"/>
@@ -237,13 +236,7 @@ std::string candidate_mjcf(const RobotDescription& robot, const CandidateParamet
 {pairs}  </contact>
 </mujoco>
 )",
-      fmt::arg("dt", settings.timestep), fmt::arg("nstack", kMujocoStackNumbers),
-      fmt::arg("mu", plan.ground_friction), fmt::arg("lo", -servo.joint_limit),
-      fmt::arg("hi", servo.joint_limit), fmt::arg("armature", servo.armature),
-      fmt::arg("z", plan.standing_height + 0.001), fmt::arg("bx", plan.body.size_x / 2),
-      fmt::arg("by", plan.body.size_y / 2), fmt::arg("bz", plan.body.size_z / 2),
-      fmt::arg("bm", plan.body.mass), fmt::arg("legs", legs), fmt::arg("actuators", actuators),
-      fmt::arg("pairs", pairs));
+      mjcf_arguments(plan, settings, legs, actuators, pairs));
 }
 
 // ---------------------------------------------------------------- CandidateModel

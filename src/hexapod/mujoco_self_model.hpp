@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/args.h>
+
 #include "hexapod/body_plan.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/one_leg_action.hpp"
@@ -31,6 +33,15 @@ struct MujocoSettings {
 // zeroed on every mj_makeData and copied by mj_copyData) while a hexapod step uses at most
 // about 3,600 (measured over T-Resilience and self-modeling runs). Its size changes no result.
 inline constexpr int kMujocoStackNumbers = 100000;
+
+// The named values every MJCF template of the hexapod fills in (hexapod_mjcf here,
+// candidate_mjcf in candidate_model.cpp): timestep, stack, friction, joint range, armature,
+// standing height, body size and mass, and the generated legs, actuators and contact pairs.
+fmt::dynamic_format_arg_store<fmt::format_context> mjcf_arguments(const BodyPlan& plan,
+                                                                  const MujocoSettings& settings,
+                                                                  std::string legs,
+                                                                  std::string actuators,
+                                                                  std::string pairs);
 
 // MJCF text of the robot described by `plan` (joints named legL_jJ, feet legL_foot).
 std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings);

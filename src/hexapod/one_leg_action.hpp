@@ -130,10 +130,6 @@ void drive_action_step(P& physics, const BodyPlan& plan, const JointTargets& tar
     }
   }
 }
-
-inline double speed(const Vec3& v) {
-  return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-}
 }  // namespace detail
 
 // From a settled robot: the action's leg goes to its targets, every other servo holds 0, with
@@ -175,7 +171,9 @@ std::optional<AccelerometerTrace> perform_one_leg_action(P& physics, const BodyP
     const Vec3 f = detail::specific_force_in_body(now, a);
     if (!std::isfinite(f.x + f.y + f.z)) return std::nullopt;
     trace.samples.push_back(f);
-    still = detail::speed(now.velocity) < schedule.rest_speed ? still + 1 : 0;
+    still = std::hypot(now.velocity.x, now.velocity.y, now.velocity.z) < schedule.rest_speed
+                ? still + 1
+                : 0;
     sample_start = now;
     trace.action_time = s * dt;
     if (s >= min_steps && still >= window) break;
