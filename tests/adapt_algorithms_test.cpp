@@ -62,6 +62,22 @@ class CrashingRobot final : public adaptation::Robot {
   std::size_t limit_, calls_ = 0;
 };
 
+class CrashingActionRobot final : public adaptation::ActionRobot {
+ public:
+  CrashingActionRobot(adaptation::ActionRobot& inner, std::size_t limit)
+      : inner_(&inner), limit_(limit) {}
+  std::size_t action_count() const override { return inner_->action_count(); }
+  adaptation::ActionMeasurement act(std::size_t action, std::uint64_t id) override {
+    if (calls_ >= limit_) throw std::runtime_error("simulated crash");
+    ++calls_;
+    return inner_->act(action, id);
+  }
+
+ private:
+  adaptation::ActionRobot* inner_;
+  std::size_t limit_, calls_ = 0;
+};
+
 AdaptHooks quiet() {
   AdaptHooks hooks;
   hooks.progress = nullptr;
@@ -180,7 +196,7 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
   EXPECT_EQ(read_json(root_ / "pg" / "result.json")["iterations"].size(), 2u);
 }
 
-TEST_F(AdaptAlgorithmsTest, SelfModelingRunsItsActionsThenOneGaitTrial) {
+TEST_F(AdaptAlgorithmsTest, SelfModelingRunsItsActionsThenOneGaitTrialAndResumes) {
   AdaptOptions o = options("self-modeling", "sm");
   o.budget = "time";  // 11 actions
   o.preset = "quick";
@@ -192,11 +208,27 @@ TEST_F(AdaptAlgorithmsTest, SelfModelingRunsItsActionsThenOneGaitTrial) {
   EXPECT_EQ(result["gait_trials"], 1);
   EXPECT_EQ(result["actions"].size(), 11u);
   EXPECT_EQ(line_count(outcome.directory / "trials.jsonl"), 1u);  // the gait trial
+  EXPECT_EQ(line_count(outcome.directory / "actions.jsonl"), 11u);
   EXPECT_EQ(result["best_trial"], 1);
   EXPECT_TRUE(result["true_displacement"].is_number());
   const json truth = read_json(outcome.directory / "ground_truth.json");
   EXPECT_EQ(truth["chosen"]["true_displacement"], result["true_displacement"]);
   EXPECT_EQ(truth["reference"]["trajectory"].size(), 100u);
+
+  // Stopped after 4 actions, resumed: the robot does only the 7 others, the result is the same.
+  o.out = (root_ / "stopped").string();
+  AdaptHooks crash = quiet();
+  crash.decorate_action_robot = [](adaptation::ActionRobot& inner) {
+    return std::make_unique<CrashingActionRobot>(inner, 4);
+  };
+  EXPECT_THROW(run_adapt(o, crash), std::runtime_error);
+  EXPECT_EQ(line_count(root_ / "stopped" / "actions.jsonl"), 4u);
+  AdaptOptions resume;
+  resume.resume = o.out;
+  const AdaptOutcome resumed = run_adapt(resume, quiet());
+  EXPECT_EQ(resumed.actions_replayed, 4u);
+  EXPECT_EQ(resumed.actions_recorded, 7u);
+  EXPECT_EQ(without_timing(resumed.result), without_timing(outcome.result));
   // A real robot cannot replay its actions yet: refused before anything is written.
   AdaptOptions remote = options("self-modeling", "remote");
   remote.robot = "tcp://127.0.0.1:9";

@@ -242,5 +242,95 @@ TEST_F(JournalTest, OneProcessAtATime) {
   EXPECT_THROW(JournaledRobot(robot, path_), core::InputError);
 }
 
+// An action robot that counts its actions: the orientation is (action / 10 + 0.01, -trial id),
+// and action 0 is a failed reading.
+class CountingActionRobot final : public ActionRobot {
+ public:
+  std::size_t action_count() const override { return 36; }
+  ActionMeasurement act(std::size_t action, std::uint64_t trial_id) override {
+    ++calls;
+    ActionMeasurement m;
+    m.duration = 2.5;
+    if (action == 0)
+      m.failure = "no reading";
+    else
+      m.orientation =
+          Orientation{static_cast<double>(action) / 10 + 0.01, -static_cast<double>(trial_id)};
+    return m;
+  }
+  int calls = 0;
+};
+
+TEST_F(JournalTest, JournaledActionsAreReplayedBitForBitAndCheckedForTheirAction) {
+  const fs::path path = dir_ / "actions.jsonl";
+  CountingActionRobot robot;
+  ActionMeasurement first;
+  {
+    JournaledActionRobot journal(robot, path);
+    EXPECT_EQ(journal.action_count(), 36u);
+    first = journal.act(17, 1);
+    journal.act(0, 2);
+    EXPECT_EQ(journal.recorded(), 2u);
+  }
+  JournaledActionRobot journal(robot, path);
+  EXPECT_EQ(journal.opened_with(), 2u);
+  const ActionMeasurement again = journal.act(17, 1);
+  ASSERT_TRUE(again.orientation);
+  EXPECT_EQ(again.orientation->roll, first.orientation->roll);  // every bit
+  EXPECT_EQ(again.orientation->pitch, -1.0);
+  EXPECT_EQ(again.duration, 2.5);
+  const ActionMeasurement failed = journal.act(0, 2);
+  EXPECT_FALSE(failed.orientation);
+  EXPECT_EQ(failed.failure, "no reading");
+  EXPECT_EQ(robot.calls, 2) << "a journaled action reached the robot";
+  journal.act(5, 3);
+  EXPECT_EQ(robot.calls, 3);
+  EXPECT_EQ(read_action_journal(path).size(), 3u);
+
+  { JournaledActionRobot(robot, dir_ / "other.jsonl").act(4, 1); }
+  JournaledActionRobot reopened_foreign(robot, dir_ / "other.jsonl");
+  try {
+    reopened_foreign.act(5, 1);
+    FAIL() << "another action was answered from the journal";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("was action 4, this run asks for action 5"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(JournalTest, ACorruptActionLineIsRefusedWithItsNumber) {
+  const std::string good =
+      R"({"trial_id":1,"action":3,"orientation":{"roll":0.1,"pitch":0.2},"failure":"","duration":2})"
+      "\n";
+  struct Case {
+    std::string line, expected;
+  };
+  const std::vector<Case> cases = {
+      {R"({"trial_id":2,"action":-1,"orientation":null,"failure":"","duration":2})",
+       "line 2: 'action' is not an integer >= 0"},
+      {R"({"trial_id":2,"action":1,"orientation":{"roll":0.1},"failure":"","duration":2})",
+       "line 2: 'orientation' has no number 'pitch'"},
+      {R"({"trial_id":2,"action":1,"orientation":[0,1],"failure":"","duration":2})",
+       "line 2: 'orientation' is neither an object nor null"},
+      {R"({"trial_id":2,"action":1,"orientation":null,"duration":2})",
+       "line 2: no 'failure' field"},
+      {R"({"trial_id":3,"action":1,"orientation":null,"failure":"","duration":2})",
+       "line 2: 'trial_id' is 3, expected 2"},
+  };
+  const fs::path path = dir_ / "actions.jsonl";
+  for (const Case& c : cases) {
+    std::ofstream(path, std::ios::binary) << good << c.line << "\n";
+    CountingActionRobot robot;
+    try {
+      JournaledActionRobot journal(robot, path);
+      ADD_FAILURE() << "accepted: " << c.line;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(robot.calls, 0);
+  }
+}
+
 }  // namespace
 }  // namespace tres::adaptation

@@ -12,6 +12,7 @@
 #include <ctime>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,62 +25,102 @@
 namespace tres::adaptation {
 namespace {
 
-JournalEntry parse_line(const std::string& line, const std::filesystem::path& path,
-                        std::size_t number) {
-  auto bad = [&](const std::string& what) {
-    return core::InputError(fmt::format("{} line {}: {}", path.string(), number, what));
-  };
+using Json = nlohmann::json;
+
+core::InputError line_error(const std::filesystem::path& path, std::size_t number,
+                            const std::string& what) {
+  return core::InputError(fmt::format("{} line {}: {}", path.string(), number, what));
+}
+
+// One line as a JSON object whose "trial_id" is its line number.
+Json parse_object(const std::string& line, const std::filesystem::path& path, std::size_t number) {
   if (line.find_first_not_of(" \t\r") == std::string::npos)
-    throw bad("empty line (every line must be one trial)");
-  nlohmann::json json;
+    throw line_error(path, number, "empty line (every line must be one trial)");
+  Json json;
   try {
-    json = nlohmann::json::parse(line);
-  } catch (const nlohmann::json::exception& e) {
-    throw bad(fmt::format("not JSON ({})", e.what()));
+    json = Json::parse(line);
+  } catch (const Json::exception& e) {
+    throw line_error(path, number, fmt::format("not JSON ({})", e.what()));
   }
-  if (!json.is_object()) throw bad("not a JSON object");
-  auto field = [&](const char* name) -> const nlohmann::json& {
-    const auto it = json.find(name);
-    if (it == json.end()) throw bad(fmt::format("no '{}' field", name));
+  if (!json.is_object()) throw line_error(path, number, "not a JSON object");
+  const auto id = json.find("trial_id");
+  if (id == json.end()) throw line_error(path, number, "no 'trial_id' field");
+  if (!id->is_number_unsigned())
+    throw line_error(path, number, "'trial_id' is not a positive integer");
+  if (id->get<std::uint64_t>() != number)
+    throw line_error(path, number,
+                     fmt::format("'trial_id' is {}, expected {} (trials are numbered 1, 2, ... "
+                                 "in order)",
+                                 id->get<std::uint64_t>(), number));
+  return json;
+}
+
+// The fields of one parsed line, each checked for its type.
+class LineFields {
+ public:
+  LineFields(const Json& json, const std::filesystem::path& path, std::size_t number)
+      : json_(json), path_(path), number_(number) {}
+  const Json& operator[](const char* name) const {
+    const auto it = json_.find(name);
+    if (it == json_.end()) throw bad(fmt::format("no '{}' field", name));
     return *it;
-  };
+  }
+  core::InputError bad(const std::string& what) const { return line_error(path_, number_, what); }
+  std::string text(const char* name) const {
+    const Json& value = (*this)[name];
+    if (!value.is_string()) throw bad(fmt::format("'{}' is not a string", name));
+    return value.get<std::string>();
+  }
+  double duration() const {
+    const Json& value = (*this)["duration"];
+    if (!value.is_number() || !(value.get<double>() >= 0))
+      throw bad("'duration' is not a number >= 0");
+    return value.get<double>();
+  }
 
-  JournalEntry entry;
-  const nlohmann::json& id = field("trial_id");
-  if (!id.is_number_unsigned()) throw bad("'trial_id' is not a positive integer");
-  entry.trial_id = id.get<std::uint64_t>();
-  if (entry.trial_id != number)
-    throw bad(fmt::format("'trial_id' is {}, expected {} (trials are numbered 1, 2, ... in order)",
-                          entry.trial_id, number));
+ private:
+  const Json& json_;
+  const std::filesystem::path& path_;
+  std::size_t number_;
+};
 
-  const nlohmann::json& parameters = field("parameters");
-  if (!parameters.is_array()) throw bad("'parameters' is not an array");
+void parse_entry(const LineFields& fields, JournalEntry& entry) {
+  const Json& parameters = fields["parameters"];
+  if (!parameters.is_array()) throw fields.bad("'parameters' is not an array");
   for (const auto& value : parameters) {
-    if (!value.is_number()) throw bad("'parameters' holds something that is not a number");
+    if (!value.is_number()) throw fields.bad("'parameters' holds something that is not a number");
     entry.parameters.push_back(value.get<double>());
   }
-
-  const nlohmann::json& performance = field("performance");
+  const Json& performance = fields["performance"];
   if (performance.is_number())
     entry.measurement.performance = performance.get<double>();
   else if (!performance.is_null())
-    throw bad("'performance' is neither a number nor null");
-
-  const nlohmann::json& lost_reason = field("lost_reason");
-  if (!lost_reason.is_string()) throw bad("'lost_reason' is not a string");
-  entry.measurement.lost_reason = lost_reason.get<std::string>();
-
-  const nlohmann::json& duration = field("duration");
-  if (!duration.is_number() || !(duration.get<double>() >= 0))
-    throw bad("'duration' is not a number >= 0");
-  entry.measurement.duration = duration.get<double>();
-  return entry;
+    throw fields.bad("'performance' is neither a number nor null");
+  entry.measurement.lost_reason = fields.text("lost_reason");
+  entry.measurement.duration = fields.duration();
 }
 
-}  // namespace
+void parse_entry(const LineFields& fields, ActionJournalEntry& entry) {
+  const Json& action = fields["action"];
+  if (!action.is_number_unsigned()) throw fields.bad("'action' is not an integer >= 0");
+  entry.action = action.get<std::size_t>();
+  const Json& orientation = fields["orientation"];
+  if (orientation.is_object()) {
+    for (const char* name : {"roll", "pitch"})
+      if (!orientation.contains(name) || !orientation[name].is_number())
+        throw fields.bad(fmt::format("'orientation' has no number '{}'", name));
+    entry.measurement.orientation =
+        Orientation{orientation["roll"].get<double>(), orientation["pitch"].get<double>()};
+  } else if (!orientation.is_null()) {
+    throw fields.bad("'orientation' is neither an object nor null");
+  }
+  entry.measurement.failure = fields.text("failure");
+  entry.measurement.duration = fields.duration();
+}
 
-std::vector<JournalEntry> read_journal(const std::filesystem::path& path) {
-  std::vector<JournalEntry> entries;
+template <class Entry>
+std::vector<Entry> read_entries(const std::filesystem::path& path) {
+  std::vector<Entry> entries;
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     if (!std::filesystem::exists(path)) return entries;
@@ -96,10 +137,39 @@ std::vector<JournalEntry> read_journal(const std::filesystem::path& path) {
           "probably stopped while writing it. Delete that last line (e.g. sed -i '$d' {}) and "
           "resume; that trial will be run again",
           path.string(), number, path.string()));
-    entries.push_back(parse_line(text.substr(start, end - start), path, number));
+    const Json json = parse_object(text.substr(start, end - start), path, number);
+    Entry entry;
+    entry.trial_id = number;
+    parse_entry(LineFields(json, path, number), entry);
+    entries.push_back(std::move(entry));
     start = end + 1;
   }
   return entries;
+}
+
+std::string finish_line(nlohmann::ordered_json json, const std::string& time) {
+  if (!time.empty()) json["time"] = time;
+  return json.dump();
+}
+
+// Measurements a robot must not be allowed to journal: they would not read back.
+bool unwritable(const Measurement& m) {
+  return (m.performance && !std::isfinite(*m.performance)) || !std::isfinite(m.duration) ||
+         m.duration < 0;
+}
+bool unwritable(const ActionMeasurement& m) {
+  return (m.orientation &&
+          !(std::isfinite(m.orientation->roll) && std::isfinite(m.orientation->pitch))) ||
+         !std::isfinite(m.duration) || m.duration < 0;
+}
+
+}  // namespace
+
+std::vector<JournalEntry> read_journal(const std::filesystem::path& path) {
+  return read_entries<JournalEntry>(path);
+}
+std::vector<ActionJournalEntry> read_action_journal(const std::filesystem::path& path) {
+  return read_entries<ActionJournalEntry>(path);
 }
 
 std::string journal_line(const JournalEntry& entry, const std::string& time) {
@@ -111,8 +181,19 @@ std::string journal_line(const JournalEntry& entry, const std::string& time) {
                             : nlohmann::ordered_json();
   json["lost_reason"] = entry.measurement.lost_reason;
   json["duration"] = entry.measurement.duration;
-  if (!time.empty()) json["time"] = time;
-  return json.dump();
+  return finish_line(std::move(json), time);
+}
+
+std::string journal_line(const ActionJournalEntry& entry, const std::string& time) {
+  nlohmann::ordered_json json;
+  json["trial_id"] = entry.trial_id;
+  json["action"] = entry.action;
+  const std::optional<Orientation>& o = entry.measurement.orientation;
+  json["orientation"] =
+      o ? nlohmann::ordered_json{{"roll", o->roll}, {"pitch", o->pitch}} : nlohmann::ordered_json();
+  json["failure"] = entry.measurement.failure;
+  json["duration"] = entry.measurement.duration;
+  return finish_line(std::move(json), time);
 }
 
 LineAppender::LineAppender(const std::filesystem::path& path, bool truncate, bool sync)
@@ -151,11 +232,19 @@ void LineAppender::append(const std::string& line) {
     throw std::runtime_error(core::system_error_text("cannot sync", path_));
 }
 
-JournaledRobot::JournaledRobot(Robot& inner, std::filesystem::path path)
-    : inner_(&inner), path_(std::move(path)) {
+namespace {
+std::vector<JournalEntry> read_any(const std::filesystem::path& path, JournalEntry*) {
+  return read_journal(path);
+}
+std::vector<ActionJournalEntry> read_any(const std::filesystem::path& path, ActionJournalEntry*) {
+  return read_action_journal(path);
+}
+}  // namespace
+
+template <class Entry>
+JournalFile<Entry>::JournalFile(std::filesystem::path path) : path_(std::move(path)) {
   // Read first: a journal that cannot be read is refused before anything touches it.
-  entries_ = read_journal(path_);
-  opened_with_ = entries_.size();
+  read_any(path_, static_cast<Entry*>(nullptr));
   appender_ = std::make_unique<LineAppender>(path_, /*truncate=*/false, /*sync=*/true);
   if (::flock(appender_->fd(), LOCK_EX | LOCK_NB) != 0) {
     if (errno == EWOULDBLOCK)
@@ -164,40 +253,72 @@ JournaledRobot::JournaledRobot(Robot& inner, std::filesystem::path path)
     throw std::runtime_error(core::system_error_text("cannot lock", path_));
   }
   // Read again under the lock: another process may have appended in between.
-  entries_ = read_journal(path_);
+  entries_ = read_any(path_, static_cast<Entry*>(nullptr));
   opened_with_ = entries_.size();
 }
 
-JournaledRobot::~JournaledRobot() = default;
+template <class Entry>
+JournalFile<Entry>::~JournalFile() = default;
 
-Measurement JournaledRobot::trial(std::span<const double> parameters, std::uint64_t trial_id) {
+template <class Entry>
+const Entry* JournalFile<Entry>::replay(std::uint64_t trial_id) {
   if (trial_id == 0 || trial_id > entries_.size() + 1)
     throw std::invalid_argument(
         fmt::format("trial {} asked of the journal '{}', which holds trials 1 to {}: trials must "
                     "be asked in order 1, 2, ...",
                     trial_id, path_.string(), entries_.size()));
-  if (trial_id <= entries_.size()) {
-    const JournalEntry& entry = entries_[trial_id - 1];
-    if (!std::equal(parameters.begin(), parameters.end(), entry.parameters.begin(),
-                    entry.parameters.end()))
-      throw core::InputError(
-          fmt::format("trial {} in {} was for another controller: this journal belongs to "
-                      "another run",
-                      trial_id, path_.string()));
-    ++replayed_;
-    return entry.measurement;
-  }
-  Measurement measurement = inner_->trial(parameters, trial_id);
-  if ((measurement.performance && !std::isfinite(*measurement.performance)) ||
-      !std::isfinite(measurement.duration) || measurement.duration < 0)
+  if (trial_id > entries_.size()) return nullptr;
+  ++replayed_;
+  return &entries_[trial_id - 1];
+}
+
+template <class Entry>
+void JournalFile<Entry>::record(Entry entry) {
+  if (unwritable(entry.measurement))
     throw std::runtime_error(
-        fmt::format("trial {}: the robot reported a non-finite performance or a bad duration; "
+        fmt::format("trial {}: the robot reported a non-finite measurement or a bad duration; "
                     "nothing was journaled",
-                    trial_id));
-  JournalEntry entry{trial_id, Parameters(parameters.begin(), parameters.end()), measurement};
+                    entry.trial_id));
   appender_->append(journal_line(entry, core::utc_timestamp()));
   entries_.push_back(std::move(entry));
   ++recorded_;
+}
+
+template class JournalFile<JournalEntry>;
+template class JournalFile<ActionJournalEntry>;
+
+JournaledRobot::JournaledRobot(Robot& inner, std::filesystem::path path)
+    : inner_(&inner), file_(std::move(path)) {}
+
+Measurement JournaledRobot::trial(std::span<const double> parameters, std::uint64_t trial_id) {
+  if (const JournalEntry* entry = file_.replay(trial_id)) {
+    if (!std::equal(parameters.begin(), parameters.end(), entry->parameters.begin(),
+                    entry->parameters.end()))
+      throw core::InputError(
+          fmt::format("trial {} in {} was for another controller: this journal belongs to "
+                      "another run",
+                      trial_id, file_.path().string()));
+    return entry->measurement;
+  }
+  const Measurement measurement = inner_->trial(parameters, trial_id);
+  file_.record({trial_id, Parameters(parameters.begin(), parameters.end()), measurement});
+  return measurement;
+}
+
+JournaledActionRobot::JournaledActionRobot(ActionRobot& inner, std::filesystem::path path)
+    : inner_(&inner), file_(std::move(path)) {}
+
+ActionMeasurement JournaledActionRobot::act(std::size_t action, std::uint64_t trial_id) {
+  if (const ActionJournalEntry* entry = file_.replay(trial_id)) {
+    if (entry->action != action)
+      throw core::InputError(
+          fmt::format("trial {} in {} was action {}, this run asks for action {}: this journal "
+                      "belongs to another run",
+                      trial_id, file_.path().string(), entry->action, action));
+    return entry->measurement;
+  }
+  const ActionMeasurement measurement = inner_->act(action, trial_id);
+  file_.record({trial_id, action, measurement});
   return measurement;
 }
 

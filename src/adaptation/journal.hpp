@@ -1,9 +1,10 @@
 #pragma once
 // A robot whose trials are journaled: every trial run on the real robot is appended to a
 // `trials.jsonl` file (one JSON object per line) and forced to disk before the algorithm sees
-// its result, so a run stopped at any point (Ctrl-C, power cut) can be resumed. A deterministic
-// algorithm restarted with the same seed asks for the same trials in the same order; those
-// already in the journal are answered from it without touching the robot.
+// its result (and every action of an ActionRobot to its own file, `actions.jsonl`), so a run
+// stopped at any point (Ctrl-C, power cut) can be resumed. A deterministic algorithm restarted with
+// the same seed asks for the same trials in the same order; those already in the journal are
+// answered from it without touching the robot.
 //
 // Line format (other fields, e.g. added by a harness, are ignored when reading):
 //   {"trial_id": 1, "parameters": [0.25, ...], "performance": 0.31 | null,
@@ -28,14 +29,25 @@ struct JournalEntry {
   Measurement measurement;
 };
 
-// Reads a whole journal (a missing file is an empty journal). Throws core::InputError naming
+// One action of an ActionRobot, as `actions.jsonl` holds it:
+//   {"trial_id": 1, "action": 17, "orientation": {"roll": 0.01, "pitch": -0.2} | null,
+//    "failure": "", "duration": 2.5, "time": "2025-01-31T12:00:00Z"}
+struct ActionJournalEntry {
+  std::uint64_t trial_id = 0;
+  std::size_t action = 0;
+  ActionMeasurement measurement;
+};
+
+// Read a whole journal (a missing file is an empty journal). Throw core::InputError naming
 // the file, the line and what is wrong: not JSON, a missing or mistyped field, ids not
 // 1..n in order, or a last line cut short (no newline at its end: written when the run was
-// stopped; the message says to delete it). Never modifies the file.
+// stopped; the message says to delete it). Never modify the file.
 std::vector<JournalEntry> read_journal(const std::filesystem::path& path);
+std::vector<ActionJournalEntry> read_action_journal(const std::filesystem::path& path);
 
 // The journal line of one entry, without the newline; `time` is written when not empty.
 std::string journal_line(const JournalEntry& entry, const std::string& time = {});
+std::string journal_line(const ActionJournalEntry& entry, const std::string& time = {});
 
 // Appends whole lines to a file with one write() each, so a process killed between two
 // appends leaves only whole lines; optionally fsyncs after each line.
@@ -59,31 +71,73 @@ class LineAppender {
   bool sync_ = false;
 };
 
-class JournaledRobot : public Robot {
+// The journal file of one run, entries 1..n in order: what both journaled robots below keep.
+// Opening reads it (see read_journal) and takes an exclusive lock, so two processes never
+// append to one journal; core::InputError when another holds it.
+template <class Entry>
+class JournalFile {
  public:
-  // Reads the journal at `path` (see read_journal) and takes an exclusive lock on it, so two
-  // processes never append to one journal; throws core::InputError when another holds it.
-  JournaledRobot(Robot& inner, std::filesystem::path path);
-  ~JournaledRobot() override;
+  explicit JournalFile(std::filesystem::path path);
+  ~JournalFile();
+  // The journaled entry of `trial_id`, counted as replayed; nullptr when `trial_id` is the
+  // next new one. Any other id is a std::invalid_argument: entries come in order, no gaps.
+  const Entry* replay(std::uint64_t trial_id);
+  // Appends the next new entry and forces it to disk.
+  void record(Entry entry);
 
-  // A trial the journal holds is answered from it, after checking it was for exactly these
-  // parameters (core::InputError otherwise: the journal belongs to another run); the next new
-  // id (journal size + 1) runs on the inner robot and is on disk before this returns. Any
-  // other id is a std::invalid_argument: trials are journaled in order, without gaps.
-  Measurement trial(std::span<const double> parameters, std::uint64_t trial_id) override;
-
-  std::size_t replayed() const { return replayed_; }        // trials answered from the journal
-  std::size_t recorded() const { return recorded_; }        // trials run on the robot and appended
+  std::size_t replayed() const { return replayed_; }        // answered from the journal
+  std::size_t recorded() const { return recorded_; }        // run on the robot and appended
   std::size_t opened_with() const { return opened_with_; }  // journal size when opened
-  const std::vector<JournalEntry>& entries() const { return entries_; }
+  const std::vector<Entry>& entries() const { return entries_; }
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  Robot* inner_;
   std::filesystem::path path_;
-  std::vector<JournalEntry> entries_;
+  std::vector<Entry> entries_;
   std::size_t opened_with_ = 0, replayed_ = 0, recorded_ = 0;
   std::unique_ptr<LineAppender> appender_;  // holds the lock
+};
+extern template class JournalFile<JournalEntry>;
+extern template class JournalFile<ActionJournalEntry>;
+
+class JournaledRobot : public Robot {
+ public:
+  // Opens the journal at `path` (see JournalFile).
+  JournaledRobot(Robot& inner, std::filesystem::path path);
+
+  // A trial the journal holds is answered from it, after checking it was for exactly these
+  // parameters (core::InputError otherwise: the journal belongs to another run); the next new
+  // id (journal size + 1) runs on the inner robot and is on disk before this returns.
+  Measurement trial(std::span<const double> parameters, std::uint64_t trial_id) override;
+
+  std::size_t replayed() const { return file_.replayed(); }
+  std::size_t recorded() const { return file_.recorded(); }
+  std::size_t opened_with() const { return file_.opened_with(); }
+  const std::vector<JournalEntry>& entries() const { return file_.entries(); }
+  const std::filesystem::path& path() const { return file_.path(); }
+
+ private:
+  Robot* inner_;
+  JournalFile<JournalEntry> file_;
+};
+
+// The same for the actions of an ActionRobot: an action the journal holds is answered from
+// it (after checking it is the same action), the next one runs and is on disk first.
+class JournaledActionRobot : public ActionRobot {
+ public:
+  JournaledActionRobot(ActionRobot& inner, std::filesystem::path path);
+  std::size_t action_count() const override { return inner_->action_count(); }
+  ActionMeasurement act(std::size_t action, std::uint64_t trial_id) override;
+
+  std::size_t replayed() const { return file_.replayed(); }
+  std::size_t recorded() const { return file_.recorded(); }
+  std::size_t opened_with() const { return file_.opened_with(); }
+  const std::vector<ActionJournalEntry>& entries() const { return file_.entries(); }
+  const std::filesystem::path& path() const { return file_.path(); }
+
+ private:
+  ActionRobot* inner_;
+  JournalFile<ActionJournalEntry> file_;
 };
 
 }  // namespace tres::adaptation

@@ -85,6 +85,7 @@ constexpr std::uint64_t kSensorStream = 0x5e5507;
 
 constexpr const char* kConfigFile = "config.json";
 constexpr const char* kTrialsFile = "trials.jsonl";
+constexpr const char* kActionsFile = "actions.jsonl";
 constexpr const char* kResultFile = "result.json";
 constexpr const char* kGroundTruthFile = "ground_truth.json";
 
@@ -312,14 +313,19 @@ GroundTruth ground_truth(const std::optional<SimulatedRobotSpec>& robot,
 }
 
 void print_header(std::FILE* out, const AdaptConfig& config, const fs::path& dir, bool resuming,
-                  std::size_t journaled) {
+                  std::size_t journaled, const adaptation::JournaledActionRobot* actions) {
   if (!out) return;
   const Algorithm& algorithm = find_algorithm(config.algorithm);
   fmt::print(out, "tres adapt: {}, damage {} ({}), seed {}{}\n", algorithm.title,
              hexapod::to_string(config.damage), config.damage_given, config.seed,
              algorithm.header(config));
   fmt::print(out, "  run directory {}\n", dir.string());
-  if (resuming)
+  if (resuming && actions)
+    fmt::print(out,
+               "  resuming: {} trials and {} one-leg actions of the journals are replayed, the "
+               "robot runs the rest\n",
+               journaled, actions->opened_with());
+  else if (resuming)
     fmt::print(out, "  resuming: {} trials of the journal are replayed, the robot runs the rest\n",
                journaled);
   std::fflush(out);
@@ -368,6 +374,24 @@ void print_summary(std::FILE* out, const AlgorithmOutcome& result, const GroundT
   std::fflush(out);
 }
 
+// The robot's one-leg actions, journaled, for an algorithm that asks for them.
+struct JournaledActions {
+  std::unique_ptr<adaptation::ActionRobot> decorated;
+  std::unique_ptr<adaptation::JournaledActionRobot> journal;  // nullptr: not asked for
+};
+JournaledActions journaled_actions(const Algorithm& algorithm, const RunRobot& robot,
+                                   const fs::path& dir, const AdaptHooks& hooks) {
+  JournaledActions actions;
+  if (!algorithm.one_leg_actions) return actions;
+  if (!robot.actions)
+    throw core::InputError(fmt::format("--algorithm {} needs one-leg actions, which {} does not do",
+                                       algorithm.name, robot.description));
+  if (hooks.decorate_action_robot) actions.decorated = hooks.decorate_action_robot(*robot.actions);
+  actions.journal = std::make_unique<adaptation::JournaledActionRobot>(
+      actions.decorated ? *actions.decorated : *robot.actions, dir / kActionsFile);
+  return actions;
+}
+
 AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resuming,
                      const RobotLinkOptions& link, const AdaptHooks& hooks) {
   const auto session_start = std::chrono::steady_clock::now();
@@ -381,26 +405,30 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   std::unique_ptr<adaptation::Robot> decorated;
   if (hooks.decorate_robot) decorated = hooks.decorate_robot(timed);
   adaptation::JournaledRobot journal(decorated ? *decorated : timed, dir / kTrialsFile);
+  const auto actions = journaled_actions(algorithm, robot, dir, hooks);
 
-  print_header(out, config, dir, resuming, journal.opened_with());
+  print_header(out, config, dir, resuming, journal.opened_with(), actions.journal.get());
   if (out) fmt::print(out, "  robot: {}\n", robot.description);
 
   const auto algorithm_start = std::chrono::steady_clock::now();
-  RunContext context{config, dir, journal, out};
+  RunContext context{config, dir, journal, actions.journal.get(), out};
   AlgorithmOutcome result;
   try {
     result = algorithm.run(context);
   } catch (const core::InputError&) {
     throw;
   } catch (const std::exception& e) {
+    const std::size_t done =
+        journal.entries().size() + (actions.journal ? actions.journal->entries().size() : 0);
     throw std::runtime_error(fmt::format(
-        "{}\nthe run stopped after {} of {} trials; they are in {}. Continue it with: tres adapt "
-        "--resume {}",
-        e.what(), journal.entries().size(), planned, (dir / kTrialsFile).string(), dir.string()));
+        "{}\nthe run stopped after {} of {} trials; they are in {}{}. Continue it with: tres "
+        "adapt --resume {}",
+        e.what(), done, planned, (dir / kTrialsFile).string(),
+        actions.journal ? " and " + (dir / kActionsFile).string() : "", dir.string()));
   }
   const double algorithm_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - algorithm_start).count();
-  confirm_journal(journal, result.trials, dir);
+  confirm_journal(journal, result.trials);
 
   const GroundTruth truth = ground_truth(robot.truth, result.best, result.best_trial);
   if (truth.known && truth.chosen_estimate != result.best_measured)
@@ -420,7 +448,12 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   write_atomically(dir / kResultFile, r.dump(2) + "\n");
 
   print_summary(out, result, truth, journal.replayed(), compute_seconds, dir);
-  return {dir, json::parse(r.dump()), journal.replayed(), journal.recorded()};
+  AdaptOutcome outcome{dir, json::parse(r.dump()), journal.replayed(), journal.recorded()};
+  if (actions.journal) {
+    outcome.actions_replayed = actions.journal->replayed();
+    outcome.actions_recorded = actions.journal->recorded();
+  }
+  return outcome;
 }
 
 }  // namespace

@@ -121,6 +121,9 @@ struct AdaptHooks {
   // Wraps the robot on which the journal runs new trials (journaled trials never reach it):
   // tests use it to stop a run after k trials, as a crash would.
   std::function<std::unique_ptr<adaptation::Robot>(adaptation::Robot&)> decorate_robot;
+  // The same for the robot's one-leg actions (actions.jsonl).
+  std::function<std::unique_ptr<adaptation::ActionRobot>(adaptation::ActionRobot&)>
+      decorate_action_robot;
   std::FILE* progress = stdout;  // where progress and the summary go; nullptr: nowhere
 };
 
@@ -128,6 +131,7 @@ struct AdaptOutcome {
   std::filesystem::path directory;
   nlohmann::json result;                   // as written to result.json
   std::size_t replayed = 0, recorded = 0;  // trials answered by the journal, run on the robot
+  std::size_t actions_replayed = 0, actions_recorded = 0;  // the same for one-leg actions
 };
 
 // A new run, or the run in options.resume continued. Throws core::InputError for bad options

@@ -24,12 +24,21 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-void confirm_journal(const adaptation::JournaledRobot& journal, std::size_t made,
-                     const fs::path& directory) {
+namespace {
+template <class Journal>
+void confirm_all_replayed(const Journal& journal, std::size_t made, const char* what) {
   if (journal.replayed() < journal.opened_with())
-    throw core::InputError(fmt::format(
-        "{} holds {} trials but this run made only {}: the journal belongs to another run",
-        (directory / "trials.jsonl").string(), journal.opened_with(), made));
+    throw core::InputError(
+        fmt::format("{} holds {} {} but this run made only {}: the journal belongs to another run",
+                    journal.path().string(), journal.opened_with(), what, made));
+}
+}  // namespace
+
+void confirm_journal(const adaptation::JournaledRobot& journal, std::size_t made) {
+  confirm_all_replayed(journal, made, "trials");
+}
+void confirm_journal(const adaptation::JournaledActionRobot& journal, std::size_t made) {
+  confirm_all_replayed(journal, made, "one-leg actions");
 }
 
 adaptation::Parameters reference_parameters() {
@@ -278,7 +287,7 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
     throw;
   }
   harness.finish_line();
-  confirm_journal(run.robot, result.transfers.size(), run.directory);
+  confirm_journal(run.robot, result.transfers.size());
   harness.commit();
 
   AlgorithmOutcome outcome;
@@ -352,7 +361,7 @@ AlgorithmOutcome common_outcome(const baselines::Result& result) {
 }
 
 void finish_baseline(RunContext& run, const baselines::Result& result) {
-  confirm_journal(run.robot, result.trials.size(), run.directory);
+  confirm_journal(run.robot, result.trials.size());
 }
 
 // ---- local search
@@ -559,8 +568,8 @@ void shrink_for_quick(self_modeling::Params& p) {
 void configure_self_modeling(const AdaptOptions& o, AdaptConfig& config) {
   if (config.robot_address)
     throw core::InputError(
-        "--algorithm self-modeling runs on the built-in simulated robot only: its one-leg "
-        "actions are not journaled yet, so a resumed run would repeat them on a real robot");
+        "--algorithm self-modeling runs on the built-in simulated robot only: tres does not yet "
+        "send one-leg actions to a remote robot");
   config.preset = o.preset.value_or("paper");
   if (config.preset != "paper" && config.preset != "quick")
     throw core::InputError(
@@ -609,16 +618,14 @@ std::string self_modeling_header(const AdaptConfig& c) {
 }
 AlgorithmOutcome run_self_modeling(RunContext& run) {
   const self_modeling::Params& p = run.config.self_modeling.params;
-  // The actions' ground truth stays here, unread.
-  hexapod::GroundTruthLog unread_truth;
-  const auto simulated = make_simulated_robot(run.config, unread_truth);
-  HexapodActionRobot actions(*simulated, run.config.self_modeling.schedule);
   GaitTrialNumbering gait(run.robot, p.actions);
   std::optional<SelfModelingPrinter> progress;
   if (run.out) progress.emplace(run.out);
-  const self_modeling::Result r = app::run_self_modeling(
-      run.config.self_modeling, run.config.seed, gait, actions, progress ? &*progress : nullptr);
-  confirm_journal(run.robot, r.gait_trials, run.directory);
+  const self_modeling::Result r =
+      app::run_self_modeling(run.config.self_modeling, run.config.seed, gait, *run.actions,
+                             progress ? &*progress : nullptr);
+  confirm_journal(run.robot, r.gait_trials);
+  confirm_journal(*run.actions, r.action_trials);
   AlgorithmOutcome outcome;
   outcome.best = r.controller;
   outcome.best_measured = r.measurement.performance;
@@ -674,7 +681,8 @@ const std::vector<Algorithm>& algorithms() {
        policy_gradient_trials, policy_gradient_head, no_fields, read_policy_gradient,
        policy_gradient_header, run_policy_gradient},
       {"self-modeling", "self-modeling (Bongard)", configure_self_modeling, self_modeling_trials,
-       self_modeling_head, no_fields, read_self_modeling, self_modeling_header, run_self_modeling},
+       self_modeling_head, no_fields, read_self_modeling, self_modeling_header, run_self_modeling,
+       /*one_leg_actions=*/true},
       {"reference", "reference gait", configure_reference, controllers_trials, controllers_head,
        no_fields, read_controllers, reference_header, run_controllers},
       {"predefined", "predefined controllers", configure_predefined, controllers_trials,

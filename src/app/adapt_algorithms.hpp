@@ -25,7 +25,10 @@ struct RunContext {
   const AdaptConfig& config;
   const std::filesystem::path& directory;
   adaptation::JournaledRobot& robot;  // the algorithm's only way to the robot
-  std::FILE* out;                     // progress; nullptr: nowhere
+  // Its one-leg actions, journaled in actions.jsonl: for algorithms that ask for them
+  // (Algorithm::one_leg_actions), nullptr for the others.
+  adaptation::JournaledActionRobot* actions;
+  std::FILE* out;  // progress; nullptr: nowhere
 };
 
 // What every algorithm returns; the harness adds ground truth and writes result.json as
@@ -57,6 +60,7 @@ struct Algorithm {
   void (*read_config)(const ConfigReader&, AdaptConfig&);  // the inverse of both
   std::string (*header)(const AdaptConfig&);               // second line of the progress header
   AlgorithmOutcome (*run)(RunContext&);
+  bool one_leg_actions = false;  // it asks the robot for one-leg actions (RunContext::actions)
 };
 
 const std::vector<Algorithm>& algorithms();
@@ -64,10 +68,10 @@ const std::vector<Algorithm>& algorithms();
 const Algorithm& find_algorithm(const std::string& name);
 std::string algorithm_names();  // "t-resilience | local-search | ..."
 
-// Throws core::InputError when the journal holds more trials than the run made (it belongs to
-// another run).
-void confirm_journal(const adaptation::JournaledRobot& journal, std::size_t made,
-                     const std::filesystem::path& directory);
+// Throws core::InputError when the journal holds more entries than the run asked for (it
+// belongs to another run).
+void confirm_journal(const adaptation::JournaledRobot& journal, std::size_t made);
+void confirm_journal(const adaptation::JournaledActionRobot& journal, std::size_t made);
 
 // The options that belong to one algorithm only: giving one with another algorithm is an
 // error naming both.

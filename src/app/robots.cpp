@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app/hexapod_bindings.hpp"
+#include "app/self_modeling_bindings.hpp"
 #include "core/clock.hpp"
 #include "core/error.hpp"
 #include "protocol/remote_robot.hpp"
@@ -25,21 +26,29 @@ using nlohmann::ordered_json;
 constexpr const char* kSimulatedRobotName = "tres simulated hexapod (ODE)";
 constexpr const char* kRequestLogFile = "robot-requests.jsonl";
 
-// The built-in robot: the simulated robot behind the generic interface, its ground truth
-// kept here unread (the harness scores it on a robot of its own, see ground_truth()).
-class BuiltInRobot final : public adaptation::Robot {
+// The built-in robot: the simulated robot behind the generic interfaces, gait trials and
+// one-leg actions, its ground truth kept here unread (the harness scores it on a robot of
+// its own, see ground_truth()).
+class BuiltInRobot final : public adaptation::Robot, public adaptation::ActionRobot {
  public:
-  explicit BuiltInRobot(const SimulatedRobotSpec& s)
-      : simulated_(build_simulated_robot(s, unread_truth_)), robot_(*simulated_) {}
+  BuiltInRobot(const SimulatedRobotSpec& s, const hexapod::ActionSchedule& schedule)
+      : simulated_(build_simulated_robot(s, unread_truth_)),
+        robot_(*simulated_),
+        actions_(*simulated_, schedule) {}
   adaptation::Measurement trial(std::span<const double> parameters,
                                 std::uint64_t trial_id) override {
     return robot_.trial(parameters, trial_id);
+  }
+  std::size_t action_count() const override { return actions_.action_count(); }
+  adaptation::ActionMeasurement act(std::size_t action, std::uint64_t trial_id) override {
+    return actions_.act(action, trial_id);
   }
 
  private:
   hexapod::GroundTruthLog unread_truth_;
   std::unique_ptr<hexapod::SimulatedRobot> simulated_;
   HexapodRobot robot_;
+  HexapodActionRobot actions_;
 };
 
 double number_field(const json& j, const char* object, const char* name) {
@@ -154,7 +163,9 @@ RunRobot make_robot(const AdaptConfig& config, const std::filesystem::path& dir,
   RunRobot run;
   if (!config.robot_address) {
     run.truth = simulated_robot_spec(config);
-    run.robot = std::make_unique<BuiltInRobot>(*run.truth);
+    auto built_in = std::make_unique<BuiltInRobot>(*run.truth, config.self_modeling.schedule);
+    run.actions = built_in.get();
+    run.robot = std::move(built_in);
     run.description = "the built-in simulated robot (ODE)";
     return run;
   }

@@ -83,6 +83,9 @@ struct RobotLinkOptions {
 
 struct RunRobot {
   std::unique_ptr<adaptation::Robot> robot;
+  // The same robot's one-leg actions (Bongard's self-modeling), owned by `robot`; nullptr
+  // when it has none.
+  adaptation::ActionRobot* actions = nullptr;
   // The robot ground truth is scored on; empty for a robot the harness cannot simulate.
   std::optional<SimulatedRobotSpec> truth;
   std::string description;  // one line for the run's header
