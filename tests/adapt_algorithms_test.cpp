@@ -229,11 +229,6 @@ TEST_F(AdaptAlgorithmsTest, SelfModelingRunsItsActionsThenOneGaitTrialAndResumes
   EXPECT_EQ(resumed.actions_replayed, 4u);
   EXPECT_EQ(resumed.actions_recorded, 7u);
   EXPECT_EQ(without_timing(resumed.result), without_timing(outcome.result));
-  // A real robot cannot replay its actions yet: refused before anything is written.
-  AdaptOptions remote = options("self-modeling", "remote");
-  remote.robot = "tcp://127.0.0.1:9";
-  EXPECT_THROW(run_adapt(remote, quiet()), core::InputError);
-  EXPECT_FALSE(fs::exists(root_ / "remote"));
 }
 
 TEST_F(AdaptAlgorithmsTest, ResumedLocalSearchGivesTheUninterruptedResult) {

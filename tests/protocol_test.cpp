@@ -497,8 +497,18 @@ TEST(RobotProtocolMessages, RoundTrip) {
   EXPECT_EQ(action_back.joint_targets, action.joint_targets);
   OneLegAnswer tilt;
   tilt.action_id = 2;
-  tilt.orientation = {0.1, -0.05, 0};
-  EXPECT_DOUBLE_EQ(decode_one_leg_answer(parse_message(encode(tilt))).orientation.pitch, -0.05);
+  tilt.orientation = Orientation{0.1, -0.05, 0};
+  EXPECT_DOUBLE_EQ(decode_one_leg_answer(parse_message(encode(tilt))).orientation->pitch, -0.05);
+  OneLegAnswer failed;
+  failed.action_id = 3;
+  failed.failure = "simulation failed during the action";
+  const OneLegAnswer failed_back = decode_one_leg_answer(parse_message(encode(failed)));
+  EXPECT_FALSE(failed_back.orientation);
+  EXPECT_EQ(failed_back.failure, failed.failure);
+  // No orientation and no reason is not an answer.
+  EXPECT_THROW(decode_one_leg_answer(parse_message(
+                   R"({"type":"one_leg_result","action_id":1,"orientation":null,"duration":1})")),
+               MessageError);
   // A result with neither a performance nor a reason is not a result.
   EXPECT_THROW(decode_trial_answer(parse_message(
                    R"({"type":"result","trial_id":1,"performance":null,"duration":1})")),

@@ -142,6 +142,45 @@ TEST_F(RemoteAdaptTest, TheServedSimulatedRobotGivesTheBuiltInResult) {
   EXPECT_FALSE(config["remote_robot"]["session"].get<std::string>().empty());
 }
 
+// Bongard's self-modeling on a remote robot: the served robot's one-leg actions read what the
+// built-in robot's do, bit for bit; an action that is not one of Fig. 14's is refused.
+TEST_F(RemoteAdaptTest, TheServedSimulatedRobotDoesTheBuiltInOneLegActions) {
+  SimulatedServer server("D", 3);
+  AdaptOptions local = tiny("local", std::nullopt), served = tiny("served", server.address());
+  local.damage = served.damage = "D";
+  fs::create_directories(root_ / "local");
+  fs::create_directories(root_ / "served");
+  const RunRobot built_in = make_robot(new_run_config(local), root_ / "local", {});
+  const RunRobot remote = make_robot(new_run_config(served), root_ / "served", {});
+  ASSERT_TRUE(built_in.actions);
+  ASSERT_TRUE(remote.actions);
+  const std::pair<std::size_t, std::uint64_t> actions[] = {{0, 1}, {7, 2}, {16, 3}, {35, 4}};
+  for (const auto& [action, id] : actions) {
+    const adaptation::ActionMeasurement a = built_in.actions->act(action, id);
+    const adaptation::ActionMeasurement b = remote.actions->act(action, id);
+    ASSERT_TRUE(a.orientation && b.orientation) << a.failure << b.failure;
+    EXPECT_EQ(b.orientation->roll, a.orientation->roll) << "action " << action;
+    EXPECT_EQ(b.orientation->pitch, a.orientation->pitch) << "action " << action;
+    EXPECT_EQ(b.duration, a.duration);
+  }
+  EXPECT_EQ(server.server.requests_run(), 4u);
+
+  protocol::RemoteRobotOptions options;
+  options.session = "not-fig-14";
+  protocol::RemoteRobot robot(protocol::parse_address(server.address()), options);
+  protocol::OneLegAction odd;
+  odd.action_id = 1;
+  odd.leg = 2;
+  odd.joint_targets = {0.1, 0.2, 0.3};
+  try {
+    robot.one_leg_action(odd);
+    FAIL() << "an action outside Fig. 14 was run";
+  } catch (const protocol::RobotLinkError& e) {
+    EXPECT_EQ(e.fault(), protocol::RobotLinkError::Fault::refused_request);
+    EXPECT_NE(std::string(e.what()).find("Fig. 14"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(RemoteAdaptTest, AnInterruptedRemoteRunResumesWithoutRunningATrialTwice) {
   SimulatedServer server("C", 3);
   const AdaptOutcome uninterrupted = run_adapt(tiny("whole", server.address()), quiet());

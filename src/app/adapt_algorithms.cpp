@@ -566,10 +566,6 @@ void shrink_for_quick(self_modeling::Params& p) {
 }
 
 void configure_self_modeling(const AdaptOptions& o, AdaptConfig& config) {
-  if (config.robot_address)
-    throw core::InputError(
-        "--algorithm self-modeling runs on the built-in simulated robot only: tres does not yet "
-        "send one-leg actions to a remote robot");
   config.preset = o.preset.value_or("paper");
   if (config.preset != "paper" && config.preset != "quick")
     throw core::InputError(

@@ -51,6 +51,35 @@ class BuiltInRobot final : public adaptation::Robot, public adaptation::ActionRo
   HexapodActionRobot actions_;
 };
 
+// A remote robot behind the generic interfaces: gait trials, and one-leg actions when its
+// hello declares them (Fig. 14's actions sent as leg and joint targets).
+class RemoteHexapodRobot final : public adaptation::Robot, public adaptation::ActionRobot {
+ public:
+  explicit RemoteHexapodRobot(std::unique_ptr<protocol::RemoteRobot> remote)
+      : remote_(std::move(remote)) {}
+  adaptation::Measurement trial(std::span<const double> parameters,
+                                std::uint64_t trial_id) override {
+    return remote_->trial(parameters, trial_id);
+  }
+  std::size_t action_count() const override { return hexapod::kActions; }
+  adaptation::ActionMeasurement act(std::size_t action, std::uint64_t trial_id) override {
+    const hexapod::OneLegAction what = hexapod::one_leg_action(static_cast<int>(action));
+    protocol::OneLegAction request;
+    request.action_id = trial_id;
+    request.leg = what.leg;
+    request.joint_targets.assign(what.targets.begin(), what.targets.end());
+    const protocol::OneLegAnswer answer = remote_->one_leg_action(request);
+    adaptation::ActionMeasurement m;
+    if (answer.orientation) m.orientation = {answer.orientation->roll, answer.orientation->pitch};
+    m.failure = answer.failure;
+    m.duration = answer.duration;
+    return m;
+  }
+
+ private:
+  std::unique_ptr<protocol::RemoteRobot> remote_;
+};
+
 double number_field(const json& j, const char* object, const char* name) {
   const json* node = &j;
   if (object) {
@@ -122,7 +151,7 @@ SimulatedRobotService::SimulatedRobotService(SimulatedRobotSpec spec, std::uint6
 protocol::RobotHello SimulatedRobotService::describe() const {
   protocol::RobotHello hello;
   hello.robot = kSimulatedRobotName;
-  hello.capabilities = {protocol::kGaitTrial};
+  hello.capabilities = {protocol::kGaitTrial, protocol::kOneLegAction};
   hello.parameter_count = hexapod::kControllerParameters;
   hello.trial_duration = hexapod::kTrialDuration;
   json simulation = simulation_json(spec_);
@@ -149,6 +178,28 @@ protocol::TrialAnswer SimulatedRobotService::run_trial(const protocol::TrialRequ
   protocol::TrialAnswer answer;
   answer.trial_id = request.trial_id;
   answer.measurement = {reading.displacement, std::move(reading.lost_reason), reading.duration};
+  return answer;
+}
+
+protocol::OneLegAnswer SimulatedRobotService::one_leg_action(
+    const protocol::OneLegAction& request) {
+  const std::optional<int> action = hexapod::one_leg_action_id(request.leg, request.joint_targets);
+  if (!action)
+    throw protocol::ServiceError(
+        protocol::code::invalid_parameters,
+        fmt::format("this simulated robot does only the {} one-leg actions of the paper's Fig. 14 "
+                    "(tres's own): leg {} with those joint targets is not one of them",
+                    hexapod::kActions, request.leg));
+  hexapod::GroundTruthLog unread_truth;
+  const auto robot = build_simulated_robot(spec_, unread_truth);
+  hexapod::ActionReading reading = robot->act(*action, request.action_id);
+  protocol::OneLegAnswer answer;
+  answer.action_id = request.action_id;
+  if (reading.orientation)
+    answer.orientation =
+        protocol::Orientation{reading.orientation->roll, reading.orientation->pitch};
+  answer.failure = std::move(reading.failure);
+  answer.duration = reading.duration;
   return answer;
 }
 
@@ -201,7 +252,9 @@ RunRobot make_robot(const AdaptConfig& config, const std::filesystem::path& dir,
           hexapod::to_string(config.damage)));
     run.truth = spec;
   }
-  run.robot = std::move(remote);
+  auto robot = std::make_unique<RemoteHexapodRobot>(std::move(remote));
+  if (hello.can(protocol::kOneLegAction)) run.actions = robot.get();
+  run.robot = std::move(robot);
   return run;
 }
 

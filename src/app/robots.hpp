@@ -68,6 +68,9 @@ class SimulatedRobotService final : public protocol::RobotService {
   explicit SimulatedRobotService(SimulatedRobotSpec spec, std::uint64_t run_seed);
   protocol::RobotHello describe() const override;
   protocol::TrialAnswer run_trial(const protocol::TrialRequest& request) override;
+  // Fig. 14's actions only (one_leg_action.hpp), each on a fresh robot, read after the
+  // default hexapod::ActionSchedule: the built-in robot's reading for the same action id.
+  protocol::OneLegAnswer one_leg_action(const protocol::OneLegAction& request) override;
 
  private:
   SimulatedRobotSpec spec_;

@@ -24,6 +24,15 @@ OneLegAction one_leg_action(int id) {
   return {id / kActionsPerLeg, {yaw, kPitch[posture][0], kPitch[posture][1]}};
 }
 
+std::optional<int> one_leg_action_id(int leg, std::span<const double> targets) {
+  if (leg < 0 || leg >= kLegs) return std::nullopt;
+  for (int id = leg * kActionsPerLeg; id < (leg + 1) * kActionsPerLeg; ++id) {
+    const auto& t = one_leg_action(id).targets;
+    if (std::equal(t.begin(), t.end(), targets.begin(), targets.end())) return id;
+  }
+  return std::nullopt;
+}
+
 std::string action_name(int id) {
   const OneLegAction a = one_leg_action(id);
   return fmt::format("leg {}, ({},{})", a.leg, (id % kActionsPerLeg) / 3 + 1,

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct OneLegAction {
 
 // Throws core::InputError unless 0 <= id < kActions.
 OneLegAction one_leg_action(int id);
+// The id of the action of Fig. 14 that moves `leg` to exactly `targets`; empty when none does.
+std::optional<int> one_leg_action_id(int leg, std::span<const double> targets);
 // "leg 3, (2,b)" style name, for logs.
 std::string action_name(int id);
 

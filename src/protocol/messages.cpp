@@ -165,12 +165,14 @@ std::string encode(const TrialAnswer& m) {
 }
 
 std::string encode(const OneLegAnswer& m) {
+  const std::optional<Orientation>& o = m.orientation;
   ordered_json j{
       {"type", "one_leg_result"},
       {"action_id", m.action_id},
       {"orientation",
-       {{"roll", m.orientation.roll}, {"pitch", m.orientation.pitch}, {"yaw", m.orientation.yaw}}},
+       o ? ordered_json{{"roll", o->roll}, {"pitch", o->pitch}, {"yaw", o->yaw}} : ordered_json()},
       {"duration", m.duration}};
+  if (!o) j["failure"] = m.failure;
   if (!m.readings.empty()) j["readings"] = m.readings;
   if (m.replayed) j["replayed"] = true;
   return j.dump();
@@ -265,9 +267,16 @@ OneLegAnswer decode_one_leg_answer(const json& m) {
   const Fields f(m);
   OneLegAnswer answer;
   answer.action_id = f.id("action_id");
-  const json orientation = f.object("orientation");
-  const Fields o(orientation);
-  answer.orientation = {o.number("roll"), o.number("pitch"), o.optional_number("yaw").value_or(0)};
+  if (f.find("orientation")) {
+    const json orientation = f.object("orientation");
+    const Fields o(orientation);
+    answer.orientation =
+        Orientation{o.number("roll"), o.number("pitch"), o.optional_number("yaw").value_or(0)};
+  } else {
+    answer.failure = f.optional_string("failure").value_or("");
+    if (answer.failure.empty())
+      throw MessageError("'one_leg_result' message: no 'orientation' and no 'failure'");
+  }
   answer.duration = f.non_negative("duration").value_or(0);
   answer.readings = f.object("readings");
   answer.replayed = f.flag("replayed");

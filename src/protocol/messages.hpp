@@ -107,7 +107,8 @@ struct Orientation {
 
 struct OneLegAnswer {
   std::uint64_t action_id = 0;
-  Orientation orientation;
+  std::optional<Orientation> orientation;  // empty when the reading failed ...
+  std::string failure;                     // ... and then why
   double duration = 0;
   nlohmann::json readings = nlohmann::json::object();
   bool replayed = false;
