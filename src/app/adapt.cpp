@@ -379,16 +379,18 @@ struct JournaledActions {
   std::unique_ptr<adaptation::ActionRobot> decorated;
   std::unique_ptr<adaptation::JournaledActionRobot> journal;  // nullptr: not asked for
 };
-JournaledActions journaled_actions(const Algorithm& algorithm, const RunRobot& robot,
-                                   const fs::path& dir, const AdaptHooks& hooks) {
+JournaledActions journaled_actions(const Algorithm& algorithm, TimedRobot& robot,
+                                   const std::string& description, const fs::path& dir,
+                                   const AdaptHooks& hooks) {
   JournaledActions actions;
   if (!algorithm.one_leg_actions) return actions;
-  if (!robot.actions)
+  adaptation::ActionRobot* timed = robot.timed_actions();
+  if (!timed)
     throw core::InputError(fmt::format("--algorithm {} needs one-leg actions, which {} does not do",
-                                       algorithm.name, robot.description));
-  if (hooks.decorate_action_robot) actions.decorated = hooks.decorate_action_robot(*robot.actions);
+                                       algorithm.name, description));
+  if (hooks.decorate_action_robot) actions.decorated = hooks.decorate_action_robot(*timed);
   actions.journal = std::make_unique<adaptation::JournaledActionRobot>(
-      actions.decorated ? *actions.decorated : *robot.actions, dir / kActionsFile);
+      actions.decorated ? *actions.decorated : *timed, dir / kActionsFile);
   return actions;
 }
 
@@ -401,11 +403,11 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
 
   // The algorithm gets only the robot's measurements; ground truth is scored after the run.
   const RunRobot robot = make_robot(config, dir, link);
-  TimedRobot timed(*robot.robot);
+  TimedRobot timed(*robot.robot, robot.actions);
   std::unique_ptr<adaptation::Robot> decorated;
   if (hooks.decorate_robot) decorated = hooks.decorate_robot(timed);
   adaptation::JournaledRobot journal(decorated ? *decorated : timed, dir / kTrialsFile);
-  const auto actions = journaled_actions(algorithm, robot, dir, hooks);
+  const auto actions = journaled_actions(algorithm, timed, robot.description, dir, hooks);
 
   print_header(out, config, dir, resuming, journal.opened_with(), actions.journal.get());
   if (out) fmt::print(out, "  robot: {}\n", robot.description);
@@ -447,7 +449,9 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
       std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count());
   write_atomically(dir / kResultFile, r.dump(2) + "\n");
 
-  print_summary(out, result, truth, journal.replayed(), compute_seconds, dir);
+  const std::size_t replayed =
+      journal.replayed() + (actions.journal ? actions.journal->replayed() : 0);
+  print_summary(out, result, truth, replayed, compute_seconds, dir);
   AdaptOutcome outcome{dir, json::parse(r.dump()), journal.replayed(), journal.recorded()};
   if (actions.journal) {
     outcome.actions_replayed = actions.journal->replayed();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -36,10 +37,12 @@ std::string metres(const std::optional<double>& value) {
 
 adaptation::Measurement TimedRobot::trial(std::span<const double> parameters,
                                           std::uint64_t trial_id) {
-  const auto start = std::chrono::steady_clock::now();
-  adaptation::Measurement m = inner_->trial(parameters, trial_id);
-  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return m;
+  return timed([&] { return inner_->trial(parameters, trial_id); });
+}
+
+adaptation::ActionMeasurement TimedRobot::act(std::size_t action, std::uint64_t trial_id) {
+  if (!actions_) throw std::logic_error("TimedRobot::act: this robot has no one-leg actions");
+  return timed([&] { return actions_->act(action, trial_id); });
 }
 
 }  // namespace tres::app

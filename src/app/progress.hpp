@@ -2,6 +2,7 @@
 // What the harness prints and writes about trials, shared by every algorithm's adapter:
 // numbers as JSON (null when absent), controllers in short form, clock times, and the robot
 // wrapper that measures the wall time spent in robot trials.
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -23,15 +24,30 @@ std::string clock_text(double seconds);                  // "m:ss" or "h:mm:ss"
 std::string metres(const std::optional<double>& value);  // "+0.123 m" or "none"
 
 // Wall time spent in robot trials, to tell the algorithm's own computing from the robot's.
-class TimedRobot final : public adaptation::Robot {
+// `actions` are the same robot's one-leg actions (nullptr when it has none), timed too.
+class TimedRobot final : public adaptation::Robot, public adaptation::ActionRobot {
  public:
-  explicit TimedRobot(adaptation::Robot& inner) : inner_(&inner) {}
+  TimedRobot(adaptation::Robot& inner, adaptation::ActionRobot* actions)
+      : inner_(&inner), actions_(actions) {}
   adaptation::Measurement trial(std::span<const double> parameters,
                                 std::uint64_t trial_id) override;
+  std::size_t action_count() const override { return actions_ ? actions_->action_count() : 0; }
+  // Throws std::logic_error when the robot has no actions (see timed_actions).
+  adaptation::ActionMeasurement act(std::size_t action, std::uint64_t trial_id) override;
+  // This robot as an ActionRobot; nullptr when it has no actions.
+  adaptation::ActionRobot* timed_actions() { return actions_ ? this : nullptr; }
   double seconds() const { return seconds_; }
 
  private:
+  template <class Call>
+  auto timed(Call call) {
+    const auto start = std::chrono::steady_clock::now();
+    auto answer = call();
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return answer;
+  }
   adaptation::Robot* inner_;
+  adaptation::ActionRobot* actions_;
   double seconds_ = 0;
 };
 
