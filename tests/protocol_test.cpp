@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -319,6 +320,7 @@ class CountingRobot final : public RobotService {
     ++runs;
     TrialAnswer answer;
     answer.measurement = {sum(request.parameters), "", 1.0};
+    if (request.parameters[0] < 0) answer.measurement.performance = std::nan("");  // a bad sensor
     answer.readings = {{"runs", runs.load()}};
     return answer;
   }
@@ -358,6 +360,14 @@ TEST(RobotProtocolServer, ARepeatedTrialIsAnsweredFromTheRecord) {
                "3 parameters");
   EXPECT_DOUBLE_EQ(*c.trial(kParameters, 2).performance, 1.75);
   EXPECT_EQ(s.robot.runs, 3);
+  // An answer that would not decode (NaN) is a robot failure, and not recorded: a resend
+  // would otherwise replay it, unreadable, forever.
+  const std::vector<double> bad_sensor = {-1.0, 0.0, 0.0};
+  expect_fault(link_error([&] { c.trial(bad_sensor, 3); }), Fault::robot_failure,
+               "not a valid message");
+  expect_fault(link_error([&] { c.trial(bad_sensor, 3); }), Fault::robot_failure,
+               "not a valid message");
+  EXPECT_EQ(s.robot.runs, 5) << "the failed trial was answered from a record";
 }
 
 TEST(RobotProtocolServer, TokenRequired) {

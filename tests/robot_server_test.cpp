@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "adaptation/journal.hpp"
 #include "app/adapt.hpp"
 #include "app/robots.hpp"
 #include "core/error.hpp"
@@ -243,12 +244,15 @@ TEST_F(RemoteAdaptTest, BadRobotOptionsAreRefused) {
 }
 
 // A robot the harness cannot simulate: its trials are measured, its ground truth unknown.
+// With `one_leg_actions` it also moves single legs, but its accelerometer never reads.
 class OpaqueRobot final : public protocol::RobotService {
  public:
+  explicit OpaqueRobot(bool one_leg_actions = false) : one_leg_actions_(one_leg_actions) {}
   protocol::RobotHello describe() const override {
     protocol::RobotHello hello;
     hello.robot = "opaque";
     hello.capabilities = {protocol::kGaitTrial};
+    if (one_leg_actions_) hello.capabilities.push_back(protocol::kOneLegAction);
     hello.parameter_count = 24;
     return hello;
   }
@@ -257,7 +261,84 @@ class OpaqueRobot final : public protocol::RobotService {
     answer.measurement = {request.parameters[0] + 0.01 * request.trial_id, "", 12.0};
     return answer;
   }
+  protocol::OneLegAnswer one_leg_action(const protocol::OneLegAction& request) override {
+    protocol::OneLegAnswer answer;
+    answer.action_id = request.action_id;
+    answer.failure = "accelerometer not mounted";
+    answer.duration = 4.0;
+    return answer;
+  }
+
+ private:
+  bool one_leg_actions_;
 };
+
+TEST_F(RemoteAdaptTest, SelfModelingNeedsARobotWithOneLegActions) {
+  OpaqueRobot without;
+  protocol::Server server(without, {});
+  server.start();
+  AdaptOptions o;
+  o.algorithm = "self-modeling";
+  o.damage = "B";
+  o.preset = "quick";
+  o.out = (root_ / "sm").string();
+  o.robot = fmt::format("tcp://127.0.0.1:{}", server.port());
+  try {
+    run_adapt(o, quiet());
+    FAIL() << "self-modeling ran on a robot without one-leg actions";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs one-leg actions"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--resume"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(server.requests_run(), 0u);
+  EXPECT_FALSE(fs::exists(root_ / "sm" / "trials.jsonl"));
+  EXPECT_FALSE(fs::exists(root_ / "sm" / "actions.jsonl"));
+}
+
+TEST_F(RemoteAdaptTest, AFailedReadingOfARemoteRobotReachesTheAlgorithmAsAFailure) {
+  OpaqueRobot with(/*one_leg_actions=*/true);
+  protocol::Server server(with, {});
+  server.start();
+  fs::create_directories(root_ / "sm");
+  const RunRobot robot =
+      make_robot(new_run_config(tiny("sm", fmt::format("tcp://127.0.0.1:{}", server.port()))),
+                 root_ / "sm", {});
+  ASSERT_TRUE(robot.actions);
+  const adaptation::ActionMeasurement m = robot.actions->act(7, 1);
+  EXPECT_FALSE(m.orientation);
+  EXPECT_EQ(m.failure, "accelerometer not mounted");
+  EXPECT_EQ(m.duration, 4.0);
+}
+
+// A one-leg action that ran but whose answer never reached the journal (the process died in
+// between) is answered from the robot's record on resume, not run again.
+TEST_F(RemoteAdaptTest, AnActionWhoseAnswerWasLostIsNotRunAgain) {
+  SimulatedServer server("D", 3);
+  AdaptOptions o = tiny("sm", server.address());
+  o.damage = "D";
+  const AdaptConfig config = new_run_config(o);
+  const fs::path dir = root_ / "sm";
+  fs::create_directories(dir);
+  adaptation::ActionMeasurement lost;
+  {
+    const RunRobot robot = make_robot(config, dir, {});
+    adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl");
+    journal.act(4, 1);
+    journal.act(13, 2);
+    lost = robot.actions->act(25, 3);  // ran; its answer never reached the journal
+  }
+  EXPECT_EQ(server.server.requests_run(), 3u);
+  const RunRobot robot = make_robot(config, dir, {});  // the resumed process
+  adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl");
+  journal.act(4, 1);
+  journal.act(13, 2);
+  const adaptation::ActionMeasurement third = journal.act(25, 3);
+  EXPECT_EQ(server.server.requests_run(), 3u) << "action 3 ran twice";
+  EXPECT_EQ(journal.replayed(), 2u);
+  EXPECT_EQ(journal.recorded(), 1u);
+  ASSERT_TRUE(third.orientation && lost.orientation);
+  EXPECT_EQ(third.orientation->pitch, lost.orientation->pitch);
+}
 
 TEST_F(RemoteAdaptTest, ARealRobotHasNoGroundTruth) {
   OpaqueRobot robot;

@@ -32,10 +32,19 @@ core::InputError line_error(const std::filesystem::path& path, std::size_t numbe
   return core::InputError(fmt::format("{} line {}: {}", path.string(), number, what));
 }
 
+// What one entry of each journal is, for messages.
+constexpr const char* noun(const JournalEntry*) {
+  return "trial";
+}
+constexpr const char* noun(const ActionJournalEntry*) {
+  return "action";
+}
+
 // One line as a JSON object whose "trial_id" is its line number.
-Json parse_object(const std::string& line, const std::filesystem::path& path, std::size_t number) {
+Json parse_object(const std::string& line, const std::filesystem::path& path, std::size_t number,
+                  const char* noun) {
   if (line.find_first_not_of(" \t\r") == std::string::npos)
-    throw line_error(path, number, "empty line (every line must be one trial)");
+    throw line_error(path, number, fmt::format("empty line (every line must be one {})", noun));
   Json json;
   try {
     json = Json::parse(line);
@@ -49,9 +58,9 @@ Json parse_object(const std::string& line, const std::filesystem::path& path, st
     throw line_error(path, number, "'trial_id' is not a positive integer");
   if (id->get<std::uint64_t>() != number)
     throw line_error(path, number,
-                     fmt::format("'trial_id' is {}, expected {} (trials are numbered 1, 2, ... "
+                     fmt::format("'trial_id' is {}, expected {} ({}s are numbered 1, 2, ... "
                                  "in order)",
-                                 id->get<std::uint64_t>(), number));
+                                 id->get<std::uint64_t>(), number, noun));
   return json;
 }
 
@@ -120,6 +129,7 @@ void parse_entry(const LineFields& fields, ActionJournalEntry& entry) {
 
 template <class Entry>
 std::vector<Entry> read_entries(const std::filesystem::path& path) {
+  const char* what = noun(static_cast<const Entry*>(nullptr));
   std::vector<Entry> entries;
   std::ifstream file(path, std::ios::binary);
   if (!file) {
@@ -135,9 +145,9 @@ std::vector<Entry> read_entries(const std::filesystem::path& path) {
       throw core::InputError(fmt::format(
           "{} line {} is incomplete (the file does not end with a newline): the run was "
           "probably stopped while writing it. Delete that last line (e.g. sed -i '$d' {}) and "
-          "resume; that trial will be run again",
-          path.string(), number, path.string()));
-    const Json json = parse_object(text.substr(start, end - start), path, number);
+          "resume; that {} will be run again",
+          path.string(), number, path.string(), what));
+    const Json json = parse_object(text.substr(start, end - start), path, number, what);
     Entry entry;
     entry.trial_id = number;
     parse_entry(LineFields(json, path, number), entry);
@@ -232,19 +242,10 @@ void LineAppender::append(const std::string& line) {
     throw std::runtime_error(core::system_error_text("cannot sync", path_));
 }
 
-namespace {
-std::vector<JournalEntry> read_any(const std::filesystem::path& path, JournalEntry*) {
-  return read_journal(path);
-}
-std::vector<ActionJournalEntry> read_any(const std::filesystem::path& path, ActionJournalEntry*) {
-  return read_action_journal(path);
-}
-}  // namespace
-
 template <class Entry>
 JournalFile<Entry>::JournalFile(std::filesystem::path path) : path_(std::move(path)) {
   // Read first: a journal that cannot be read is refused before anything touches it.
-  read_any(path_, static_cast<Entry*>(nullptr));
+  read_entries<Entry>(path_);
   appender_ = std::make_unique<LineAppender>(path_, /*truncate=*/false, /*sync=*/true);
   if (::flock(appender_->fd(), LOCK_EX | LOCK_NB) != 0) {
     if (errno == EWOULDBLOCK)
@@ -253,7 +254,7 @@ JournalFile<Entry>::JournalFile(std::filesystem::path path) : path_(std::move(pa
     throw std::runtime_error(core::system_error_text("cannot lock", path_));
   }
   // Read again under the lock: another process may have appended in between.
-  entries_ = read_any(path_, static_cast<Entry*>(nullptr));
+  entries_ = read_entries<Entry>(path_);
   opened_with_ = entries_.size();
 }
 
@@ -263,10 +264,10 @@ JournalFile<Entry>::~JournalFile() = default;
 template <class Entry>
 const Entry* JournalFile<Entry>::replay(std::uint64_t trial_id) {
   if (trial_id == 0 || trial_id > entries_.size() + 1)
-    throw std::invalid_argument(
-        fmt::format("trial {} asked of the journal '{}', which holds trials 1 to {}: trials must "
-                    "be asked in order 1, 2, ...",
-                    trial_id, path_.string(), entries_.size()));
+    throw std::invalid_argument(fmt::format(
+        "{0} {1} asked of the journal '{2}', which holds {0}s 1 to {3}: {0}s must "
+        "be asked in order 1, 2, ...",
+        noun(static_cast<const Entry*>(nullptr)), trial_id, path_.string(), entries_.size()));
   if (trial_id > entries_.size()) return nullptr;
   ++replayed_;
   return &entries_[trial_id - 1];
@@ -276,9 +277,9 @@ template <class Entry>
 void JournalFile<Entry>::record(Entry entry) {
   if (unwritable(entry.measurement))
     throw std::runtime_error(
-        fmt::format("trial {}: the robot reported a non-finite measurement or a bad duration; "
+        fmt::format("{} {}: the robot reported a non-finite measurement or a bad duration; "
                     "nothing was journaled",
-                    entry.trial_id));
+                    noun(&entry), entry.trial_id));
   appender_->append(journal_line(entry, core::utc_timestamp()));
   entries_.push_back(std::move(entry));
   ++recorded_;
@@ -312,8 +313,8 @@ ActionMeasurement JournaledActionRobot::act(std::size_t action, std::uint64_t tr
   if (const ActionJournalEntry* entry = file_.replay(trial_id)) {
     if (entry->action != action)
       throw core::InputError(
-          fmt::format("trial {} in {} was action {}, this run asks for action {}: this journal "
-                      "belongs to another run",
+          fmt::format("line {} of {} is action {}, but this run asks for action {} there: this "
+                      "journal belongs to another run",
                       trial_id, file_.path().string(), entry->action, action));
     return entry->measurement;
   }

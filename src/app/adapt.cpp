@@ -24,6 +24,7 @@
 #include "core/parse.hpp"
 #include "core/rng.hpp"
 #include "protocol/connection.hpp"
+#include "protocol/messages.hpp"
 
 #ifndef TRES_VERSION
 #define TRES_VERSION "unknown"
@@ -374,20 +375,27 @@ void print_summary(std::FILE* out, const AlgorithmOutcome& result, const GroundT
   std::fflush(out);
 }
 
+// Throws core::InputError when the journal holds more entries than the run asked for: it
+// belongs to another run.
+template <class Journal>
+void confirm_journal(const Journal& journal, const char* what) {
+  if (journal.replayed() < journal.opened_with())
+    throw core::InputError(fmt::format(
+        "{} holds {} {} but this run asked for only {}: the journal belongs to another run",
+        journal.path().string(), journal.opened_with(), what,
+        journal.replayed() + journal.recorded()));
+}
+
 // The robot's one-leg actions, journaled, for an algorithm that asks for them.
 struct JournaledActions {
   std::unique_ptr<adaptation::ActionRobot> decorated;
   std::unique_ptr<adaptation::JournaledActionRobot> journal;  // nullptr: not asked for
 };
 JournaledActions journaled_actions(const Algorithm& algorithm, TimedRobot& robot,
-                                   const std::string& description, const fs::path& dir,
-                                   const AdaptHooks& hooks) {
+                                   const fs::path& dir, const AdaptHooks& hooks) {
   JournaledActions actions;
   if (!algorithm.one_leg_actions) return actions;
   adaptation::ActionRobot* timed = robot.timed_actions();
-  if (!timed)
-    throw core::InputError(fmt::format("--algorithm {} needs one-leg actions, which {} does not do",
-                                       algorithm.name, description));
   if (hooks.decorate_action_robot) actions.decorated = hooks.decorate_action_robot(*timed);
   actions.journal = std::make_unique<adaptation::JournaledActionRobot>(
       actions.decorated ? *actions.decorated : *timed, dir / kActionsFile);
@@ -403,11 +411,16 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
 
   // The algorithm gets only the robot's measurements; ground truth is scored after the run.
   const RunRobot robot = make_robot(config, dir, link);
+  if (algorithm.one_leg_actions && !robot.actions)
+    throw core::InputError(fmt::format(
+        "--algorithm {} needs one-leg actions, which {} does not do (its hello does not declare "
+        "'{}'); nothing was run. Continue the run with: tres adapt --resume {} once it does",
+        algorithm.name, robot.description, protocol::kOneLegAction, dir.string()));
   TimedRobot timed(*robot.robot, robot.actions);
   std::unique_ptr<adaptation::Robot> decorated;
   if (hooks.decorate_robot) decorated = hooks.decorate_robot(timed);
   adaptation::JournaledRobot journal(decorated ? *decorated : timed, dir / kTrialsFile);
-  const auto actions = journaled_actions(algorithm, timed, robot.description, dir, hooks);
+  const auto actions = journaled_actions(algorithm, timed, dir, hooks);
 
   print_header(out, config, dir, resuming, journal.opened_with(), actions.journal.get());
   if (out) fmt::print(out, "  robot: {}\n", robot.description);
@@ -430,7 +443,8 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   }
   const double algorithm_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - algorithm_start).count();
-  confirm_journal(journal, result.trials);
+  confirm_journal(journal, "trials");
+  if (actions.journal) confirm_journal(*actions.journal, "one-leg actions");
 
   const GroundTruth truth = ground_truth(robot.truth, result.best, result.best_trial);
   if (truth.known && truth.chosen_estimate != result.best_measured)

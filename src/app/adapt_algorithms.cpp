@@ -24,23 +24,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-namespace {
-template <class Journal>
-void confirm_all_replayed(const Journal& journal, std::size_t made, const char* what) {
-  if (journal.replayed() < journal.opened_with())
-    throw core::InputError(
-        fmt::format("{} holds {} {} but this run made only {}: the journal belongs to another run",
-                    journal.path().string(), journal.opened_with(), what, made));
-}
-}  // namespace
-
-void confirm_journal(const adaptation::JournaledRobot& journal, std::size_t made) {
-  confirm_all_replayed(journal, made, "trials");
-}
-void confirm_journal(const adaptation::JournaledActionRobot& journal, std::size_t made) {
-  confirm_all_replayed(journal, made, "one-leg actions");
-}
-
 adaptation::Parameters reference_parameters() {
   const auto& gait = hexapod::reference_gait().parameters;
   return adaptation::Parameters(gait.begin(), gait.end());
@@ -287,7 +270,6 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
     throw;
   }
   harness.finish_line();
-  confirm_journal(run.robot, result.transfers.size());
   harness.commit();
 
   AlgorithmOutcome outcome;
@@ -360,10 +342,6 @@ AlgorithmOutcome common_outcome(const baselines::Result& result) {
   return outcome;
 }
 
-void finish_baseline(RunContext& run, const baselines::Result& result) {
-  confirm_journal(run.robot, result.trials.size());
-}
-
 // ---- local search
 
 void configure_local_search(const AdaptOptions& o, AdaptConfig& config) {
@@ -398,7 +376,6 @@ AlgorithmOutcome run_local_search(RunContext& run) {
   const baselines::LocalSearchResult result =
       baselines::local_search(run.config.local_search, hexapod::kControllerParameters, run.robot,
                               run.config.seed, &printer);
-  finish_baseline(run, result);
   AlgorithmOutcome outcome = common_outcome(result);
   outcome.details["accepted_trials"] = result.accepted;
   return outcome;
@@ -443,7 +420,6 @@ AlgorithmOutcome run_policy_gradient(RunContext& run) {
   TrialPrinter printer(run.robot, run.out, baselines::planned_trials(p), p.perturbations);
   const baselines::PolicyGradientResult result = baselines::policy_gradient(
       p, hexapod::kControllerParameters, run.robot, run.config.seed, &printer);
-  finish_baseline(run, result);
   AlgorithmOutcome outcome = common_outcome(result);
   ordered_json iterations = ordered_json::array();
   for (const baselines::PolicyIteration& i : result.iterations)
@@ -497,7 +473,6 @@ AlgorithmOutcome run_controllers(RunContext& run) {
   TrialPrinter printer(run.robot, run.out, run.config.controllers.size());
   const baselines::Result result =
       baselines::try_controllers(run.robot, run.config.controllers, &printer);
-  finish_baseline(run, result);
   AlgorithmOutcome outcome = common_outcome(result);
   if (run.config.algorithm == "predefined") {
     ordered_json candidates = ordered_json::array();
@@ -620,8 +595,6 @@ AlgorithmOutcome run_self_modeling(RunContext& run) {
   const self_modeling::Result r =
       app::run_self_modeling(run.config.self_modeling, run.config.seed, gait, *run.actions,
                              progress ? &*progress : nullptr);
-  confirm_journal(run.robot, r.gait_trials);
-  confirm_journal(*run.actions, r.action_trials);
   AlgorithmOutcome outcome;
   outcome.best = r.controller;
   outcome.best_measured = r.measurement.performance;

@@ -68,11 +68,6 @@ const std::vector<Algorithm>& algorithms();
 const Algorithm& find_algorithm(const std::string& name);
 std::string algorithm_names();  // "t-resilience | local-search | ..."
 
-// Throws core::InputError when the journal holds more entries than the run asked for (it
-// belongs to another run).
-void confirm_journal(const adaptation::JournaledRobot& journal, std::size_t made);
-void confirm_journal(const adaptation::JournaledActionRobot& journal, std::size_t made);
-
 // The options that belong to one algorithm only: giving one with another algorithm is an
 // error naming both.
 void refuse_foreign_options(const AdaptOptions& options, const std::string& algorithm);

@@ -165,19 +165,14 @@ protocol::TrialAnswer SimulatedRobotService::run_trial(const protocol::TrialRequ
     throw protocol::ServiceError(protocol::code::invalid_parameters,
                                  fmt::format("this simulated robot's trials last {} s, not {} s",
                                              hexapod::kTrialDuration, *request.duration));
-  hexapod::Controller controller;
+  BuiltInRobot robot(spec_, {});  // a fresh robot: answers do not depend on the order of clients
+  protocol::TrialAnswer answer;
+  answer.trial_id = request.trial_id;
   try {
-    controller = to_controller(request.parameters);
+    answer.measurement = robot.trial(request.parameters, request.trial_id);
   } catch (const core::InputError& e) {
     throw protocol::ServiceError(protocol::code::invalid_parameters, e.what());
   }
-  hexapod::GroundTruthLog unread_truth;
-  hexapod::SimulatedRobot robot(hexapod::paper_hexapod(), spec_.damage, spec_.sensor_seed,
-                                unread_truth, spec_.sensors, spec_.physics);
-  hexapod::OnboardReading reading = robot.run(controller, request.trial_id);
-  protocol::TrialAnswer answer;
-  answer.trial_id = request.trial_id;
-  answer.measurement = {reading.displacement, std::move(reading.lost_reason), reading.duration};
   return answer;
 }
 
@@ -190,16 +185,20 @@ protocol::OneLegAnswer SimulatedRobotService::one_leg_action(
         fmt::format("this simulated robot does only the {} one-leg actions of the paper's Fig. 14 "
                     "(tres's own): leg {} with those joint targets is not one of them",
                     hexapod::kActions, request.leg));
-  hexapod::GroundTruthLog unread_truth;
-  const auto robot = build_simulated_robot(spec_, unread_truth);
-  hexapod::ActionReading reading = robot->act(*action, request.action_id);
+  if (request.duration)
+    throw protocol::ServiceError(
+        protocol::code::invalid_parameters,
+        "this simulated robot reads its one-leg actions on its own schedule (once the body is "
+        "still, at most 2 s after the move): send no 'duration'");
+  BuiltInRobot robot(spec_, {});
+  const adaptation::ActionMeasurement m =
+      robot.act(static_cast<std::size_t>(*action), request.action_id);
   protocol::OneLegAnswer answer;
   answer.action_id = request.action_id;
-  if (reading.orientation)
-    answer.orientation =
-        protocol::Orientation{reading.orientation->roll, reading.orientation->pitch};
-  answer.failure = std::move(reading.failure);
-  answer.duration = reading.duration;
+  if (m.orientation)
+    answer.orientation = protocol::Orientation{m.orientation->roll, m.orientation->pitch};
+  answer.failure = m.failure;
+  answer.duration = m.duration;
   return answer;
 }
 

@@ -157,6 +157,26 @@ std::uint64_t request_number(const TrialRequest& request) {
 std::uint64_t request_number(const OneLegAction& action) {
   return action.action_id;
 }
+void decode_answer(const json& answer, const TrialAnswer*) {
+  decode_trial_answer(answer);
+}
+void decode_answer(const json& answer, const OneLegAnswer*) {
+  decode_one_leg_answer(answer);
+}
+
+// The encoded answer, checked to decode as clients will decode it: a record that no client
+// can read would be replayed, unreadable, to every resend.
+template <class Answer>
+json checked_encoding(const Answer& answer) {
+  json encoded = json::parse(encode(answer));
+  try {
+    decode_answer(encoded, &answer);
+  } catch (const MessageError& e) {
+    throw std::runtime_error(fmt::format(
+        "the robot's answer is not a valid message ({}); nothing was recorded", e.what()));
+  }
+  return encoded;
+}
 
 }  // namespace
 
@@ -175,7 +195,7 @@ Server::Reply Server::measurement(const json& m, const std::string& session, con
       auto answer = run(request);
       request_number(answer) = number;
       answer.replayed = false;
-      return json::parse(encode(answer));
+      return checked_encoding(answer);
     });
     log(fmt::format("session '{}' {} {}: {}", session, type, number, reply.dump()));
     return {reply.dump()};
