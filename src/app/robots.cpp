@@ -188,8 +188,9 @@ protocol::OneLegAnswer SimulatedRobotService::one_leg_action(
   if (request.duration)
     throw protocol::ServiceError(
         protocol::code::invalid_parameters,
-        "this simulated robot reads its one-leg actions on its own schedule (once the body is "
-        "still, at most 2 s after the move): send no 'duration'");
+        fmt::format("this simulated robot reads its one-leg actions on its own schedule (once the "
+                    "body is still, at most {} s after the move): send no 'duration'",
+                    hexapod::ActionSchedule{}.max_action_time));
   BuiltInRobot robot(spec_, {});
   const adaptation::ActionMeasurement m =
       robot.act(static_cast<std::size_t>(*action), request.action_id);

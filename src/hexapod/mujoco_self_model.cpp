@@ -81,7 +81,8 @@ std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings) {
     pairs += fmt::format("    <pair geom1=\"floor\" geom2=\"leg{}_foot\"/>\n", leg);
   }
   const ServoSpec& servo = plan.servo;
-  auto args = mjcf_arguments(plan, settings, legs, actuators, pairs);
+  auto args =
+      mjcf_arguments(plan, settings, std::move(legs), std::move(actuators), std::move(pairs));
   args.push_back(fmt::arg("gain", servo.position_gain));
   args.push_back(fmt::arg("speed", servo.max_speed));
   args.push_back(fmt::arg("kv", settings.servo_velocity_gain));
