@@ -29,6 +29,8 @@ struct ValidateOptions {
   std::vector<double> steps{0.010, 0.005, 0.0025, 0.001};
   std::string engine = "mujoco";  // validate timestep: mujoco (the self-model) | ode (the robot)
   hexapod::MujocoSettings model;
+  // The self-model's servo armature; the robot (ODE) has none whatever this is.
+  double armature = paper_hexapod().servo.armature;
   std::vector<double> gap_steps{hexapod::MujocoSettings{}.timestep};
   std::vector<double> gap_gains{hexapod::MujocoSettings{}.servo_velocity_gain};
 };
@@ -82,6 +84,13 @@ Agreement agreement(const Sample& a, const Sample& b) {
   return result;
 }
 
+// The self-model's robot: the paper's, with the armature `o.armature`.
+RobotDescription self_model_robot(const ValidateOptions& o) {
+  RobotDescription robot = paper_hexapod();
+  robot.servo.armature = o.armature;
+  return robot;
+}
+
 // The engine `o.engine` names, at `step`.
 template <class Run>
 auto with_engine(const ValidateOptions& o, double step, Run run) {
@@ -92,7 +101,7 @@ auto with_engine(const ValidateOptions& o, double step, Run run) {
   }
   MujocoSettings s = o.model;
   s.timestep = step;
-  return run(MujocoHexapod(paper_hexapod(), {}, s));
+  return run(MujocoHexapod(self_model_robot(o), {}, s));
 }
 
 void validate_timestep(const ValidateOptions& o) {
@@ -134,7 +143,7 @@ void validate_reality_gap(const ValidateOptions& o) {
       s.timestep = step;
       s.servo_velocity_gain = gain;
       double seconds = 0;
-      const Sample self = displacements(MujocoHexapod(paper_hexapod(), {}, s), o, &seconds);
+      const Sample self = displacements(MujocoHexapod(self_model_robot(o), {}, s), o, &seconds);
       const Agreement a = agreement(self, robot);
       fmt::print("{:>9} {:>6} {:>11.4f} {:>16.4f} {:>14.4f} {:>13} {:>13.2f}\n", step * 1000, gain,
                  a.all, a.upright, a.mean_abs_diff, a.fell_in_one, 1000 * seconds / o.controllers);
@@ -154,6 +163,9 @@ void add_validate_command(CLI::App& app) {
     sub->add_option("--seed", o->seed, "Seed of the random controllers")->capture_default_str();
     sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")
         ->check(CLI::NonNegativeNumber);
+    sub->add_option("--armature", o->armature, "Self-model servo armature [kg.m^2]")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
   };
   auto with_threads = [o](void (*run)(const ValidateOptions&)) {
     return [o, run] {
