@@ -3,6 +3,8 @@
 // controllers' learning and the appendix-E command on tiny presets.
 #include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -225,10 +227,26 @@ TEST_F(AdaptAlgorithmsTest, SelfModelingRunsItsActionsThenOneGaitTrialAndResumes
   EXPECT_EQ(line_count(root_ / "stopped" / "actions.jsonl"), 4u);
   AdaptOptions resume;
   resume.resume = o.out;
-  const AdaptOutcome resumed = run_adapt(resume, quiet());
+  char* printed = nullptr;
+  std::size_t printed_size = 0;
+  AdaptHooks shown;
+  shown.progress = open_memstream(&printed, &printed_size);
+  const AdaptOutcome resumed = run_adapt(resume, shown);
+  std::fclose(shown.progress);
+  const std::string progress(printed, printed_size);
+  std::free(printed);
   EXPECT_EQ(resumed.actions_replayed, 4u);
   EXPECT_EQ(resumed.actions_recorded, 7u);
   EXPECT_EQ(without_timing(resumed.result), without_timing(outcome.result));
+  // The progress says which actions came from the journal: 1-4, not 5.
+  auto action_line = [&](int id) {
+    const std::size_t at = progress.find(fmt::format("action {:2} after", id));
+    return at == std::string::npos ? std::string()
+                                   : progress.substr(at, progress.find('\n', at) - at);
+  };
+  EXPECT_NE(action_line(4).find("(from journal)"), std::string::npos) << progress;
+  EXPECT_FALSE(action_line(5).empty()) << progress;
+  EXPECT_EQ(action_line(5).find("(from journal)"), std::string::npos) << action_line(5);
 }
 
 TEST_F(AdaptAlgorithmsTest, ResumedLocalSearchGivesTheUninterruptedResult) {

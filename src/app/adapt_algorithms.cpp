@@ -591,7 +591,7 @@ AlgorithmOutcome run_self_modeling(RunContext& run) {
   const self_modeling::Params& p = run.config.self_modeling.params;
   GaitTrialNumbering gait(run.robot, p.actions);
   std::optional<SelfModelingPrinter> progress;
-  if (run.out) progress.emplace(run.out);
+  if (run.out) progress.emplace(run.out, run.actions->opened_with());
   const self_modeling::Result r =
       app::run_self_modeling(run.config.self_modeling, run.config.seed, gait, *run.actions,
                              progress ? &*progress : nullptr);

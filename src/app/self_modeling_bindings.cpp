@@ -29,7 +29,8 @@ class CandidateSelfModel final : public adaptation::SelfModel {
 
 }  // namespace
 
-SelfModelingPrinter::SelfModelingPrinter(std::FILE* out) : out_(out) {}
+SelfModelingPrinter::SelfModelingPrinter(std::FILE* out, std::size_t journaled_actions)
+    : out_(out), journaled_actions_(journaled_actions) {}
 
 double SelfModelingPrinter::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -38,9 +39,10 @@ double SelfModelingPrinter::elapsed() const {
 void SelfModelingPrinter::on_action(const self_modeling::ActionRecord& a) {
   const auto& o = a.measurement.orientation;
   fmt::print(
-      out_, "action {:2} after generation {:4}: {:<14} disagreement {:.2e} rad^2 -> {}\n",
+      out_, "action {:2} after generation {:4}: {:<14} disagreement {:.2e} rad^2 -> {}{}\n",
       a.trial_id, a.generation, hexapod::action_name(static_cast<int>(a.action)), a.disagreement,
-      o ? fmt::format("roll {:+.4f} pitch {:+.4f} rad", o->roll, o->pitch) : a.measurement.failure);
+      o ? fmt::format("roll {:+.4f} pitch {:+.4f} rad", o->roll, o->pitch) : a.measurement.failure,
+      a.trial_id <= journaled_actions_ ? "  (from journal)" : "");
   std::fflush(out_);
 }
 

@@ -61,7 +61,8 @@ SelfModelingSettings self_modeling_settings(self_modeling::Budget budget);
 // period, the controller search every 100 generations, with the time since construction.
 class SelfModelingPrinter final : public self_modeling::Observer {
  public:
-  explicit SelfModelingPrinter(std::FILE* out = stdout);
+  // Actions 1..journaled_actions were replayed from actions.jsonl: marked "(from journal)".
+  explicit SelfModelingPrinter(std::FILE* out = stdout, std::size_t journaled_actions = 0);
   void on_action(const self_modeling::ActionRecord& a) override;
   void on_model_generation(const self_modeling::ModelGenerationReport& r) override;
   void on_controller_generation(const self_modeling::ControllerGenerationReport& r) override;
@@ -69,6 +70,7 @@ class SelfModelingPrinter final : public self_modeling::Observer {
  private:
   double elapsed() const;
   std::FILE* out_;
+  std::size_t journaled_actions_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
