@@ -170,7 +170,7 @@ TEST_F(CampaignTest, TinyCampaignOfEveryAlgorithmGivesACompleteReport) {
   const CampaignOutcome outcome = run_campaign(o, Cluster{}, nullptr);
   EXPECT_EQ(outcome.failed, 0u);
   EXPECT_EQ(outcome.finished, (1 + 2 + 2 + 1) + (1 + 1 + 1));
-  const report::ReportOutcome r = report::write_report({root_, std::nullopt});
+  const report::ReportOutcome r = report::write_report({{root_}, std::nullopt});
   EXPECT_EQ(r.runs, outcome.finished);
   EXPECT_EQ(r.unfinished, 0u);
   report::expect_every_table_and_figure(r, root_);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -161,7 +162,8 @@ class ReportOfCampaign : public ::testing::Test {
     CampaignWriter writer{fresh_directory("shared")};
     writer.add_campaign();
     root_ = writer.root_;
-    outcome_ = std::make_unique<ReportOutcome>(write_report({root_, std::nullopt, kDefaultPython}));
+    outcome_ =
+        std::make_unique<ReportOutcome>(write_report({{root_}, std::nullopt, kDefaultPython}));
   }
   static void TearDownTestSuite() {
     fs::remove_all(root_);
@@ -261,7 +263,7 @@ TEST_F(ReportOfCampaign, ListsUnfinishedRunsAndUsesPredefinedCandidates) {
 
 TEST_F(CampaignFixture, WritesTablesWhenMatplotlibIsMissing) {
   add_campaign();
-  const ReportOutcome outcome = write_report({root_, std::nullopt, "/nonexistent/python3"});
+  const ReportOutcome outcome = write_report({{root_}, std::nullopt, "/nonexistent/python3"});
   ASSERT_TRUE(outcome.plotting_failure);
   EXPECT_NE(outcome.plotting_failure->find("python3-matplotlib"), std::string::npos);
   EXPECT_TRUE(fs::exists(root_ / "tables" / "table3_table6_comparisons.csv"));
@@ -270,12 +272,40 @@ TEST_F(CampaignFixture, WritesTablesWhenMatplotlibIsMissing) {
 }
 
 TEST_F(CampaignFixture, RefusesMissingOrEmptyCampaigns) {
-  EXPECT_THROW(write_report({root_ / "absent", std::nullopt, kDefaultPython}), core::InputError);
-  EXPECT_THROW(write_report({root_, std::nullopt, kDefaultPython}), core::InputError);
+  EXPECT_THROW(write_report({{root_ / "absent"}, std::nullopt, kDefaultPython}), core::InputError);
+  EXPECT_THROW(write_report({{root_}, std::nullopt, kDefaultPython}), core::InputError);
   fs::create_directories(root_ / "runs" / "only-unfinished");
   write_json(root_ / "runs" / "only-unfinished" / "config.json", {{"damage_given", "B"}});
-  EXPECT_THROW(write_report({root_, std::nullopt, kDefaultPython}), core::InputError);
+  EXPECT_THROW(write_report({{root_}, std::nullopt, kDefaultPython}), core::InputError);
   EXPECT_FALSE(fs::exists(root_ / "report.md"));
+}
+
+TEST_F(CampaignFixture, SeveralDirectoriesMakeOneReportAndARunCountsOnce) {
+  add_campaign();
+  CampaignWriter other{fresh_directory(
+      std::string("other-") + ::testing::UnitTest::GetInstance()->current_test_info()->name())};
+  other.add_run({"t-resilience", "", "B", "unpower:4", 4, 0.70}, false);  // DIR/<run>/
+  const fs::path out = root_ / "both" / "report.md";
+  EXPECT_THROW(write_report({{root_, other.root_}, std::nullopt, "/nonexistent/python3"}),
+               core::InputError);  // where would it go?
+  const ReportOutcome both = write_report({{root_, other.root_}, out, "/nonexistent/python3"});
+  EXPECT_EQ(both.runs, 22u);  // 21 + 1
+  const std::string report = read_text(out);
+  EXPECT_NE(report.find(fmt::format("`{}` and `{}`", root_.string(), other.root_.string())),
+            std::string::npos);
+  // Several roots: runs are named with their root.
+  EXPECT_NE(read_text(root_ / "both" / "tables" / "runs.csv").find(other.root_.string()),
+            std::string::npos);
+
+  // The same run under two roots (a copy) would count twice in every median: refused.
+  other.add_run({"t-resilience", "", "B", "unpower:4", 2, 0.60}, false);
+  try {
+    write_report({{root_, other.root_}, out, "/nonexistent/python3"});
+    ADD_FAILURE() << "a run found twice was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("seed 2"), std::string::npos) << e.what();
+  }
+  fs::remove_all(other.root_);
 }
 
 TEST(ReportGroups, CaseLettersFromWhatWasTypedOrTheCanonicalDamage) {

@@ -58,7 +58,7 @@ void add_campaign_command(CLI::App& app) {
     const std::size_t failed = cluster.sum(mine.failed);
     cluster.barrier();
     if (cluster.is_root()) {
-      const report::ReportOutcome written = report::write_report({o->out, std::nullopt});
+      const report::ReportOutcome written = report::write_report({{o->out}, std::nullopt});
       fmt::print("report: {}\n", written.report.string());
       if (written.plotting_failure)
         fmt::print(stderr, "tres: figures not drawn: {}\n", *written.plotting_failure);

@@ -16,13 +16,14 @@ void add_report_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "report",
       "Tables 2, 3, 5, 6 and Figs. 9-12 of the paper, and the Pareto fronts, from the run "
-      "directories under DIR: writes report.md, tables/*.csv and figures/");
-  cmd->add_option("dir", options->campaign,
-                  "Campaign directory: run directories as DIR/<run>/ or DIR/<folder>/<run>/")
+      "directories under DIR (or several DIRs, one report): writes report.md, tables/*.csv and "
+      "figures/");
+  cmd->add_option("dir", options->campaigns,
+                  "Campaign directories: run directories as DIR/<run>/ or DIR/<folder>/<run>/")
       ->required();
   cmd->add_option("--out", *out,
-                  "The report file (default DIR/report.md); tables/ and figures/ "
-                  "go next to it");
+                  "The report file (default DIR/report.md; required with several DIRs); tables/ "
+                  "and figures/ go next to it");
   cmd->add_option("--python", options->python,
                   "Python interpreter with matplotlib (Debian's python3-matplotlib)")
       ->capture_default_str();

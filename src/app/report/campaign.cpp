@@ -154,12 +154,16 @@ bool group_before(const std::string& a, const std::string& b) {
   return std::pair(group_rank(a), a) < std::pair(group_rank(b), b);
 }
 
-Campaign read_campaign(const fs::path& root) {
+namespace {
+
+// Reads the runs under one root into `campaign`.
+void read_root(const fs::path& root, Campaign& campaign) {
   std::error_code ec;
   if (!fs::is_directory(root, ec))
     throw core::InputError(
         fmt::format("campaign directory '{}' does not exist or is not a directory", root.string()));
-  Campaign campaign{root, {}, {}, {}};
+  const std::size_t before =
+      campaign.runs.size() + campaign.unfinished.size() + campaign.unreadable.size();
   for (const fs::path& directory : find_run_directories(root)) {
     if (!fs::exists(directory / kResultFile)) {
       campaign.unfinished.push_back({directory, "unfinished (no result.json)"});
@@ -171,20 +175,46 @@ Campaign read_campaign(const fs::path& root) {
       campaign.unreadable.push_back({directory, e.what()});
     }
   }
-  if (campaign.runs.empty() && campaign.unfinished.empty() && campaign.unreadable.empty())
+  if (campaign.runs.size() + campaign.unfinished.size() + campaign.unreadable.size() == before)
     throw core::InputError(fmt::format(
         "no run directory in '{}': expected DIR/<run>/ or DIR/<folder>/<run>/ holding the "
         "config.json and result.json that `tres adapt` writes",
         root.string()));
+}
+
+void refuse_repeated_runs(const std::vector<RunRecord>& runs) {
+  for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
+    const RunRecord &a = runs[i], &b = runs[i + 1];  // sorted: repeats are neighbours
+    if (a.group == b.group && a.variant == b.variant && a.seed == b.seed && a.preset == b.preset)
+      throw core::InputError(fmt::format(
+          "the same run (case {}, {}, seed {}) is in '{}' and in '{}': give each run once", a.group,
+          a.variant.algorithm, a.seed, a.directory.string(), b.directory.string()));
+  }
+}
+
+}  // namespace
+
+Campaign read_campaign(const std::vector<fs::path>& roots) {
+  if (roots.empty()) throw core::InputError("no campaign directory given");
+  Campaign campaign{roots, {}, {}, {}};
+  for (const fs::path& root : roots) read_root(root, campaign);
+  const std::string where = roots.size() == 1 ? fmt::format("'{}'", roots.front().string())
+                                              : fmt::format("{} directories", roots.size());
   if (campaign.runs.empty())
     throw core::InputError(
-        fmt::format("no finished run in '{}' ({} unfinished, {} unreadable): nothing to report",
-                    root.string(), campaign.unfinished.size(), campaign.unreadable.size()));
+        fmt::format("no finished run in {} ({} unfinished, {} unreadable): nothing to report",
+                    where, campaign.unfinished.size(), campaign.unreadable.size()));
   std::sort(campaign.runs.begin(), campaign.runs.end(), [](const RunRecord& a, const RunRecord& b) {
     if (a.group != b.group) return group_before(a.group, b.group);
     return std::tie(a.variant, a.seed, a.directory) < std::tie(b.variant, b.seed, b.directory);
   });
+  refuse_repeated_runs(campaign.runs);
   return campaign;
+}
+
+std::string shown_path(const Campaign& campaign, const fs::path& directory) {
+  if (campaign.roots.size() != 1) return directory.string();
+  return fs::relative(directory, campaign.roots.front()).string();
 }
 
 }  // namespace tres::app::report

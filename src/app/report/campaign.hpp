@@ -65,14 +65,20 @@ struct SkippedRun {
 };
 
 struct Campaign {
-  std::filesystem::path root;
-  std::vector<RunRecord> runs;  // sorted by group, variant, seed
+  std::vector<std::filesystem::path> roots;  // the directories the runs were found under
+  std::vector<RunRecord> runs;               // sorted by group, variant, seed
   std::vector<SkippedRun> unfinished, unreadable;
 };
 
-// Reads every run directory under `root`. Throws core::InputError when root is not a
-// directory or holds no run directory at all.
-Campaign read_campaign(const std::filesystem::path& root);
+// Reads every run directory under each root (several campaigns, or a campaign and other
+// runs, make one report). Throws core::InputError when a root is not a directory or holds no
+// run directory at all, and when one run (same case, algorithm, variant, seed and preset) is found
+// twice: a copy would count twice in every median.
+Campaign read_campaign(const std::vector<std::filesystem::path>& roots);
+
+// How the report names a run directory: relative to its root when there is one root, as
+// found (root included) when there are several.
+std::string shown_path(const Campaign& campaign, const std::filesystem::path& directory);
 
 // "A".."G" when `damage_given` is a case letter or `damage` is a named case's canonical text;
 // otherwise `damage` itself.

@@ -50,12 +50,22 @@ std::string figure_block(const std::vector<FigureStatus>& figures, const std::st
                      caption, name);
 }
 
+// `a`, or `a`, `b` and `c`.
+std::string roots_text(const Campaign& campaign) {
+  std::string text;
+  for (std::size_t i = 0; i < campaign.roots.size(); ++i) {
+    if (i > 0) text += i + 1 == campaign.roots.size() ? " and " : ", ";
+    text += code(campaign.roots[i].string());
+  }
+  return text;
+}
+
 std::string header(const Campaign& campaign, const Analysis& a, const std::string& command) {
   std::string presets;
   for (const std::string& p : a.presets) presets.append(presets.empty() ? "" : ", ").append(p);
   std::string text = fmt::format(
       "# T-Resilience campaign report\n\n"
-      "Made by `tres report` from the run directories under `{}` alone; regenerate with\n\n"
+      "Made by `tres report` from the run directories under {} alone; regenerate with\n\n"
       "```sh\n{}\n```\n\n"
       "- **{}** finished runs (preset{}: {}); **{}** unfinished and **{}** unreadable (listed "
       "at the end, not used).\n"
@@ -66,7 +76,7 @@ std::string header(const Campaign& campaign, const Analysis& a, const std::strin
       "robot, 5 replicates per cell, 10 in case G). {} marks a cell not run, never a zero.\n"
       "- Tables as CSV in `tables/`, figure data in `figures/data/`; `python3 figures/plot.py "
       "figures` redraws the figures.\n\n",
-      campaign.root.string(), command, campaign.runs.size(), a.presets.size() == 1 ? "" : "s",
+      roots_text(campaign), command, campaign.runs.size(), a.presets.size() == 1 ? "" : "s",
       presets.empty() ? "unknown" : presets, campaign.unfinished.size(), campaign.unreadable.size(),
       kMissing);
   return text;
@@ -426,7 +436,7 @@ std::string skipped(const Campaign& campaign) {
   Rows rows;
   for (const auto* list : {&campaign.unfinished, &campaign.unreadable})
     for (const SkippedRun& s : *list)
-      rows.push_back({code(fs::relative(s.directory, campaign.root).string()), s.reason});
+      rows.push_back({code(shown_path(campaign, s.directory)), s.reason});
   return text + markdown_table({"run directory", "status"}, rows);
 }
 

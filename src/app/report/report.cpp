@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/run_directory.hpp"
+#include "core/error.hpp"
 
 namespace tres::app::report {
 
@@ -24,9 +25,12 @@ std::string group_title(const std::string& group) {
 }
 
 ReportOutcome write_report(const ReportOptions& options) {
-  const Campaign campaign = read_campaign(options.campaign);
+  if (options.campaigns.size() > 1 && !options.out)
+    throw core::InputError(
+        "several campaign directories make one report: say where it goes with --out FILE");
+  const Campaign campaign = read_campaign(options.campaigns);
   ReportOutcome outcome;
-  outcome.report = options.out ? *options.out : options.campaign / "report.md";
+  outcome.report = options.out ? *options.out : options.campaigns.front() / "report.md";
   const fs::path root = outcome.report.has_parent_path() ? outcome.report.parent_path() : ".";
   outcome.analysis = analyze(campaign);
   outcome.runs = campaign.runs.size();
@@ -35,7 +39,8 @@ ReportOutcome write_report(const ReportOptions& options) {
   outcome.tables = write_tables(campaign, outcome.analysis, root / "tables");
   outcome.figures = write_figure_data(campaign, outcome.analysis, root / "figures");
   outcome.plotting_failure = draw_figures(options.python, root / "figures", outcome.figures);
-  std::string command = fmt::format("tres report {}", options.campaign.string());
+  std::string command = "tres report";
+  for (const fs::path& dir : options.campaigns) command += fmt::format(" {}", dir.string());
   if (options.out) command += fmt::format(" --out {}", options.out->string());
   write_atomically(outcome.report, markdown(campaign, outcome.analysis, outcome.figures, command));
   return outcome;

@@ -19,8 +19,8 @@ namespace tres::app::report {
 inline constexpr const char* kDefaultPython = "/usr/bin/python3";  // Debian's, with matplotlib
 
 struct ReportOptions {
-  std::filesystem::path campaign;
-  std::optional<std::filesystem::path> out;  // the report file; default campaign/report.md
+  std::vector<std::filesystem::path> campaigns;  // one or more; their runs make one report
+  std::optional<std::filesystem::path> out;      // the report file; default campaigns[0]/report.md
   std::string python = kDefaultPython;
 };
 
@@ -42,7 +42,8 @@ struct ReportOutcome {
 };
 
 // Writes everything (the tables even when the figures cannot be drawn). Throws
-// core::InputError for a missing campaign directory or one without finished runs.
+// core::InputError for a missing campaign directory or one without finished runs, a run
+// found twice, or several directories without `out`.
 ReportOutcome write_report(const ReportOptions& options);
 
 // Pieces, each used by write_report (declared for the tests).

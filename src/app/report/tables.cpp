@@ -34,7 +34,7 @@ std::string runs_csv(const Campaign& campaign) {
                "true_displacement", "reference_true_displacement"});
   for (const RunRecord& r : campaign.runs)
     text += csv_row(
-        {fs::relative(r.directory, campaign.root).string(), r.group, r.damage, r.variant.algorithm,
+        {shown_path(campaign, r.directory), r.group, r.damage, r.variant.algorithm,
          budget_text(r.variant), std::to_string(r.seed), r.preset, std::to_string(r.trials),
          csv_number(r.robot_time_s), csv_number(r.compute_time_s), csv_number(r.wall_time_s),
          csv_number(r.measured), csv_number(r.true_distance), csv_number(r.reference_distance)});
@@ -45,7 +45,7 @@ std::string skipped_csv(const Campaign& campaign) {
   std::string text = csv_row({"directory", "status"});
   for (const auto* list : {&campaign.unfinished, &campaign.unreadable})
     for (const SkippedRun& s : *list)
-      text += csv_row({fs::relative(s.directory, campaign.root).string(), s.reason});
+      text += csv_row({shown_path(campaign, s.directory), s.reason});
   return text;
 }
 
