@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/parse.hpp"
 #include "report_expectations.hpp"
 #include "stats/rank_tests.hpp"
 
@@ -247,7 +248,7 @@ TEST_F(ReportOfCampaign, Table6IsTheRankSumTest) {
 TEST_F(ReportOfCampaign, ListsUnfinishedRunsAndUsesPredefinedCandidates) {
   const ReportOutcome& outcome = *outcome_;
   const std::string report = read_text(outcome.report);
-  EXPECT_NE(report.find("runs/t-resilience-C-9"), std::string::npos);
+  EXPECT_NE(report.find("`runs/t-resilience-C-9`"), std::string::npos);  // relative to DIR
   EXPECT_NE(read_text(root_ / "tables" / "unfinished.csv").find("t-resilience-C-9"),
             std::string::npos);
   ASSERT_EQ(outcome.analysis.predefined.size(), 1u);
@@ -280,32 +281,75 @@ TEST_F(CampaignFixture, RefusesMissingOrEmptyCampaigns) {
   EXPECT_FALSE(fs::exists(root_ / "report.md"));
 }
 
-TEST_F(CampaignFixture, SeveralDirectoriesMakeOneReportAndARunCountsOnce) {
-  add_campaign();
-  CampaignWriter other{fresh_directory(
-      std::string("other-") + ::testing::UnitTest::GetInstance()->current_test_info()->name())};
-  other.add_run({"t-resilience", "", "B", "unpower:4", 4, 0.70}, false);  // DIR/<run>/
-  const fs::path out = root_ / "both" / "report.md";
-  EXPECT_THROW(write_report({{root_, other.root_}, std::nullopt, "/nonexistent/python3"}),
-               core::InputError);  // where would it go?
-  const ReportOutcome both = write_report({{root_, other.root_}, out, "/nonexistent/python3"});
-  EXPECT_EQ(both.runs, 22u);  // 21 + 1
-  const std::string report = read_text(out);
-  EXPECT_NE(report.find(fmt::format("`{}` and `{}`", root_.string(), other.root_.string())),
-            std::string::npos);
-  // Several roots: runs are named with their root.
-  EXPECT_NE(read_text(root_ / "both" / "tables" / "runs.csv").find(other.root_.string()),
-            std::string::npos);
+// Another campaign directory next to the fixture's, removed with the test.
+struct SiblingCampaign {
+  explicit SiblingCampaign(const std::string& name)
+      : writer{fresh_directory(name + "-" +
+                               ::testing::UnitTest::GetInstance()->current_test_info()->name())} {}
+  ~SiblingCampaign() { fs::remove_all(writer.root_); }
+  CampaignWriter writer;
+};
 
-  // The same run under two roots (a copy) would count twice in every median: refused.
-  other.add_run({"t-resilience", "", "B", "unpower:4", 2, 0.60}, false);
+// The message of the InputError `write` throws; empty (and a failure) when it throws none.
+template <class Write>
+std::string refusal(Write write) {
   try {
-    write_report({{root_, other.root_}, out, "/nonexistent/python3"});
-    ADD_FAILURE() << "a run found twice was accepted";
+    write();
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("seed 2"), std::string::npos) << e.what();
+    return e.what();
   }
-  fs::remove_all(other.root_);
+  ADD_FAILURE() << "accepted";
+  return {};
+}
+
+TEST_F(CampaignFixture, SeveralDirectoriesMakeOneReport) {
+  add_campaign();
+  SiblingCampaign other("other");
+  other.writer.add_run({"t-resilience", "", "B", "unpower:4", 4, 0.70}, false);  // DIR/<run>/
+  const std::vector<fs::path> both{root_, other.writer.root_};
+  EXPECT_NE(refusal([&] {
+              write_report({both, std::nullopt, "/nonexistent/python3"});
+            }).find("--out"),
+            std::string::npos);  // where would it go?
+  const fs::path out = root_ / "both" / "report.md";
+  const ReportOutcome outcome = write_report({both, out, "/nonexistent/python3"});
+  EXPECT_EQ(outcome.runs, 22u);  // 21 + 1
+  EXPECT_NE(read_text(out).find(
+                fmt::format("`{}` and `{}`", root_.string(), other.writer.root_.string())),
+            std::string::npos);
+  // Several roots: runs are named as found, root included.
+  EXPECT_NE(read_text(root_ / "both" / "tables" / "runs.csv")
+                .find((other.writer.root_ / "t-resilience-B-4").string()),
+            std::string::npos);
+}
+
+TEST_F(CampaignFixture, ARunFoundTwiceIsRefused) {
+  add_campaign();
+  // A copy of the campaign's t-resilience B seed 2, and between the two (in sorted order) the
+  // same seed with another preset: a different run, which must not hide the copy.
+  SiblingCampaign other("other"), paper("mixed-paper");
+  other.writer.add_run({"t-resilience", "", "B", "unpower:4", 2, 0.60}, false);
+  const fs::path paper_run = paper.writer.add_run({"t-resilience", "", "B", "unpower:4", 2, 0.55});
+  json config = core::read_json_file((paper_run / "config.json").string(), "config");
+  config["preset"] = "paper";
+  write_json(paper_run / "config.json", config);
+  EXPECT_EQ(
+      write_report({{root_, paper.writer.root_}, root_ / "a" / "report.md", "/nonexistent/python3"})
+          .runs,
+      22u);  // another preset: another run
+  const std::string copy = refusal([&] {
+    write_report({{root_, paper.writer.root_, other.writer.root_},
+                  root_ / "b" / "report.md",
+                  "/nonexistent/python3"});
+  });
+  EXPECT_NE(copy.find("seed 2, preset quick"), std::string::npos) << copy;
+  EXPECT_NE(copy.find((other.writer.root_ / "t-resilience-B-2").string()), std::string::npos)
+      << copy;
+  // A directory given inside another: every run in it is found twice.
+  const std::string overlap = refusal([&] {
+    write_report({{root_, root_ / "runs"}, root_ / "c" / "report.md", "/nonexistent/python3"});
+  });
+  EXPECT_NE(overlap.find("overlap"), std::string::npos) << overlap;
 }
 
 TEST(ReportGroups, CaseLettersFromWhatWasTypedOrTheCanonicalDamage) {

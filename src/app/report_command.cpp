@@ -1,4 +1,4 @@
-// tres report DIR: the paper's tables and figures from a campaign's run directories.
+// tres report DIR...: the paper's tables and figures from a campaign's run directories.
 #include <cstdio>
 #include <memory>
 #include <stdexcept>

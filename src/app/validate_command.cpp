@@ -105,6 +105,11 @@ auto with_engine(const ValidateOptions& o, double step, Run run) {
 }
 
 void validate_timestep(const ValidateOptions& o) {
+  if (o.engine == "ode" && (o.armature != ValidateOptions{}.armature ||
+                            o.model.servo_velocity_gain != MujocoSettings{}.servo_velocity_gain))
+    throw core::InputError(
+        "--armature and --servo-gain set the self-model's servo (MuJoCo); the robot's (--engine "
+        "ode) is ODE's hinge motor, which has neither");
   double seconds = 0;
   auto sample = [&](double step) {
     return with_engine(o, step,
@@ -114,8 +119,10 @@ void validate_timestep(const ValidateOptions& o) {
   const double default_step =
       o.engine == "ode" ? OdeSettings{}.timestep : MujocoSettings{}.timestep;
   fmt::print("{} time step against a {} ms reference, {} random controllers\n",
-             o.engine == "ode" ? "robot (ODE)" : "self-model (MuJoCo)", o.reference_step * 1000,
-             o.controllers);
+             o.engine == "ode" ? "robot (ODE)"
+                               : fmt::format("self-model (MuJoCo, servo gain {}, armature {})",
+                                             o.model.servo_velocity_gain, o.armature),
+             o.reference_step * 1000, o.controllers);
   fmt::print("{:>9} {:>11} {:>16} {:>14} {:>13} {:>13}\n", "step (ms)", "correlation",
              "upright in both", "mean |diff| m", "fell in one", "ms/trial wall");
   fmt::print("{:>9} {:>11} {:>16} {:>14} {:>13} {:>13.2f}\n", o.reference_step * 1000, "-", "-",
@@ -132,9 +139,10 @@ void validate_reality_gap(const ValidateOptions& o) {
   double robot_seconds = 0;
   const Sample robot = displacements(OdeHexapod(paper_hexapod(), {}), o, &robot_seconds);
   fmt::print(
-      "reality gap: self-model (MuJoCo) against the undamaged robot (ODE, ground truth), "
-      "{} random controllers; robot {:.1f} ms/trial wall, mean displacement {:+.4f} m\n",
-      o.controllers, 1000 * robot_seconds / o.controllers, stats::mean(robot.displacement));
+      "reality gap: self-model (MuJoCo, armature {}) against the undamaged robot (ODE, ground "
+      "truth), {} random controllers; robot {:.1f} ms/trial wall, mean displacement {:+.4f} m\n",
+      o.armature, o.controllers, 1000 * robot_seconds / o.controllers,
+      stats::mean(robot.displacement));
   fmt::print("{:>9} {:>6} {:>11} {:>16} {:>14} {:>13} {:>13}\n", "step (ms)", "gain", "correlation",
              "upright in both", "mean |diff| m", "fell in one", "ms/trial wall");
   for (double step : o.gap_steps)

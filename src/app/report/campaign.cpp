@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <system_error>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "app/campaign.hpp"
+#include "app/report/analysis.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "hexapod/damage.hpp"
@@ -96,8 +99,10 @@ std::vector<Candidate> read_candidates(const json& result) {
 void read_config(const json& config, RunRecord& run) {
   run.preset = config.value("preset", std::string{});
   run.group = case_group(config.value("damage_given", std::string{}), run.damage);
-  if (config.contains("params"))
+  if (config.contains("params")) {
     run.transferable_threshold = optional_number(config.at("params"), "transferable_threshold");
+    run.settings = config.at("params").dump();
+  }
 }
 
 RunRecord read_run(const fs::path& directory) {
@@ -182,13 +187,25 @@ void read_root(const fs::path& root, Campaign& campaign) {
         root.string()));
 }
 
+// Two runs with the same case, variant, seed, preset and settings are one run twice.
 void refuse_repeated_runs(const std::vector<RunRecord>& runs) {
-  for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
-    const RunRecord &a = runs[i], &b = runs[i + 1];  // sorted: repeats are neighbours
-    if (a.group == b.group && a.variant == b.variant && a.seed == b.seed && a.preset == b.preset)
+  using Key = std::tuple<std::string, Variant, std::uint64_t, std::string, std::string>;
+  std::map<Key, const RunRecord*> seen;
+  for (const RunRecord& run : runs) {
+    const auto [first, inserted] =
+        seen.try_emplace(Key{run.group, run.variant, run.seed, run.preset, run.settings}, &run);
+    if (inserted) continue;
+    const fs::path& earlier = first->second->directory;
+    std::error_code ec;
+    if (fs::equivalent(earlier, run.directory, ec))
       throw core::InputError(fmt::format(
-          "the same run (case {}, {}, seed {}) is in '{}' and in '{}': give each run once", a.group,
-          a.variant.algorithm, a.seed, a.directory.string(), b.directory.string()));
+          "run directory '{}' is found twice: the directories given overlap; give each once",
+          run.directory.string()));
+    throw core::InputError(fmt::format(
+        "the same run (case {}, {}, seed {}, preset {}) is in '{}' and in '{}': a copy would "
+        "count twice; give each run once",
+        run.group, variant_label(run.variant), run.seed, run.preset.empty() ? "-" : run.preset,
+        earlier.string(), run.directory.string()));
   }
 }
 

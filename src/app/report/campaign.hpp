@@ -1,7 +1,7 @@
 #pragma once
-// Gathering a campaign's data for `tres report`: every run directory under a campaign
-// directory (DIR/<run>/ or DIR/<folder>/<run>/), read once into plain records. Nothing here
-// computes a statistic or writes a file.
+// Gathering a campaign's data for `tres report`: every run directory under one or more
+// campaign directories (DIR/<run>/ or DIR/<folder>/<run>/), read once into plain records. Nothing
+// here computes a statistic or writes a file.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -45,7 +45,8 @@ struct RunRecord {
   std::string group;   // the paper's case letter, or the canonical damage
   std::string damage;  // canonical
   std::uint64_t seed = 0;
-  std::string preset;  // empty when config.json does not say
+  std::string preset;    // empty when config.json does not say
+  std::string settings;  // config.json's params, as text: a run's settings beyond the preset
   int trials = 0;
   double robot_time_s = 0, compute_time_s = 0, wall_time_s = 0;
   std::optional<double> measured;                // on-board estimate of the result; none: lost
@@ -72,8 +73,9 @@ struct Campaign {
 
 // Reads every run directory under each root (several campaigns, or a campaign and other
 // runs, make one report). Throws core::InputError when a root is not a directory or holds no
-// run directory at all, and when one run (same case, algorithm, variant, seed and preset) is found
-// twice: a copy would count twice in every median.
+// run directory at all, and when one run is found twice (same case, algorithm, variant, seed,
+// preset and settings: a copy, or directories given that overlap), as it would count twice in
+// every median.
 Campaign read_campaign(const std::vector<std::filesystem::path>& roots);
 
 // How the report names a run directory: relative to its root when there is one root, as

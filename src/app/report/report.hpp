@@ -1,6 +1,6 @@
 #pragma once
-// `tres report DIR`: the paper's tables and figures (sections 4.4-5.4, appendices F and G)
-// from a campaign's run directories alone. Writes, next to the report file:
+// `tres report DIR...`: the paper's tables and figures (sections 4.4-5.4, appendices F and G)
+// from the run directories of one or more campaigns alone. Writes, next to the report file:
 //   report.md          the tables, the figures and the paper's own numbers beside ours
 //   tables/*.csv       every table, machine-readable
 //   figures/data/*     what the figures are drawn from (JSON), computed here in C++
