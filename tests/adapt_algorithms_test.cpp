@@ -194,7 +194,15 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
   const json reference = read_json(root_ / "ref" / "result.json");
   EXPECT_EQ(reference["controller"], json(reference_parameters()));
   EXPECT_EQ(reference["true_displacement"], reference["reference_true_displacement"]);
-  EXPECT_EQ(read_json(root_ / "pre" / "result.json")["candidates"].size(), 2u);
+  // Every predefined candidate has its ground truth (the report's Fig. 11): the chosen one's is
+  // the result's, the reference gait's (the file's first) the reference's.
+  const json predefined = read_json(root_ / "pre" / "result.json");
+  ASSERT_EQ(predefined["candidates"].size(), 2u);
+  const json& chosen = predefined["candidates"][predefined["best_trial"].get<int>() - 1];
+  EXPECT_EQ(chosen["true_displacement"], predefined["true_displacement"]);
+  EXPECT_EQ(predefined["candidates"][0]["controller"], json(reference_parameters()));
+  EXPECT_EQ(predefined["candidates"][0]["true_displacement"],
+            predefined["reference_true_displacement"]);
   EXPECT_EQ(read_json(root_ / "pg" / "result.json")["iterations"].size(), 2u);
 }
 

@@ -29,8 +29,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::vector<double> controller() {
-  return std::vector<double>(24, 0.5);
+std::vector<double> controller(double first = 0.5) {
+  std::vector<double> c(24, 0.5);
+  c[0] = first;
+  return c;
 }
 
 void write_json(const fs::path& path, const json& value) {
@@ -107,7 +109,7 @@ struct CampaignWriter {
     if (spec.algorithm == "predefined") {
       json candidates = json::array();
       for (int i = 0; i < 10; ++i)
-        candidates.push_back({{"controller", controller()},
+        candidates.push_back({{"controller", controller(0.1 * i)},
                               {"measured_displacement", i == 3 ? json(nullptr) : json(0.2)},
                               {"true_displacement", 0.05 * i - 0.05},
                               {"learned_true_displacement", 0.4 + 0.01 * i}});
@@ -306,6 +308,8 @@ TEST_F(CampaignFixture, SeveralDirectoriesMakeOneReport) {
   add_campaign();
   SiblingCampaign other("other");
   other.writer.add_run({"t-resilience", "", "B", "unpower:4", 4, 0.70}, false);  // DIR/<run>/
+  // The campaign's 10 predefined controllers again, in another run.
+  other.writer.add_run({"predefined", "", "G", "block:1+block:4", 2, 0.40}, false);
   const std::vector<fs::path> both{root_, other.writer.root_};
   EXPECT_NE(refusal([&] {
               write_report({both, std::nullopt, "/nonexistent/python3"});
@@ -313,7 +317,11 @@ TEST_F(CampaignFixture, SeveralDirectoriesMakeOneReport) {
             std::string::npos);  // where would it go?
   const fs::path out = root_ / "both" / "report.md";
   const ReportOutcome outcome = write_report({both, out, "/nonexistent/python3"});
-  EXPECT_EQ(outcome.runs, 22u);  // 21 + 1
+  EXPECT_EQ(outcome.runs, 23u);  // 21 + 2
+  // A controller tried by two predefined runs has one ground truth: counted once (Fig. 11).
+  ASSERT_EQ(outcome.analysis.predefined.size(), 1u);
+  EXPECT_EQ(outcome.analysis.predefined[0].on_damaged.size(), 10u);
+  EXPECT_EQ(outcome.analysis.predefined[0].learned.size(), 10u);
   EXPECT_NE(read_text(out).find(
                 fmt::format("`{}` and `{}`", root_.string(), other.writer.root_.string())),
             std::string::npos);

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include "adaptation/journal.hpp"
@@ -313,6 +314,24 @@ GroundTruth ground_truth(const std::optional<SimulatedRobotSpec>& robot,
   return truth;
 }
 
+// Predefined controllers (the report's Fig. 11): the ground truth of every candidate the
+// algorithm tried, not only of the chosen one. Each runs again on a fresh robot with its own
+// trial id, exactly as its trial did; the algorithm has finished and never sees these.
+void score_candidates(const std::optional<SimulatedRobotSpec>& robot, ordered_json& details) {
+  if (!robot || !details.contains("candidates")) return;
+  ordered_json& candidates = details["candidates"];
+  std::vector<std::optional<double>> truth(candidates.size());
+  tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
+    hexapod::GroundTruthLog log;
+    build_simulated_robot(*robot, log)
+        ->run(to_controller(candidates[i].at("controller").get<adaptation::Parameters>()),
+              candidates[i].at("trial_id").get<std::uint64_t>());
+    truth[i] = true_distance(log);
+  });
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    candidates[i]["true_displacement"] = optional_json(truth[i]);
+}
+
 void print_header(std::FILE* out, const AdaptConfig& config, const fs::path& dir, bool resuming,
                   std::size_t journaled, const adaptation::JournaledActionRobot* actions) {
   if (!out) return;
@@ -447,6 +466,7 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   if (actions.journal) confirm_journal(*actions.journal, "one-leg actions");
 
   const GroundTruth truth = ground_truth(robot.truth, result.best, result.best_trial);
+  score_candidates(robot.truth, result.details);
   if (truth.known && truth.chosen_estimate != result.best_measured)
     fmt::print(stderr,
                "tres: warning: running trial {} again gave the estimate {} instead of the "

@@ -158,10 +158,14 @@ std::vector<PredefinedPanel> predefined_panels(const Campaign& campaign, const A
     PredefinedPanel panel;
     panel.group = group;
     std::vector<double> best;
+    // Every predefined run tries the same controllers, and a controller has one ground truth
+    // on one robot: each counts once, however many runs tried it.
+    std::set<std::vector<double>> counted;
     for (const RunRecord& run : campaign.runs) {
       if (run.group != group || run.variant != kPredefined) continue;
       if (run.true_distance) best.push_back(*run.true_distance);
       for (const Candidate& c : run.candidates) {
+        if (!c.controller.empty() && !counted.insert(c.controller).second) continue;
         if (c.learned_true_distance) panel.learned.push_back(*c.learned_true_distance);
         if (c.true_distance) panel.on_damaged.push_back(*c.true_distance);
       }

@@ -90,9 +90,9 @@ std::vector<Candidate> read_candidates(const json& result) {
   std::vector<Candidate> candidates;
   if (!result.contains("candidates")) return candidates;
   for (const json& c : result.at("candidates"))
-    candidates.push_back({optional_number(c, "measured_displacement"),
-                          optional_number(c, "true_displacement"),
-                          optional_number(c, "learned_true_displacement")});
+    candidates.push_back(
+        {c.value("controller", std::vector<double>{}), optional_number(c, "measured_displacement"),
+         optional_number(c, "true_displacement"), optional_number(c, "learned_true_displacement")});
   return candidates;
 }
 

@@ -23,6 +23,7 @@ struct GroundTruthRecord {
 
 // One of a predefined run's candidate controllers.
 struct Candidate {
+  std::vector<double> controller;  // empty when result.json does not give it
   std::optional<double> measured, true_distance, learned_true_distance;
 };
 
