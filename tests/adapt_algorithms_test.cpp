@@ -23,6 +23,8 @@
 #include "baselines/local_search.hpp"
 #include "baselines/policy_gradient.hpp"
 #include "core/error.hpp"
+#include "hexapod/damage.hpp"
+#include "hexapod/simulated_robot.hpp"
 
 namespace tres::app {
 namespace {
@@ -109,6 +111,7 @@ class AdaptAlgorithmsTest : public ::testing::Test {
   // A predefined-controllers file with the reference gait and one other controller.
   fs::path controllers_file() const {
     json file;
+    file["learned_on"] = "lose:1+lose:4";
     file["controllers"] = json::array();
     file["controllers"].push_back({{"controller", reference_parameters()}});
     file["controllers"].push_back({{"controller", std::vector<double>(24, 0.5)}});
@@ -203,6 +206,15 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
   EXPECT_EQ(predefined["candidates"][0]["controller"], json(reference_parameters()));
   EXPECT_EQ(predefined["candidates"][0]["true_displacement"],
             predefined["reference_true_displacement"]);
+  // ... and on the robot the file says they were learned for.
+  hexapod::GroundTruthLog learned_for;
+  hexapod::SimulatedRobot(hexapod::paper_hexapod(), hexapod::parse_damage("lose:1+lose:4"), 1,
+                          learned_for)
+      .run(hexapod::reference_gait(), 1);
+  EXPECT_EQ(predefined["candidates"][0]["learned_true_displacement"],
+            std::get<hexapod::Rollout>(learned_for.last().outcome).x_displacement);
+  EXPECT_NE(predefined["candidates"][0]["learned_true_displacement"],
+            predefined["candidates"][0]["true_displacement"]);
   EXPECT_EQ(read_json(root_ / "pg" / "result.json")["iterations"].size(), 2u);
 }
 

@@ -315,21 +315,32 @@ GroundTruth ground_truth(const std::optional<SimulatedRobotSpec>& robot,
 }
 
 // Predefined controllers (the report's Fig. 11): the ground truth of every candidate the
-// algorithm tried, not only of the chosen one. Each runs again on a fresh robot with its own
-// trial id, exactly as its trial did; the algorithm has finished and never sees these.
-void score_candidates(const std::optional<SimulatedRobotSpec>& robot, ordered_json& details) {
+// algorithm tried, not only of the chosen one, and on the robot they were learned for when the
+// file says which. Each runs again on a fresh robot with its own trial id, exactly as its trial
+// did; the algorithm has finished and never sees these.
+void score_candidates(const std::optional<SimulatedRobotSpec>& robot, const std::string& learned_on,
+                      ordered_json& details) {
   if (!robot || !details.contains("candidates")) return;
+  SimulatedRobotSpec learned_for = *robot;
+  if (!learned_on.empty()) learned_for.damage = hexapod::parse_damage(learned_on);
   ordered_json& candidates = details["candidates"];
-  std::vector<std::optional<double>> truth(candidates.size());
+  std::vector<std::optional<double>> truth(candidates.size()), learned(candidates.size());
   tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
+    const hexapod::Controller controller =
+        to_controller(candidates[i].at("controller").get<adaptation::Parameters>());
+    const auto trial_id = candidates[i].at("trial_id").get<std::uint64_t>();
     hexapod::GroundTruthLog log;
-    build_simulated_robot(*robot, log)
-        ->run(to_controller(candidates[i].at("controller").get<adaptation::Parameters>()),
-              candidates[i].at("trial_id").get<std::uint64_t>());
+    build_simulated_robot(*robot, log)->run(controller, trial_id);
     truth[i] = true_distance(log);
+    if (learned_on.empty()) return;
+    hexapod::GroundTruthLog learned_log;
+    build_simulated_robot(learned_for, learned_log)->run(controller, trial_id);
+    learned[i] = true_distance(learned_log);
   });
-  for (std::size_t i = 0; i < candidates.size(); ++i)
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
     candidates[i]["true_displacement"] = optional_json(truth[i]);
+    if (!learned_on.empty()) candidates[i]["learned_true_displacement"] = optional_json(learned[i]);
+  }
 }
 
 void print_header(std::FILE* out, const AdaptConfig& config, const fs::path& dir, bool resuming,
@@ -466,7 +477,7 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   if (actions.journal) confirm_journal(*actions.journal, "one-leg actions");
 
   const GroundTruth truth = ground_truth(robot.truth, result.best, result.best_trial);
-  score_candidates(robot.truth, result.details);
+  score_candidates(robot.truth, config.controllers_learned_on, result.details);
   if (truth.known && truth.chosen_estimate != result.best_measured)
     fmt::print(stderr,
                "tres: warning: running trial {} again gave the estimate {} instead of the "

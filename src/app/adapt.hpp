@@ -84,7 +84,8 @@ struct AdaptConfig {
   resilience::Params params;      // t-resilience
   baselines::LocalSearchParams local_search;
   baselines::PolicyGradientParams policy_gradient;
-  std::string controllers_source;                   // predefined: the file they were read from
+  std::string controllers_source;      // predefined: the file they were read from
+  std::string controllers_learned_on;  // predefined: the damage they were learned for ("": unsaid)
   std::vector<adaptation::Parameters> controllers;  // reference: the gait; predefined: the file's
   hexapod::SensorSpec sensors;
   hexapod::OdeSettings physics;

@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "hexapod/controller.hpp"
+#include "hexapod/damage.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 
 namespace tres::app {
@@ -435,6 +436,7 @@ AlgorithmOutcome run_policy_gradient(RunContext& run) {
 ordered_json controllers_head(const AdaptConfig& c) {
   ordered_json j;
   if (!c.controllers_source.empty()) j["source"] = c.controllers_source;
+  if (c.algorithm == "predefined") j["learned_on"] = c.controllers_learned_on;
   j["params"] = {{"controllers", c.controllers}};
   return j;
 }
@@ -467,7 +469,9 @@ std::vector<adaptation::Parameters> read_controller_list(const json& list,
 }
 void read_controllers(const ConfigReader& r, AdaptConfig& c) {
   c.controllers = read_controller_list(r.get<json>("params.controllers"), "params.controllers");
-  if (c.algorithm == "predefined") c.controllers_source = r.get<std::string>("source");
+  if (c.algorithm != "predefined") return;
+  c.controllers_source = r.get<std::string>("source");
+  c.controllers_learned_on = r.get<std::string>("learned_on");
 }
 AlgorithmOutcome run_controllers(RunContext& run) {
   TrialPrinter printer(run.robot, run.out, run.config.controllers.size());
@@ -494,14 +498,19 @@ std::string reference_header(const AdaptConfig&) {
 }
 
 void configure_predefined(const AdaptOptions& o, AdaptConfig& config) {
+  json file;
   if (o.controllers) {
     config.controllers_source = *o.controllers;
-    config.controllers = read_controllers_file(*o.controllers);
+    file = read_predefined_file(*o.controllers);
   } else {
     config.controllers_source = fmt::format("{} (built in)", kDefaultPredefinedFile);
-    config.controllers =
-        controllers_of(json::parse(kBuiltInPredefinedControllers), config.controllers_source);
+    file = json::parse(kBuiltInPredefinedControllers);
   }
+  config.controllers = controllers_of(file, config.controllers_source);
+  // Only the harness uses it: to score the candidates on the robot they were learned for.
+  config.controllers_learned_on = file.value("learned_on", std::string{});
+  if (!config.controllers_learned_on.empty())  // refused now, not after the trials
+    hexapod::parse_damage(config.controllers_learned_on);
 }
 std::string predefined_header(const AdaptConfig& c) {
   return fmt::format(
@@ -618,12 +627,16 @@ AlgorithmOutcome run_self_modeling(RunContext& run) {
 
 }  // namespace
 
-std::vector<adaptation::Parameters> read_controllers_file(const std::string& path) {
+json read_predefined_file(const std::string& path) {
   if (!fs::exists(path))
     throw core::InputError(fmt::format(
         "--controllers '{}': there is no such file (make it with: tres predefined learn --out {})",
         path, path));
-  return controllers_of(core::read_json_file(path, "predefined controllers"), path);
+  return core::read_json_file(path, "predefined controllers");
+}
+
+std::vector<adaptation::Parameters> read_controllers_file(const std::string& path) {
+  return controllers_of(read_predefined_file(path), path);
 }
 
 std::vector<adaptation::Parameters> controllers_of(const json& file, const std::string& path) {

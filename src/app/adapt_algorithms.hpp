@@ -76,6 +76,8 @@ void refuse_foreign_options(const AdaptOptions& options, const std::string& algo
 adaptation::Parameters reference_parameters();
 // Reads a predefined-controllers file (`tres predefined learn`), core::InputError naming it.
 std::vector<adaptation::Parameters> read_controllers_file(const std::string& path);
+// The JSON of a predefined-controllers file; InputError when there is no such file.
+nlohmann::json read_predefined_file(const std::string& path);
 // The same from a file already read; `path` names it in messages.
 std::vector<adaptation::Parameters> controllers_of(const nlohmann::json& file,
                                                    const std::string& path);
