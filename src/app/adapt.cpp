@@ -233,14 +233,21 @@ std::optional<double> true_distance(const hexapod::GroundTruthLog& log) {
   return rollout ? std::optional(rollout->x_displacement) : std::nullopt;
 }
 
+// The ground truth of `controller`'s trial `trial_id` on a fresh robot built from `spec`.
+std::optional<double> true_distance_on(const SimulatedRobotSpec& spec,
+                                       const hexapod::Controller& controller,
+                                       std::uint64_t trial_id) {
+  hexapod::GroundTruthLog log;
+  build_simulated_robot(spec, log)->run(controller, trial_id);
+  return true_distance(log);
+}
+
 }  // namespace
 
 std::optional<double> true_displacement(const AdaptConfig& config,
                                         const adaptation::Parameters& parameters,
                                         std::uint64_t trial_id) {
-  hexapod::GroundTruthLog log;
-  make_simulated_robot(config, log)->run(to_controller(parameters), trial_id);
-  return true_distance(log);
+  return true_distance_on(simulated_robot_spec(config), to_controller(parameters), trial_id);
 }
 
 namespace {
@@ -329,13 +336,8 @@ void score_candidates(const std::optional<SimulatedRobotSpec>& robot, const std:
     const hexapod::Controller controller =
         to_controller(candidates[i].at("controller").get<adaptation::Parameters>());
     const auto trial_id = candidates[i].at("trial_id").get<std::uint64_t>();
-    hexapod::GroundTruthLog log;
-    build_simulated_robot(*robot, log)->run(controller, trial_id);
-    truth[i] = true_distance(log);
-    if (learned_on.empty()) return;
-    hexapod::GroundTruthLog learned_log;
-    build_simulated_robot(learned_for, learned_log)->run(controller, trial_id);
-    learned[i] = true_distance(learned_log);
+    truth[i] = true_distance_on(*robot, controller, trial_id);
+    if (!learned_on.empty()) learned[i] = true_distance_on(learned_for, controller, trial_id);
   });
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     candidates[i]["true_displacement"] = optional_json(truth[i]);
