@@ -12,7 +12,7 @@ packages=(
   libopenmpi-dev openmpi-bin   # cluster campaigns
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libegl-dev libegl1 libegl-mesa0 libgl-dev libgl1-mesa-dri   # offscreen rendering (EGL, Mesa)
+  libegl-dev libegl1 libegl-mesa0 libgl-dev libopengl-dev libgl1-mesa-dri   # offscreen rendering (EGL, Mesa; CMake's FindOpenGL wants GLVND's libOpenGL)
   ffmpeg             # video and picture files of rendered trials
   python3 python3-matplotlib python3-scipy   # figures, statistics cross-checks
 )
