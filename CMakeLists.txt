@@ -25,7 +25,8 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)  # offscreen rendering (src/render)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
 
-# Generic pieces: they know nothing of hexapods.
+# The rooms of src/, lowest first; dependencies point down only (tests/layering_test.py).
+# Generic libraries: they know nothing of robots.
 add_subdirectory(src/core)
 add_subdirectory(src/stats)
 add_subdirectory(src/optimizer)
@@ -33,20 +34,26 @@ add_subdirectory(src/regression)
 add_subdirectory(src/adaptation)
 add_subdirectory(src/resilience)
 add_subdirectory(src/self_modeling)
+add_subdirectory(src/baselines)
 # The robot protocol: a remote robot and the server loop (docs/robot-protocol.md).
 add_subdirectory(src/protocol)
-add_subdirectory(src/baselines)
-# The hexapod: it knows nothing of algorithms.
+# What the program needs of a kind of robot.
+add_subdirectory(src/platform)
+# The hexapod, its drawing, and the hexapod as a platform: they know nothing of algorithms.
 add_subdirectory(src/hexapod)
-# Drawing trials for people to watch: above the hexapod, used by the program only.
 add_subdirectory(src/render)
-# The program on top: the command line and the experiment harness.
-add_subdirectory(src/app)
+add_subdirectory(src/hexapod/platform)
+add_subdirectory(src/platforms)
+# The program: the harness, the experiments and the report over it, the command line on top.
+add_subdirectory(src/harness)
+add_subdirectory(src/experiments)
+add_subdirectory(src/report)
+add_subdirectory(src/cli)
 
 # What tests and benchmarks link against.
 set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adaptation
   tres_resilience tres_baselines tres_self_modeling tres_protocol tres_hexapod tres_render
-  tres_app)
+  tres_hexapod_platform tres_platforms tres_harness tres_experiments tres_report tres_cli)
 
 enable_testing()
 add_subdirectory(tests)

@@ -9,3 +9,7 @@ gtest_discover_tests(tres_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME Campaign.SameResultsOverTwoMpiRanks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_campaign_test.sh $<TARGET_FILE:tres>)
 set_tests_properties(Campaign.SameResultsOverTwoMpiRanks PROPERTIES TIMEOUT 600)
+
+# The rooms of src/ depend only downwards (README, "Where things are").
+add_test(NAME Layering.EveryIncludePointsDown
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR}/src)

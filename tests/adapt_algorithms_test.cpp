@@ -16,17 +16,19 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/self_model_robot.hpp"
-#include "app/adapt.hpp"
-#include "app/adapt_algorithms.hpp"
-#include "app/appendix_e.hpp"
-#include "app/predefined.hpp"
 #include "baselines/local_search.hpp"
 #include "baselines/policy_gradient.hpp"
 #include "core/error.hpp"
+#include "experiments/appendix_e.hpp"
+#include "experiments/predefined.hpp"
+#include "harness/adapt.hpp"
+#include "harness/adapt_algorithms.hpp"
 #include "hexapod/damage.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/simulated_robot.hpp"
 
-namespace tres::app {
+namespace tres::harness {
+using namespace experiments;
 namespace {
 
 namespace fs = std::filesystem;
@@ -113,7 +115,8 @@ class AdaptAlgorithmsTest : public ::testing::Test {
     json file;
     file["learned_on"] = "lose:1+lose:4";
     file["controllers"] = json::array();
-    file["controllers"].push_back({{"controller", reference_parameters()}});
+    file["controllers"].push_back(
+        {{"controller", hexapod::hexapod_platform().reference_controller()}});
     file["controllers"].push_back({{"controller", std::vector<double>(24, 0.5)}});
     const fs::path path = root_ / "predefined.json";
     std::ofstream(path) << file.dump();
@@ -127,7 +130,7 @@ TEST_F(AdaptAlgorithmsTest, TrialBudgetsAreTable5s) {
   auto planned = [&](const std::string& algorithm, const std::string& budget) {
     AdaptOptions o = options(algorithm, "unused");
     o.budget = budget;
-    if (algorithm == "predefined") o.controllers = controllers_file().string();
+    if (algorithm == "predefined") o.set("--controllers", controllers_file().string());
     return planned_trials(new_run_config(o));
   };
   EXPECT_EQ(planned("t-resilience", "tests"), 26u);
@@ -150,14 +153,14 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
   };
   std::vector<Case> cases;
   cases.push_back({options("local-search", "ls"), 3});
-  cases.back().o.trials = 3;
+  cases.back().o.set("--trials", 3);
   cases.push_back({options("policy-gradient", "pg"), 4});
-  cases.back().o.iterations = 2;
-  cases.back().o.perturbations = 2;
+  cases.back().o.set("--iterations", 2);
+  cases.back().o.set("--perturbations", 2);
   cases.back().o.budget = "time";
   cases.push_back({options("reference", "ref"), 1});
   cases.push_back({options("predefined", "pre"), 2});
-  cases.back().o.controllers = controllers_file().string();
+  cases.back().o.set("--controllers", controllers_file().string());
   for (const Case& c : cases) {
     SCOPED_TRACE(*c.o.algorithm);
     const AdaptOutcome outcome = run_adapt(c.o, quiet());
@@ -195,7 +198,7 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
   }
   // The reference run is the reference gait, and its ground truth is the reference's.
   const json reference = read_json(root_ / "ref" / "result.json");
-  EXPECT_EQ(reference["controller"], json(reference_parameters()));
+  EXPECT_EQ(reference["controller"], json(hexapod::hexapod_platform().reference_controller()));
   EXPECT_EQ(reference["true_displacement"], reference["reference_true_displacement"]);
   // Every predefined candidate has its ground truth (the report's Fig. 11): the chosen one's is
   // the result's, the reference gait's (the file's first) the reference's.
@@ -203,7 +206,8 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
   ASSERT_EQ(predefined["candidates"].size(), 2u);
   const json& chosen = predefined["candidates"][predefined["best_trial"].get<int>() - 1];
   EXPECT_EQ(chosen["true_displacement"], predefined["true_displacement"]);
-  EXPECT_EQ(predefined["candidates"][0]["controller"], json(reference_parameters()));
+  EXPECT_EQ(predefined["candidates"][0]["controller"],
+            json(hexapod::hexapod_platform().reference_controller()));
   EXPECT_EQ(predefined["candidates"][0]["true_displacement"],
             predefined["reference_true_displacement"]);
   // ... and on the robot the file says they were learned for.
@@ -221,7 +225,7 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
 TEST_F(AdaptAlgorithmsTest, SelfModelingRunsItsActionsThenOneGaitTrialAndResumes) {
   AdaptOptions o = options("self-modeling", "sm");
   o.budget = "time";  // 11 actions
-  o.preset = "quick";
+  o.set("--preset", "quick");
   EXPECT_EQ(planned_trials(new_run_config(o)), 12u);
   const AdaptOutcome outcome = run_adapt(o, quiet());
   const json result = read_json(outcome.directory / "result.json");
@@ -271,7 +275,7 @@ TEST_F(AdaptAlgorithmsTest, SelfModelingRunsItsActionsThenOneGaitTrialAndResumes
 
 TEST_F(AdaptAlgorithmsTest, ResumedLocalSearchGivesTheUninterruptedResult) {
   AdaptOptions o = options("local-search", "whole");
-  o.trials = 4;
+  o.set("--trials", 4);
   const AdaptOutcome whole = run_adapt(o, quiet());
   o.out = (root_ / "stopped").string();
   AdaptHooks crash = quiet();
@@ -302,28 +306,28 @@ TEST_F(AdaptAlgorithmsTest, BadOptionsAreClearErrors) {
   o.budget = "fast";
   refused(o, "--budget 'fast'");
   o = options("local-search", "bad");
-  o.population = 20;
+  o.set("--population", 20);
   refused(o, "--population applies to --algorithm t-resilience only");
   o = options("t-resilience", "bad");
-  o.trials = 20;
+  o.set("--trials", 20);
   refused(o, "--trials applies to --algorithm local-search only");
   o = options("local-search", "bad");
-  o.trials = 0;
+  o.set("--trials", 0);
   refused(o, "--trials must be at least 1");
   o = options("policy-gradient", "bad");
-  o.perturbations = 0;
+  o.set("--perturbations", 0);
   refused(o, "--perturbations");
   o = options("predefined", "bad");
-  o.controllers = (root_ / "missing.json").string();
+  o.set("--controllers", (root_ / "missing.json").string());
   refused(o, "tres predefined learn");
   std::ofstream(root_ / "broken.json") << R"({"controllers": [{"controller": [0.5, 2]}]})";
-  o.controllers = (root_ / "broken.json").string();
+  o.set("--controllers", (root_ / "broken.json").string());
   refused(o, "controller 1");
   o = options("self-modeling", "bad");
-  o.trials = 5;
+  o.set("--trials", 5);
   refused(o, "--trials applies to --algorithm local-search only");
   o = options("self-modeling", "bad");
-  o.preset = "slow";
+  o.set("--preset", "slow");
   refused(o, "--preset 'slow' is not a preset");
   EXPECT_FALSE(fs::exists(root_ / "bad")) << "a refused run created its directory";
 }
@@ -344,7 +348,7 @@ TEST_F(AdaptAlgorithmsTest, PredefinedLearningIsDeterministicAndFeedsTheAlgorith
   }
   const fs::path path = root_ / "learned.json";
   std::ofstream(path) << file.dump(2);
-  EXPECT_EQ(read_controllers_file(path.string()).size(), 2u);
+  EXPECT_EQ(read_controllers_file(hexapod::hexapod_platform(), path.string()).size(), 2u);
   o.count = 0;
   EXPECT_THROW(learn_predefined(o, nullptr), core::InputError);
 }
@@ -436,4 +440,4 @@ TEST(AppendixECurve, LocalSearchsCurrentIsItsBestSoFar) {
 }
 
 }  // namespace
-}  // namespace tres::app
+}  // namespace tres::harness

@@ -1,6 +1,6 @@
 // tres adapt as a library: trial budget, determinism across threads, resume after a crash,
 // refusal of foreign or corrupt run directories, option errors, and the ground-truth boundary.
-#include "app/adapt.hpp"
+#include "harness/adapt.hpp"
 
 #include <unistd.h>
 
@@ -20,12 +20,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "app/commands.hpp"
-#include "app/hexapod_bindings.hpp"
+#include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "hexapod/platform/bindings.hpp"
 #include "resilience/t_resilience.hpp"
 
-namespace tres::app {
+namespace tres::harness {
 namespace {
 
 namespace fs = std::filesystem;
@@ -74,19 +74,19 @@ concept HoldsTruth = requires(T t) {
 };
 
 static_assert(!HandsOutTruth<adaptation::Robot>);
-static_assert(!HandsOutTruth<HexapodRobot>);
+static_assert(!HandsOutTruth<hexapod::HexapodRobot>);
 static_assert(!HoldsTruth<adaptation::Measurement>);
-// A HexapodRobot's one method answers a Measurement, never a Rollout or a GroundTruth ...
-static_assert(std::is_same_v<decltype(std::declval<HexapodRobot&>().trial(
+// A hexapod::HexapodRobot's one method answers a Measurement, never a Rollout or a GroundTruth ...
+static_assert(std::is_same_v<decltype(std::declval<hexapod::HexapodRobot&>().trial(
                                  std::declval<std::span<const double>>(), 0)),
                              adaptation::Measurement>);
 static_assert(!std::is_convertible_v<adaptation::Measurement, hexapod::GroundTruth>);
 static_assert(!std::is_convertible_v<adaptation::Measurement, hexapod::Rollout>);
 // ... and it is made from the robot alone: a GroundTruthLog cannot be handed to it.
-static_assert(std::is_constructible_v<HexapodRobot, hexapod::SimulatedRobot&>);
-static_assert(!std::is_constructible_v<HexapodRobot, hexapod::GroundTruthLog&>);
-static_assert(
-    !std::is_constructible_v<HexapodRobot, hexapod::SimulatedRobot&, hexapod::GroundTruthLog&>);
+static_assert(std::is_constructible_v<hexapod::HexapodRobot, hexapod::SimulatedRobot&>);
+static_assert(!std::is_constructible_v<hexapod::HexapodRobot, hexapod::GroundTruthLog&>);
+static_assert(!std::is_constructible_v<hexapod::HexapodRobot, hexapod::SimulatedRobot&,
+                                       hexapod::GroundTruthLog&>);
 // The algorithm takes the generic robot, so it cannot ask for more than a Measurement.
 static_assert(
     std::is_same_v<decltype(&resilience::run),
@@ -201,9 +201,9 @@ class AdaptTest : public ::testing::Test {
     AdaptOptions o;
     o.damage = "C";
     o.seed = seed;
-    o.population = 8;
-    o.generations = 12;
-    o.transfer_every = 4;
+    o.set("--population", 8);
+    o.set("--generations", 12);
+    o.set("--transfer-every", 4);
     o.out = (root_ / name).string();
     return o;
   }
@@ -401,16 +401,16 @@ TEST_F(AdaptTest, BadOptionsNameTheOption) {
     }
   };
   AdaptOptions o = tiny("bad");
-  o.population = 3;
+  o.set("--population", 3);
   refused(o, "--population");
   o = tiny("bad");
-  o.generations = 0;
+  o.set("--generations", 0);
   refused(o, "--generations");
   o = tiny("bad");
-  o.transfer_every = 0;
+  o.set("--transfer-every", 0);
   refused(o, "--transfer-every");
   o = tiny("bad");
-  o.transfer_every = 13;
+  o.set("--transfer-every", 13);
   refused(o, "--transfer-every");
   o = tiny("bad");
   o.threads = -1;
@@ -422,7 +422,7 @@ TEST_F(AdaptTest, BadOptionsNameTheOption) {
   o.damage.reset();
   refused(o, "--damage");
   o = tiny("bad");
-  o.preset = "fast";
+  o.set("--preset", "fast");
   refused(o, "--preset");
   o = tiny("bad");
   o.reset_time = -1;
@@ -442,7 +442,7 @@ TEST_F(AdaptTest, BadOptionsNameTheOption) {
 
   // Through the command line as well.
   CLI::App app;
-  add_adapt_command(app);
+  cli::add_adapt_command(app);
   try {
     app.parse(fmt::format("adapt --damage C --population 2 --out {}", (root_ / "cli").string()));
     ADD_FAILURE() << "the command line was accepted";
@@ -454,7 +454,7 @@ TEST_F(AdaptTest, BadOptionsNameTheOption) {
 
 TEST(HexapodBindings, SelfModelAndRobotSpeakParameters) {
   const hexapod::MujocoHexapod model(hexapod::paper_hexapod());
-  const HexapodSelfModel self_model(model);
+  const hexapod::HexapodSelfModel self_model(model);
   EXPECT_EQ(self_model.parameter_count(), 24u);
   const auto& gait = hexapod::reference_gait().parameters;
   const auto prediction = self_model.predict(gait);
@@ -471,11 +471,11 @@ TEST(HexapodBindings, SelfModelAndRobotSpeakParameters) {
   EXPECT_THROW(self_model.predict(std::vector<double>(23, 0.5)), core::InputError);
   hexapod::GroundTruthLog truth;
   hexapod::SimulatedRobot simulated(hexapod::paper_hexapod(), {}, 1, truth);
-  HexapodRobot robot(simulated);
+  hexapod::HexapodRobot robot(simulated);
   EXPECT_THROW(robot.trial(std::vector<double>(25, 0.5), 1), core::InputError);
   EXPECT_THROW(robot.trial(std::vector<double>(24, 1.5), 1), core::InputError);
   EXPECT_TRUE(truth.trials().empty());
 }
 
 }  // namespace
-}  // namespace tres::app
+}  // namespace tres::harness

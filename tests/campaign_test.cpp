@@ -1,8 +1,8 @@
 // tres campaign: the paper's plan, seeds, resuming, refusing another campaign's directory, and
 // a tiny campaign end to end through its report.
 // (The same results over 2 MPI ranks: tests/mpi_campaign_test.sh.)
-#include "app/campaign.hpp"
-#include "app/report/report.hpp"
+#include "experiments/campaign.hpp"
+#include "report/report.hpp"
 
 #include <unistd.h>
 
@@ -19,7 +19,8 @@
 #include "core/parse.hpp"
 #include "report_expectations.hpp"
 
-namespace tres::app {
+namespace tres::experiments {
+using namespace harness;
 namespace {
 
 namespace fs = std::filesystem;
@@ -94,9 +95,9 @@ class CampaignTest : public ::testing::Test {
     o.algorithms = "t-resilience";
     o.replicates = 1;
     o.preset = "quick";
-    o.overrides.population = 8;
-    o.overrides.generations = 12;
-    o.overrides.transfer_every = 4;
+    o.overrides.set("--population", 8);
+    o.overrides.set("--generations", 12);
+    o.overrides.set("--transfer-every", 4);
     o.out = root_.string();
     return o;
   }
@@ -164,9 +165,9 @@ TEST_F(CampaignTest, TinyCampaignOfEveryAlgorithmGivesACompleteReport) {
   CampaignOptions o = tiny();
   o.cases = "B,G";
   o.algorithms = "t-resilience,local-search,policy-gradient,reference,predefined";
-  o.overrides.trials = 3;
-  o.overrides.iterations = 1;
-  o.overrides.perturbations = 2;
+  o.overrides.set("--trials", 3);
+  o.overrides.set("--iterations", 1);
+  o.overrides.set("--perturbations", 2);
   const CampaignOutcome outcome = run_campaign(o, Cluster{}, nullptr);
   EXPECT_EQ(outcome.failed, 0u);
   EXPECT_EQ(outcome.finished, (1 + 2 + 2 + 1) + (1 + 1 + 1));
@@ -177,4 +178,4 @@ TEST_F(CampaignTest, TinyCampaignOfEveryAlgorithmGivesACompleteReport) {
 }
 
 }  // namespace
-}  // namespace tres::app
+}  // namespace tres::experiments

@@ -10,10 +10,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "app/render_trial.hpp"
 #include "core/error.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/ode_robot.hpp"
+#include "hexapod/platform/render_trial.hpp"
 #include "render/ffmpeg.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/replay.hpp"
@@ -173,7 +173,8 @@ double mean_difference(const Image& a, const Image& b) {
 TEST_F(RenderTest, VideoHasTheExpectedSizeAndFramesThatAreNotBlankAndDiffer) {
   const Damage damage = parse_damage("C");
   const VideoSettings s = small();
-  const TrialPanel trial = app::record_trial(app::Engine::robot, reference_gait(), damage, s);
+  const TrialPanel trial =
+      hexapod::record_trial(hexapod::Engine::robot, reference_gait(), damage, s);
   ASSERT_EQ(trial.poses.size(), 16u);
   const MujocoHexapod scene(paper_hexapod(), damage);
   for (const char* name : {"trial.mp4", "trial.gif"}) {
@@ -196,7 +197,8 @@ TEST_F(RenderTest, VideoHasTheExpectedSizeAndFramesThatAreNotBlankAndDiffer) {
 
 TEST_F(RenderTest, PngIsAStripOfFrames) {
   const VideoSettings s = small();
-  const TrialPanel trial = app::record_trial(app::Engine::self_model, reference_gait(), {}, s);
+  const TrialPanel trial =
+      hexapod::record_trial(hexapod::Engine::self_model, reference_gait(), {}, s);
   const fs::path file = root_ / "strip.png";
   render_trials(MujocoHexapod(paper_hexapod()), {&trial, 1}, s, "", file);
   const std::vector<Image> frames = decode_frames(file);
@@ -208,7 +210,7 @@ TEST_F(RenderTest, PngIsAStripOfFrames) {
 
 TEST_F(RenderTest, ComparisonIsTwoPanelsSideBySideAndTwoRowsInTheStrip) {
   const Damage damage = parse_damage("D");
-  const auto files = app::render_comparison(root_, damage, {}, random_controller(5), small());
+  const auto files = hexapod::render_comparison(root_, damage, {}, random_controller(5), small());
   ASSERT_EQ(files.size(), 2u);
   const VideoInfo video = probe_video(root_ / "render.mp4");
   EXPECT_EQ(video.width, 2 * 160);
@@ -220,7 +222,8 @@ TEST_F(RenderTest, ComparisonIsTwoPanelsSideBySideAndTwoRowsInTheStrip) {
 
 TEST_F(RenderTest, AFailedEncodingLeavesNoFile) {
   const VideoSettings s = small();
-  const TrialPanel trial = app::record_trial(app::Engine::self_model, reference_gait(), {}, s);
+  const TrialPanel trial =
+      hexapod::record_trial(hexapod::Engine::self_model, reference_gait(), {}, s);
   const fs::path file = root_ / "missing-folder" / "trial.mp4";
   EXPECT_THROW(render_trials(MujocoHexapod(paper_hexapod()), {&trial, 1}, s, "", file),
                std::runtime_error);

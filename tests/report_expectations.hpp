@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "app/report/report.hpp"
+#include "report/report.hpp"
 
-namespace tres::app::report {
+namespace tres::report {
 
 inline std::string read_text(const std::filesystem::path& path) {
   std::ifstream file(path);
@@ -46,4 +46,4 @@ inline void expect_every_table_and_figure(const ReportOutcome& outcome,
   EXPECT_GT(std::filesystem::file_size(root / "figures" / "plot.py"), 1000u);
 }
 
-}  // namespace tres::app::report
+}  // namespace tres::report

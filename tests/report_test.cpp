@@ -2,7 +2,8 @@
 // written, Table 3's ratios and Table 6's p-values are those computed by hand and by
 // src/stats, "+++" and "—" appear where they must, unfinished runs are listed, and bad
 // input is refused.
-#include "app/report/report.hpp"
+#include "report/report.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
 
 #include <unistd.h>
 
@@ -23,7 +24,7 @@
 #include "report_expectations.hpp"
 #include "stats/rank_tests.hpp"
 
-namespace tres::app::report {
+namespace tres::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -361,10 +362,10 @@ TEST_F(CampaignFixture, ARunFoundTwiceIsRefused) {
 }
 
 TEST(ReportGroups, CaseLettersFromWhatWasTypedOrTheCanonicalDamage) {
-  EXPECT_EQ(case_group("B", "unpower:4"), "B");
-  EXPECT_EQ(case_group("unpower:4", "unpower:4"), "B");
-  EXPECT_EQ(case_group("none", "none"), "A");
-  EXPECT_EQ(case_group("lose:3", "lose:3"), "lose:3");
+  EXPECT_EQ(case_group(hexapod::hexapod_platform(), "B", "unpower:4"), "B");
+  EXPECT_EQ(case_group(hexapod::hexapod_platform(), "unpower:4", "unpower:4"), "B");
+  EXPECT_EQ(case_group(hexapod::hexapod_platform(), "none", "none"), "A");
+  EXPECT_EQ(case_group(hexapod::hexapod_platform(), "lose:3", "lose:3"), "lose:3");
   EXPECT_TRUE(group_before("G", "lose:3"));
   EXPECT_TRUE(group_before("A", "B"));
 }
@@ -379,4 +380,4 @@ TEST(ReportBoxStats, WhiskersStopAtOneAndAHalfBoxLengths) {
 }
 
 }  // namespace
-}  // namespace tres::app::report
+}  // namespace tres::report

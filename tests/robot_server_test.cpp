@@ -20,14 +20,15 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/journal.hpp"
-#include "app/adapt.hpp"
-#include "app/robots.hpp"
 #include "core/error.hpp"
+#include "harness/adapt.hpp"
+#include "harness/robots.hpp"
 #include "hexapod/damage.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
 #include "protocol/remote_robot.hpp"
 #include "protocol/server.hpp"
 
-namespace tres::app {
+namespace tres::harness {
 namespace {
 
 namespace fs = std::filesystem;
@@ -52,14 +53,12 @@ std::vector<json> journal(const fs::path& dir) {
 // The simulated robot of `tres robot-server --damage DAMAGE --seed SEED`, in process.
 struct SimulatedServer {
   SimulatedServer(const std::string& damage, std::uint64_t seed)
-      : service(spec(damage, seed), seed), server(service, {}) {
+      : service(hexapod::hexapod_platform(), spec(damage, seed), seed), server(service, {}) {
     server.start();
   }
-  static SimulatedRobotSpec spec(const std::string& damage, std::uint64_t seed) {
-    SimulatedRobotSpec s;
-    s.damage = hexapod::parse_damage(damage);
-    s.sensor_seed = sensor_seed_for(seed);
-    return s;
+  static platform::RobotSpec spec(const std::string& damage, std::uint64_t seed) {
+    const platform::Platform& hexapod = hexapod::hexapod_platform();
+    return {hexapod.parse_damage(damage), sensor_seed_for(seed), hexapod.robot_settings()};
   }
   std::string address() const { return fmt::format("tcp://127.0.0.1:{}", server.port()); }
   SimulatedRobotService service;
@@ -115,9 +114,9 @@ class RemoteAdaptTest : public ::testing::Test {
     AdaptOptions o;
     o.damage = "C";
     o.seed = 3;
-    o.population = 8;
-    o.generations = 12;
-    o.transfer_every = 4;
+    o.set("--population", 8);
+    o.set("--generations", 12);
+    o.set("--transfer-every", 4);
     o.out = (root_ / name).string();
     o.robot = robot;
     return o;
@@ -280,7 +279,7 @@ TEST_F(RemoteAdaptTest, SelfModelingNeedsARobotWithOneLegActions) {
   AdaptOptions o;
   o.algorithm = "self-modeling";
   o.damage = "B";
-  o.preset = "quick";
+  o.set("--preset", "quick");
   o.out = (root_ / "sm").string();
   o.robot = fmt::format("tcp://127.0.0.1:{}", server.port());
   try {
@@ -427,4 +426,4 @@ TEST(PythonExampleRobot, SpeaksTheProtocol) {
 }
 
 }  // namespace
-}  // namespace tres::app
+}  // namespace tres::harness

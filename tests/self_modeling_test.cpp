@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "app/hexapod_bindings.hpp"
-#include "app/self_modeling_bindings.hpp"
 #include "hexapod/candidate_model.hpp"
+#include "hexapod/platform/bindings.hpp"
+#include "hexapod/platform/self_modeling.hpp"
 #include "hexapod/simulated_robot.hpp"
 #include "self_modeling/self_modeling.hpp"
 
@@ -37,11 +37,11 @@ concept HandsOutTruth = requires(T t) {
 || requires(T t) {
   t.robot();
 };
-static_assert(!HandsOutTruth<app::HexapodActionRobot>);
+static_assert(!HandsOutTruth<hexapod::HexapodActionRobot>);
 static_assert(!HandsOutTruth<hexapod::SimulatedRobot>);
 
-app::SelfModelingSettings tiny(std::size_t actions, std::size_t generations) {
-  app::SelfModelingSettings s = app::self_modeling_settings(self_modeling::Budget::tests);
+hexapod::SelfModelingSettings tiny(std::size_t actions, std::size_t generations) {
+  hexapod::SelfModelingSettings s = hexapod::self_modeling_settings(self_modeling::Budget::tests);
   s.params.actions = actions;
   s.params.generations_per_action = generations;
   s.params.model_population = 12;
@@ -55,14 +55,14 @@ struct RunOutput {
   std::size_t robot_actions = 0, robot_trials = 0;
 };
 
-RunOutput run_once(const app::SelfModelingSettings& s, const hexapod::Damage& damage,
+RunOutput run_once(const hexapod::SelfModelingSettings& s, const hexapod::Damage& damage,
                    std::uint64_t seed, hexapod::AccelerometerSpec accelerometer = {}) {
   hexapod::GroundTruthLog truth;
   hexapod::SimulatedRobot robot(hexapod::paper_hexapod(), damage, seed, truth, {}, {},
                                 accelerometer);
-  app::HexapodRobot gait(robot);
-  app::HexapodActionRobot actions(robot, s.schedule);
-  RunOutput r{app::run_self_modeling(s, seed, gait, actions)};
+  hexapod::HexapodRobot gait(robot);
+  hexapod::HexapodActionRobot actions(robot, s.schedule);
+  RunOutput r{hexapod::run_self_modeling(s, seed, gait, actions)};
   r.robot_actions = truth.actions().size();
   r.robot_trials = truth.trials().size();
   return r;
@@ -192,7 +192,7 @@ class CandidateRobot final : public adaptation::ActionRobot {
 // keeps it with all three motors off (readings within 4e-5 rad^2 of the answer).
 TEST(SelfModeling, IdentifiesARemovedLegInAShortRun) {
   const hexapod::CandidateModels models(hexapod::paper_hexapod());
-  const app::HexapodModelFamily family(models);
+  const hexapod::HexapodModelFamily family(models);
   constexpr int kLost = 2;
   self_modeling::ModelGenome truth = family.initial_model();
   truth[kLost * hexapod::kModelGenesPerLeg] = 0;  // femur length 0: the leg is gone
@@ -200,8 +200,8 @@ TEST(SelfModeling, IdentifiesARemovedLegInAShortRun) {
   hexapod::GroundTruthLog log;
   hexapod::SimulatedRobot gait_robot(hexapod::paper_hexapod(), hexapod::parse_damage("lose:2"), 1,
                                      log);
-  app::HexapodRobot gait(gait_robot);
-  app::SelfModelingSettings s = tiny(10, 10);
+  hexapod::HexapodRobot gait(gait_robot);
+  hexapod::SelfModelingSettings s = tiny(10, 10);
   s.params.model_population = 24;
   const self_modeling::Result r = self_modeling::run(s.params, family, robot, gait, 1);
   const hexapod::CandidateParameters chosen = hexapod::candidate_from_genome(r.model);

@@ -1,30 +1,49 @@
-// tres adapt: an adaptation algorithm on the damaged simulated robot (src/app/adapt.hpp does
-// the work).
+// tres adapt: an adaptation algorithm on a platform's damaged robot (src/harness/adapt.hpp does
+// the work). The algorithms' own options come from their declarations (AlgorithmOption).
 #include <memory>
 
 #include <fmt/format.h>
 
-#include "app/adapt.hpp"
-#include "app/adapt_algorithms.hpp"
-#include "app/commands.hpp"
+#include "cli/commands.hpp"
+#include "cli/platform_option.hpp"
+#include "harness/adapt.hpp"
+#include "harness/adapt_algorithms.hpp"
+#include "platforms/platforms.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
+using namespace harness;
+
 namespace {
 
 // Raw values from CLI11; only the options actually given become AdaptOptions fields.
 struct AdaptArguments {
-  std::string algorithm, budget, damage, preset, out, resume, controllers, robot, robot_token;
+  std::string platform, algorithm, budget, damage, out, resume, robot, robot_token;
   double robot_timeout = 0;
   std::uint64_t seed = 1;
-  long long population = 0, generations = 0, transfer_every = 0, threads = 0;
-  long long trials = 0, iterations = 0, perturbations = 0;
+  long long threads = 0;
   double reset_time = 0;
   bool render = false;
+  AdaptOptions given;  // the algorithm options, filled as CLI11 reads them
 };
 
 template <class T>
 std::optional<T> given(const CLI::Option* option, const T& value) {
   return option->count() > 0 ? std::optional<T>(value) : std::nullopt;
+}
+
+// Every algorithm's own options, once each, with the algorithms that own them in the help.
+void add_algorithm_options(CLI::App& cmd, const std::shared_ptr<AdaptArguments>& a) {
+  for (const AlgorithmFlag& f : algorithm_flags()) {
+    const std::string flag = f.option.flag;
+    const std::string help = fmt::format("{}: {}", fmt::join(f.owners, ", "), f.option.help);
+    if (f.option.text)
+      cmd.add_option_function<std::string>(
+          flag, [a, flag](const std::string& value) { a->given.set(flag, value); }, help);
+    else
+      cmd.add_option_function<long long>(
+          flag, [a, flag](const long long& value) { a->given.set(flag, value); }, help);
+  }
 }
 
 }  // namespace
@@ -35,6 +54,7 @@ void add_adapt_command(CLI::App& app) {
       "adapt",
       "Find a new gait for the damaged robot: T-Resilience (25 + 1 robot trials) or a compared "
       "algorithm (or continue a stopped run with --resume)");
+  auto* platform = add_platform_option(*cmd, a->platform);
   auto* algorithm = cmd->add_option("--algorithm", a->algorithm,
                                     fmt::format("{} [{}]", algorithm_names(), kAlgorithm));
   auto* budget = cmd->add_option(
@@ -44,39 +64,12 @@ void add_adapt_command(CLI::App& app) {
       "paper's Table 5 [tests]");
   auto* damage =
       cmd->add_option("--damage", a->damage,
-                      "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "
-                      "unpower:LEG[.jJ], block:LEG[.jJ], joined by '+', or FILE.json");
+                      "Damage of the robot: for the hexapod A..G, none, lose:LEG, "
+                      "shorten:LEG.SEGMENT:F, unpower:LEG[.jJ], block:LEG[.jJ], joined by '+', "
+                      "or FILE.json");
   auto* seed =
       cmd->add_option("--seed", a->seed, "Seed of the run (algorithm and sensor noise) [1]");
-  auto describe = [](const char* name) {
-    const resilience::Params p = preset_params(name);
-    return fmt::format("population {}, {} generations, a robot trial every {}", p.population,
-                       p.generations, p.transfer_every);
-  };
-  auto* preset = cmd->add_option(
-      "--preset", a->preset,
-      fmt::format("t-resilience: paper: {} (the paper's set-up); quick: {} (about a "
-                  "minute on two cores) [paper]",
-                  describe("paper"), describe("quick")));
-  auto* population =
-      cmd->add_option("--population", a->population,
-                      "t-resilience: population size (at least 4; overrides the preset)");
-  auto* generations = cmd->add_option("--generations", a->generations,
-                                      "t-resilience: generations (overrides the preset)");
-  auto* transfer_every = cmd->add_option(
-      "--transfer-every", a->transfer_every,
-      "t-resilience: a robot trial every this many generations, 1..generations (overrides "
-      "the preset)");
-  auto* trials = cmd->add_option("--trials", a->trials,
-                                 "local-search: robot trials in all (overrides the budget)");
-  auto* iterations = cmd->add_option("--iterations", a->iterations,
-                                     "policy-gradient: iterations (overrides the budget)");
-  auto* perturbations = cmd->add_option("--perturbations", a->perturbations,
-                                        "policy-gradient: perturbations per iteration [15]");
-  auto* controllers = cmd->add_option(
-      "--controllers", a->controllers,
-      fmt::format("predefined: the controllers file (tres predefined learn) [{}, built in]",
-                  kDefaultPredefinedFile));
+  add_algorithm_options(*cmd, a);
   auto* threads = cmd->add_option("--threads", a->threads,
                                   "Worker threads (0: all cores; the result is the same)");
   auto* out = cmd->add_option("--out", a->out,
@@ -84,8 +77,9 @@ void add_adapt_command(CLI::App& app) {
   auto* resume = cmd->add_option("--resume", a->resume,
                                  "Continue the stopped run in DIR: its configuration comes from "
                                  "DIR/config.json, its finished trials from DIR/trials.jsonl");
-  auto* reset_time = cmd->add_option("--reset-time", a->reset_time,
-                                     "Robot time to put the robot back between trials [s] [10]");
+  auto* reset_time = cmd->add_option(
+      "--reset-time", a->reset_time,
+      "Robot time to put the robot back between trials [s] [the platform's: 10 for the hexapod]");
   auto* robot = cmd->add_option("--robot", a->robot,
                                 "A remote robot, tcp://HOST:PORT, speaking docs/robot-protocol.md "
                                 "(e.g. tres robot-server) [the built-in simulated robot]");
@@ -99,19 +93,12 @@ void add_adapt_command(CLI::App& app) {
                 "Afterwards, draw the chosen gait next to the reference gait on the damaged robot: "
                 "render.mp4 and render.png in the run directory");
   cmd->callback([=] {
-    AdaptOptions o;
+    AdaptOptions o = a->given;
+    o.platform = given(platform, a->platform);
     o.algorithm = given(algorithm, a->algorithm);
     o.budget = given(budget, a->budget);
     o.damage = given(damage, a->damage);
     o.seed = given(seed, a->seed);
-    o.preset = given(preset, a->preset);
-    o.population = given(population, a->population);
-    o.generations = given(generations, a->generations);
-    o.transfer_every = given(transfer_every, a->transfer_every);
-    o.trials = given(trials, a->trials);
-    o.iterations = given(iterations, a->iterations);
-    o.perturbations = given(perturbations, a->perturbations);
-    o.controllers = given(controllers, a->controllers);
     o.reset_time = given(reset_time, a->reset_time);
     o.out = given(out, a->out);
     o.resume = given(resume, a->resume);
@@ -124,4 +111,4 @@ void add_adapt_command(CLI::App& app) {
   });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

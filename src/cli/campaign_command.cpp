@@ -1,16 +1,20 @@
 // tres campaign: the paper's experiments, resumable, on one machine or over MPI ranks
-// (src/app/campaign.hpp does the work).
+// (src/experiments/campaign.hpp does the work).
 #include <memory>
 
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 
-#include "app/campaign.hpp"
-#include "app/commands.hpp"
-#include "app/report/report.hpp"
+#include "cli/commands.hpp"
+#include "cli/platform_option.hpp"
 #include "core/error.hpp"
+#include "core/thread_cap.hpp"
+#include "experiments/campaign.hpp"
+#include "harness/adapt_algorithms.hpp"
+#include "report/report.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
+using namespace experiments;
 
 void add_campaign_command(CLI::App& app) {
   auto o = std::make_shared<CampaignOptions>();
@@ -19,15 +23,14 @@ void add_campaign_command(CLI::App& app) {
       "The paper's experiments: every (case, algorithm, variant, replicate) as its own run "
       "directory, then the report. Run it again to continue; `mpirun -np K tres campaign ...` "
       "spreads the runs over K ranks with the same results");
-  cmd->add_option("--cases", o->cases, "Damage cases: a range (A-G), a list (B,C,F) or one")
-      ->capture_default_str();
-  std::string names;
-  for (const CampaignAlgorithm& a : kCampaignAlgorithms)
-    names += fmt::format("{}{} ({})", names.empty() ? "" : ", ", a.name, a.cases);
+  add_platform_option(*cmd, o->platform);
+  cmd->add_option_function<std::string>(
+      "--cases", [o](const std::string& cases) { o->cases = cases; },
+      "The platform's named damage cases: a range (A-G), a list (B,C,F) or one [all]");
   cmd->add_option("--algorithms", o->algorithms,
                   fmt::format("all, or a comma-separated list of: {}. Each runs on the cases "
-                              "the paper ran it on",
-                              names))
+                              "the platform's design runs it on (the hexapod's: the paper's)",
+                              fmt::join(kCampaignAlgorithms, ", ")))
       ->capture_default_str();
   cmd->add_option("--replicates", o->replicates, "Runs per (case, algorithm, variant)")
       ->capture_default_str();
@@ -36,23 +39,18 @@ void add_campaign_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Campaign seed: every run's seed is derived from it")
       ->capture_default_str();
-  for (const CampaignOverride& knob : kCampaignOverrides) {
-    std::optional<long long>& field = o->overrides.*knob.field;
+  for (const harness::AlgorithmFlag& f : harness::algorithm_flags()) {
+    if (!f.option.campaign) continue;
+    const std::string flag = f.option.flag;
     cmd->add_option_function<long long>(
-        knob.flag, [&field](const long long& value) { field = value; },
-        fmt::format("{} runs only: {} (overrides the preset or budget; for smoke tests)",
-                    knob.algorithm, knob.what));
+        flag, [o, flag](const long long& value) { o->overrides.set(flag, value); },
+        fmt::format("{} runs only: {} (for smoke tests)", fmt::join(f.owners, ", "),
+                    f.option.help));
   }
   cmd->add_option("--threads", o->threads, "Worker threads per rank (0: all cores)")
       ->capture_default_str();
   cmd->callback([o] {
-    if (o->threads < 0)
-      throw core::InputError(
-          fmt::format("--threads must be 0 (all cores) or a positive number (got {})", o->threads));
-    std::unique_ptr<tbb::global_control> limit;
-    if (o->threads > 0)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    static_cast<std::size_t>(o->threads));
+    const core::ThreadCap threads_cap(o->threads);
     const Cluster cluster;
     const CampaignOutcome mine = run_campaign(*o, cluster);
     const std::size_t failed = cluster.sum(mine.failed);
@@ -70,4 +68,4 @@ void add_campaign_command(CLI::App& app) {
   });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

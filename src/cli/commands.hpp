@@ -2,7 +2,7 @@
 // Each subcommand of the `tres` program registers itself on the top-level CLI11 app.
 #include <CLI/CLI.hpp>
 
-namespace tres::app {
+namespace tres::cli {
 
 void add_adapt_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);
@@ -17,4 +17,4 @@ void add_predefined_command(CLI::App& app);
 void add_summarize_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 
-}  // namespace tres::app
+}  // namespace tres::cli

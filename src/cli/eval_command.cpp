@@ -9,14 +9,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/commands.hpp"
-#include "app/controller_source.hpp"
-#include "app/rollout_json.hpp"
+#include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "harness/adapt.hpp"
 #include "hexapod/mujoco_self_model.hpp"
+#include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/rollout_json.hpp"
 #include "hexapod/simulated_robot.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
 namespace {
 
 using namespace tres::hexapod;
@@ -87,7 +89,7 @@ void eval_self_model(const Controller& controller, const EvalOptions& o) {
 
 void eval_robot(const Controller& controller, const Damage& damage, const EvalOptions& o) {
   GroundTruthLog truth;
-  SimulatedRobot robot(paper_hexapod(), damage, o.seed, truth);
+  SimulatedRobot robot(paper_hexapod(), damage, harness::sensor_seed_for(o.seed), truth);
   const OnboardReading reading = robot.run(controller, 0);
   const Rollout& r = rollout_or_throw(truth.last().outcome, "robot");
   if (o.json) {
@@ -127,7 +129,7 @@ void print_table(const EvalOptions& o) {
   for (const char* name = kNamedCases; *name; ++name) {
     const Damage damage = named_damage(*name);
     GroundTruthLog truth;
-    SimulatedRobot robot(paper_hexapod(), damage, o.seed, truth);
+    SimulatedRobot robot(paper_hexapod(), damage, harness::sensor_seed_for(o.seed), truth);
     const OnboardReading reading = robot.run(gait, 0);
     const Rollout& r = rollout_or_throw(truth.last().outcome, "robot");
     if (*name == 'A') case_a = r.x_displacement;
@@ -177,7 +179,9 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--on", options->on, "Where to run it")
       ->check(CLI::IsMember({"self-model", "robot"}))
       ->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Seed of the robot's sensor noise")
+  cmd->add_option(
+         "--seed", options->seed,
+         "The run seed whose sensor noise to use (as tres adapt --seed: the same readings)")
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->add_flag("--table", options->table,
@@ -185,4 +189,4 @@ void add_eval_command(CLI::App& app) {
   cmd->callback([options] { run_eval(*options); });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

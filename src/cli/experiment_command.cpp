@@ -1,13 +1,14 @@
-// tres experiment: the paper's validation experiments (appendix E: src/app/appendix_e.hpp).
+// tres experiment: the paper's validation experiments (appendix E: src/experiments/appendix_e.hpp).
 #include <memory>
 
-#include <tbb/global_control.h>
-
-#include "app/appendix_e.hpp"
-#include "app/commands.hpp"
+#include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/thread_cap.hpp"
+#include "experiments/appendix_e.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
+using namespace experiments;
 
 void add_experiment_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("experiment", "The paper's validation experiments");
@@ -25,13 +26,9 @@ void add_experiment_command(CLI::App& app) {
   e->add_option("--out", o->out, "Directory (runs/ holds one file per finished run)")->required();
   e->add_option("--threads", *threads, "Worker threads (0: all cores; same result)");
   e->callback([=] {
-    if (*threads < 0) throw core::InputError("--threads must be 0 or a positive number");
-    std::unique_ptr<tbb::global_control> limit;
-    if (*threads > 0)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    static_cast<std::size_t>(*threads));
+    const core::ThreadCap threads_cap(*threads);
     run_appendix_e(*o, stdout);
   });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

@@ -3,10 +3,10 @@
 
 #include <fmt/format.h>
 
-#include "app/commands.hpp"
+#include "cli/commands.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 
-namespace tres::app {
+namespace tres::cli {
 
 void add_model_command(CLI::App& app) {
   auto damage = std::make_shared<std::string>("none");
@@ -28,4 +28,4 @@ void add_model_command(CLI::App& app) {
   });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

@@ -1,16 +1,20 @@
-// tres predefined learn: the predefined controllers of section 4.5 (src/app/predefined.hpp).
+// tres predefined learn: the predefined controllers of section 4.5
+// (src/experiments/predefined.hpp).
 #include <memory>
 
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 
-#include "app/adapt.hpp"
-#include "app/commands.hpp"
-#include "app/predefined.hpp"
-#include "app/run_directory.hpp"
+#include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/thread_cap.hpp"
+#include "experiments/predefined.hpp"
+#include "harness/adapt.hpp"
+#include "harness/run_directory.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
+using namespace harness;
+using namespace experiments;
 
 void add_predefined_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
@@ -41,15 +45,11 @@ void add_predefined_command(CLI::App& app) {
     if (population->count()) a->options.population = a->population;
     if (generations->count()) a->options.generations = a->generations;
     if (transfer_every->count()) a->options.transfer_every = a->transfer_every;
-    if (a->threads < 0) throw core::InputError("--threads must be 0 or a positive number");
-    std::unique_ptr<tbb::global_control> limit;
-    if (a->threads > 0)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    static_cast<std::size_t>(a->threads));
+    const core::ThreadCap threads_cap(a->threads);
     const nlohmann::ordered_json file = learn_predefined(a->options, stdout);
     write_atomically(a->out, file.dump(2) + "\n");
     fmt::print("wrote {} controllers to {}\n", file["controllers"].size(), a->out);
   });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

@@ -5,14 +5,15 @@
 
 #include <fmt/format.h>
 
-#include "app/commands.hpp"
-#include "app/controller_source.hpp"
-#include "app/render_trial.hpp"
+#include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "hexapod/mujoco_self_model.hpp"
+#include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/render_trial.hpp"
 #include "render/ffmpeg.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
 namespace {
 
 using namespace tres::hexapod;
@@ -85,4 +86,4 @@ void add_render_command(CLI::App& app) {
   cmd->callback([o] { run_render(*o); });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

@@ -5,10 +5,10 @@
 
 #include <fmt/format.h>
 
-#include "app/commands.hpp"
-#include "app/report/report.hpp"
+#include "cli/commands.hpp"
+#include "report/report.hpp"
 
-namespace tres::app {
+namespace tres::cli {
 
 void add_report_command(CLI::App& app) {
   auto options = std::make_shared<report::ReportOptions>();
@@ -40,4 +40,4 @@ void add_report_command(CLI::App& app) {
   });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

@@ -4,23 +4,29 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
-#include "app/adapt.hpp"
-#include "app/commands.hpp"
-#include "app/robots.hpp"
+#include "cli/commands.hpp"
+#include "cli/platform_option.hpp"
 #include "core/error.hpp"
+#include "harness/adapt.hpp"
+#include "harness/robots.hpp"
+#include "platforms/platforms.hpp"
 #include "protocol/server.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
+using namespace harness;
+
 namespace {
 
 struct RobotServerArguments {
-  std::string damage = "none", host = "127.0.0.1", token;
+  std::string platform = platforms::kDefaultPlatform, damage = "none", host = "127.0.0.1", token;
   std::uint64_t seed = 1;
   int port = 5555;
-  double reset_time = hexapod::SensorSpec{}.reset_time;
+  std::optional<double> reset_time;  // default: the platform's
   std::size_t max_connections = protocol::ServerOptions{}.max_connections;
   bool quiet = false;
 };
@@ -37,6 +43,7 @@ void add_robot_server_command(CLI::App& app) {
       "robot-server",
       "Serve the simulated damaged robot over the robot protocol (docs/robot-protocol.md), for "
       "tres adapt --robot tcp://HOST:PORT");
+  add_platform_option(*cmd, a->platform);
   cmd->add_option("--damage", a->damage, "Damage of the robot (same syntax as tres eval)")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed,
@@ -50,26 +57,30 @@ void add_robot_server_command(CLI::App& app) {
       ->capture_default_str();
   auto* token =
       cmd->add_option("--token", a->token, "Shared token every client's hello must carry");
-  cmd->add_option("--reset-time", a->reset_time,
-                  "Robot time to put the robot back between trials [s]")
-      ->capture_default_str();
+  cmd->add_option_function<double>(
+      "--reset-time", [a](const double& seconds) { a->reset_time = seconds; },
+      "Robot time to put the robot back between trials [s] [the platform's: 10 for the hexapod]");
   cmd->add_option("--max-connections", a->max_connections, "Clients served at once")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "Do not log connections and trials to standard error");
   cmd->callback([a, token] {
-    SimulatedRobotSpec spec;
+    const platform::Platform& platform = platforms::find(a->platform);
+    platform::RobotSpec spec;
     try {
-      spec.damage = hexapod::parse_damage(a->damage);
+      spec.damage = platform.parse_damage(a->damage);
     } catch (const core::InputError& e) {
       throw core::InputError(fmt::format("--damage '{}': {}", a->damage, e.what()));
     }
-    if (!std::isfinite(a->reset_time) || a->reset_time < 0)
-      throw core::InputError(
-          fmt::format("--reset-time must be a number of seconds >= 0 (got {})", a->reset_time));
-    spec.sensors.reset_time = a->reset_time;
+    spec.settings = platform.robot_settings();
+    if (a->reset_time) {
+      if (!std::isfinite(*a->reset_time) || *a->reset_time < 0)
+        throw core::InputError(
+            fmt::format("--reset-time must be a number of seconds >= 0 (got {})", *a->reset_time));
+      spec.settings.reset_time = *a->reset_time;
+    }
     spec.sensor_seed = sensor_seed_for(a->seed);
-    SimulatedRobotService service(spec, a->seed);
+    SimulatedRobotService service(platform, spec, a->seed);
 
     protocol::ServerOptions options;
     options.host = a->host;
@@ -84,12 +95,12 @@ void add_robot_server_command(CLI::App& app) {
                  "reach this address can run trials\n",
                  a->host);
     // The first line of standard output says where to connect (tests read it for --port 0).
-    fmt::print("listening on {}  (simulated hexapod, damage {}, seed {})\n",
-               protocol::Address{a->host, server.port()}.text(), hexapod::to_string(spec.damage),
+    fmt::print("listening on {}  (simulated {}, damage {}, seed {})\n",
+               protocol::Address{a->host, server.port()}.text(), platform.name(), spec.damage.text,
                a->seed);
     std::fflush(stdout);
     server.serve();
   });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

@@ -7,16 +7,19 @@
 #include <variant>
 
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 
-#include "app/commands.hpp"
-#include "app/hexapod_bindings.hpp"
-#include "app/self_modeling_bindings.hpp"
+#include "cli/commands.hpp"
 #include "core/error.hpp"
-#include "core/rng.hpp"
+#include "core/thread_cap.hpp"
+#include "harness/adapt.hpp"
+#include "harness/progress.hpp"
 #include "hexapod/damage.hpp"
+#include "hexapod/platform/bindings.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
+#include "hexapod/platform/self_modeling.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
 namespace {
 
 struct Options {
@@ -40,11 +43,10 @@ std::string describe_model(const self_modeling::ModelGenome& genome) {
 }
 
 void run_command(const Options& o) {
-  if (o.threads < 0) throw core::InputError("--threads must be 0 (all cores) or positive");
   if (o.budget != "tests" && o.budget != "time")
     throw core::InputError("--budget must be tests or time, not " + o.budget);
   const hexapod::Damage damage = hexapod::parse_damage(o.damage);
-  SelfModelingSettings s = self_modeling_settings(
+  hexapod::SelfModelingSettings s = hexapod::self_modeling_settings(
       o.budget == "tests" ? self_modeling::Budget::tests : self_modeling::Budget::time);
   auto set = [](std::size_t& field, long long value, const char* name) {
     if (value < 0) throw core::InputError(fmt::format("{} must be positive", name));
@@ -56,21 +58,19 @@ void run_command(const Options& o) {
   set(s.params.controller_generations, o.controller_generations, "--controller-generations");
   set(s.params.controller_population, o.controller_population, "--controller-population");
   self_modeling::validate(s.params);
-  std::unique_ptr<tbb::global_control> limit;
-  if (o.threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<std::size_t>(o.threads));
+  const core::ThreadCap threads_cap(o.threads);
 
-  const std::uint64_t sensor_seed = core::derive_seed(o.seed, 7);
+  // The sensor noise of tres adapt's and tres eval's robot for the same seed.
+  const std::uint64_t sensor_seed = harness::sensor_seed_for(o.seed);
   hexapod::GroundTruthLog truth;
   hexapod::SimulatedRobot robot(
       hexapod::paper_hexapod(), damage, sensor_seed, truth, {}, {},
       o.noise_free ? hexapod::AccelerometerSpec::ideal() : hexapod::AccelerometerSpec{});
-  HexapodRobot gait(robot);
-  HexapodActionRobot actions(robot, s.schedule);
-  SelfModelingPrinter progress;
+  hexapod::HexapodRobot gait(robot);
+  hexapod::HexapodActionRobot actions(robot, s.schedule);
+  harness::SelfModelingPrinter progress(*hexapod::hexapod_platform().one_leg_actions());
   const auto start = std::chrono::steady_clock::now();
-  const self_modeling::Result r = run_self_modeling(s, o.seed, gait, actions, &progress);
+  const self_modeling::Result r = hexapod::run_self_modeling(s, o.seed, gait, actions, &progress);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -114,4 +114,4 @@ void add_self_modeling_command(CLI::App& app) {
   cmd->callback([o] { run_command(*o); });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

@@ -9,12 +9,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/commands.hpp"
+#include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
+#include "harness/run_format.hpp"
 #include "stats/descriptive.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
 namespace {
 
 struct RunSummary {
@@ -25,21 +27,21 @@ struct RunSummary {
 };
 
 RunSummary read_run(const std::filesystem::path& directory) {
-  const nlohmann::json r = core::read_json_file((directory / "result.json").string(), "run result");
-  try {
-    return {directory.string(),
-            r.at("algorithm").get<std::string>(),
-            r.at("damage").get<std::string>(),
-            r.at("seed").get<std::uint64_t>(),
-            r.at("true_displacement").get<double>(),
-            r.at("reference_true_displacement").get<double>(),
-            r.at("compute_time_s").get<double>(),
-            r.at("robot_time_s").get<double>(),
-            r.at("trials").get<int>()};
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError(
-        fmt::format("{}/result.json lacks a field: {}", directory.string(), e.what()));
-  }
+  const harness::RunResult r = harness::read_result(directory);
+  if (!r.true_displacement || !r.reference_true_displacement)
+    throw core::InputError(fmt::format(
+        "{}: the run has no ground truth (a real robot's, or the physics diverged): tres "
+        "summarize tables ground truth only",
+        (directory / harness::kResultFile).string()));
+  return {directory.string(),
+          r.algorithm,
+          r.damage,
+          r.seed,
+          *r.true_displacement,
+          *r.reference_true_displacement,
+          r.compute_time_s,
+          r.robot_time_s,
+          static_cast<int>(r.trials)};
 }
 
 void summarize(const std::vector<std::string>& directories) {
@@ -84,4 +86,4 @@ void add_summarize_command(CLI::App& app) {
   cmd->callback([directories] { summarize(*directories); });
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

@@ -6,17 +6,18 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
-#include "app/commands.hpp"
+#include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "core/thread_cap.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/ode_robot.hpp"
 #include "stats/descriptive.hpp"
 
-namespace tres::app {
+namespace tres::cli {
+
 namespace {
 
 using namespace tres::hexapod;
@@ -177,10 +178,7 @@ void add_validate_command(CLI::App& app) {
   };
   auto with_threads = [o](void (*run)(const ValidateOptions&)) {
     return [o, run] {
-      std::unique_ptr<tbb::global_control> limit;
-      if (o->threads > 0)
-        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                      o->threads);
+      const core::ThreadCap threads_cap(o->threads);
       run(*o);
     };
   };
@@ -209,4 +207,4 @@ void add_validate_command(CLI::App& app) {
   gap->callback(with_threads(validate_reality_gap));
 }
 
-}  // namespace tres::app
+}  // namespace tres::cli

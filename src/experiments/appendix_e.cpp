@@ -1,4 +1,4 @@
-#include "app/appendix_e.hpp"
+#include "experiments/appendix_e.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,18 +12,18 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/self_model_robot.hpp"
-#include "app/hexapod_bindings.hpp"
-#include "app/run_directory.hpp"
 #include "baselines/local_search.hpp"
 #include "baselines/policy_gradient.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "core/rng.hpp"
-#include "hexapod/mujoco_self_model.hpp"
+#include "harness/run_directory.hpp"
+#include "platforms/platforms.hpp"
 #include "stats/descriptive.hpp"
 
-namespace tres::app {
+namespace tres::experiments {
 namespace fs = std::filesystem;
+using namespace harness;
 using nlohmann::ordered_json;
 
 namespace {
@@ -267,8 +267,10 @@ void run_appendix_e(const AppendixEOptions& o, std::FILE* progress) {
     std::fflush(progress);
   }
 
-  const hexapod::MujocoHexapod mujoco(hexapod::paper_hexapod());
-  const HexapodSelfModel model(mujoco);
+  const platform::Platform& platform = platforms::find(o.platform);
+  const std::unique_ptr<adaptation::SelfModel> self_model =
+      platform.self_model(platform.self_model_settings());
+  const adaptation::SelfModel& model = *self_model;
   std::mutex print;
   tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t m) {
     const Task& task = tasks[missing[m]];
@@ -295,4 +297,4 @@ void run_appendix_e(const AppendixEOptions& o, std::FILE* progress) {
   }
 }
 
-}  // namespace tres::app
+}  // namespace tres::experiments

@@ -13,14 +13,16 @@
 #include <vector>
 
 #include "adaptation/robot.hpp"
+#include "platforms/platforms.hpp"
 
-namespace tres::app {
+namespace tres::experiments {
 
 struct AppendixEOptions {
-  long long runs = 40;             // per algorithm
-  long long evaluations = 100000;  // per run
-  std::uint64_t seed = 1;          // run r of algorithm a: derive_seed(derive_seed(seed, a), r)
-  std::string out;                 // the directory
+  std::string platform = platforms::kDefaultPlatform;  // whose self-model stands in for the robot
+  long long runs = 40;                                 // per algorithm
+  long long evaluations = 100000;                      // per run
+  std::uint64_t seed = 1;  // run r of algorithm a: derive_seed(derive_seed(seed, a), r)
+  std::string out;         // the directory
 };
 
 // The paper's checkpoints (Fig. 15 and its text), up to `evaluations`, and `evaluations`.
@@ -46,4 +48,4 @@ AppendixECurve appendix_e_curve(const std::string& algorithm, long long evaluati
 // DIR/appendix-e.md and prints the table. core::InputError for bad options.
 void run_appendix_e(const AppendixEOptions& options, std::FILE* progress);
 
-}  // namespace tres::app
+}  // namespace tres::experiments

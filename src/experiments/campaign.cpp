@@ -1,4 +1,4 @@
-#include "app/campaign.hpp"
+#include "experiments/campaign.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,70 +10,68 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for_each.h>
 
-#include "app/adapt.hpp"
-#include "app/run_directory.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "core/rng.hpp"
+#include "harness/adapt.hpp"
+#include "harness/adapt_algorithms.hpp"
+#include "harness/progress.hpp"
+#include "harness/run_directory.hpp"
 
-namespace tres::app {
+namespace tres::experiments {
 namespace fs = std::filesystem;
+using harness::clock_text;
+using harness::write_atomically;
 using nlohmann::ordered_json;
 
-// The paper's design (sections 4.4-4.5): every algorithm on cases A-D, T-Resilience and local
-// search on E-F, T-Resilience and predefined controllers on G, the reference gait everywhere.
 // The order is part of how seeds are derived: append, never reorder.
-const std::vector<CampaignAlgorithm> kCampaignAlgorithms = {
-    {"t-resilience", false, "ABCDEFG"}, {"local-search", true, "ABCDEF"},
-    {"policy-gradient", true, "ABCD"},  {"self-modeling", true, "ABCD"},
-    {"reference", false, "ABCDEFG"},    {"predefined", false, "G"},
-};
-
-const std::vector<CampaignOverride> kCampaignOverrides = {
-    {"--population", "t-resilience", &AdaptOptions::population, "population size"},
-    {"--generations", "t-resilience", &AdaptOptions::generations, "generations"},
-    {"--transfer-every", "t-resilience", &AdaptOptions::transfer_every,
-     "a robot trial every this many generations"},
-    {"--trials", "local-search", &AdaptOptions::trials, "robot trials in all, both variants"},
-    {"--iterations", "policy-gradient", &AdaptOptions::iterations, "iterations, both variants"},
-    {"--perturbations", "policy-gradient", &AdaptOptions::perturbations,
-     "perturbations per iteration"},
-};
-
-bool has_budget_variants(const std::string& algorithm) {
-  for (const CampaignAlgorithm& a : kCampaignAlgorithms)
-    if (algorithm == a.name) return a.has_budget_variants;
-  return false;
-}
+const std::vector<std::string> kCampaignAlgorithms = {
+    "t-resilience", "local-search", "policy-gradient", "self-modeling", "reference", "predefined"};
 
 namespace {
 
 constexpr const char* kCampaignFile = "campaign.json";
 constexpr const char* kBudgets[] = {"tests", "time"};
-constexpr const char* kAllCases = "ABCDEFG";
 
-std::vector<char> parse_cases(const std::string& text) {
-  auto bad = [&](const std::string& why) {
-    return core::InputError(fmt::format(
-        "--cases '{}': {}; write a range (A-G), a list (B,C,F) or one case (D)", text, why));
+// The cases as given, or the platform's whole range when not given ("A-G" for the hexapod).
+std::string cases_text(const CampaignOptions& o) {
+  if (o.cases) return *o.cases;
+  const std::vector<platform::NamedCase> named = platforms::find(o.platform).named_cases();
+  return named.size() == 1 ? named.front().name
+                           : fmt::format("{}-{}", named.front().name, named.back().name);
+}
+
+// One case, a list (B,C,F) or a range (A-G) in the platform's order; the cases come back in
+// the platform's order.
+std::vector<std::size_t> parse_cases(const std::string& text,
+                                     const std::vector<std::string>& names) {
+  auto index = [&](const std::string& name) -> std::optional<std::size_t> {
+    const auto found = std::find(names.begin(), names.end(), name);
+    if (found == names.end()) return std::nullopt;
+    return static_cast<std::size_t>(found - names.begin());
   };
-  auto valid = [](char c) { return c >= 'A' && c <= 'G'; };
-  std::vector<char> cases;
-  if (text.size() == 3 && text[1] == '-') {
-    if (!valid(text[0]) || !valid(text[2]) || text[0] > text[2])
-      throw bad("not a range of cases A..G");
-    for (char c = text[0]; c <= text[2]; ++c) cases.push_back(c);
-    return cases;
-  }
-  for (std::size_t start = 0; start <= text.size();) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
-    if (item.size() != 1 || !valid(item[0]))
-      throw bad(fmt::format("'{}' is not a case A..G", item));
-    if (std::find(cases.begin(), cases.end(), item[0]) != cases.end())
-      throw bad(fmt::format("case {} is given twice", item));
-    cases.push_back(item[0]);
-    start = comma + 1;
+  auto bad = [&](const std::string& why) {
+    return core::InputError(
+        fmt::format("--cases '{}': {}; write a range ({}-{}), a list or one case of: {}", text, why,
+                    names.front(), names.back(), fmt::join(names, ", ")));
+  };
+  std::vector<std::size_t> cases;
+  const std::size_t dash = text.find('-');
+  if (!index(text) && text.find(',') == std::string::npos && dash != std::string::npos) {
+    const auto first = index(text.substr(0, dash)), last = index(text.substr(dash + 1));
+    if (!first || !last || *first > *last) throw bad("not a range of cases");
+    for (std::size_t c = *first; c <= *last; ++c) cases.push_back(c);
+  } else {
+    for (std::size_t start = 0; start <= text.size();) {
+      const std::size_t comma = std::min(text.find(',', start), text.size());
+      const std::string item = text.substr(start, comma - start);
+      const auto c = index(item);
+      if (!c) throw bad(fmt::format("'{}' is not a case", item));
+      if (std::find(cases.begin(), cases.end(), *c) != cases.end())
+        throw bad(fmt::format("case {} is given twice", item));
+      cases.push_back(*c);
+      start = comma + 1;
+    }
   }
   std::sort(cases.begin(), cases.end());
   return cases;
@@ -88,14 +86,10 @@ std::vector<std::size_t> parse_algorithms(const std::string& text) {
   for (std::size_t start = 0; start <= text.size();) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string name = text.substr(start, comma - start);
-    const auto found = std::find_if(kCampaignAlgorithms.begin(), kCampaignAlgorithms.end(),
-                                    [&](const CampaignAlgorithm& a) { return name == a.name; });
-    if (found == kCampaignAlgorithms.end()) {
-      std::vector<std::string> names;
-      for (const CampaignAlgorithm& a : kCampaignAlgorithms) names.push_back(a.name);
+    const auto found = std::find(kCampaignAlgorithms.begin(), kCampaignAlgorithms.end(), name);
+    if (found == kCampaignAlgorithms.end())
       throw core::InputError(fmt::format("--algorithms: '{}' is not an algorithm: use all, or {}",
-                                         name, fmt::join(names, ", ")));
-    }
+                                         name, fmt::join(kCampaignAlgorithms, ", ")));
     chosen.push_back(static_cast<std::size_t>(found - kCampaignAlgorithms.begin()));
     start = comma + 1;
   }
@@ -104,10 +98,19 @@ std::vector<std::size_t> parse_algorithms(const std::string& text) {
   return chosen;
 }
 
+// A case's stream: a one-letter name's character code (the paper's cases A-G), else the
+// name's FNV-1a hash.
+std::uint64_t case_stream(const std::string& name) {
+  if (name.size() == 1) return static_cast<std::uint64_t>(name[0]);
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return hash;
+}
+
 // One stream per (case, algorithm, variant, replicate) under the campaign's seed.
-std::uint64_t run_seed(std::uint64_t campaign_seed, char case_letter, std::size_t algorithm,
-                       std::size_t variant, int replicate) {
-  std::uint64_t seed = core::derive_seed(campaign_seed, static_cast<std::uint64_t>(case_letter));
+std::uint64_t run_seed(std::uint64_t campaign_seed, const std::string& case_name,
+                       std::size_t algorithm, std::size_t variant, int replicate) {
+  std::uint64_t seed = core::derive_seed(campaign_seed, case_stream(case_name));
   seed = core::derive_seed(seed, algorithm);
   seed = core::derive_seed(seed, variant);
   return core::derive_seed(seed, static_cast<std::uint64_t>(replicate));
@@ -115,52 +118,67 @@ std::uint64_t run_seed(std::uint64_t campaign_seed, char case_letter, std::size_
 
 }  // namespace
 
+// Whether the case's design runs `algorithm` (every algorithm when it names none).
+bool runs_on(const platform::NamedCase& c, const std::string& algorithm) {
+  return c.campaign_algorithms.empty() ||
+         std::find(c.campaign_algorithms.begin(), c.campaign_algorithms.end(), algorithm) !=
+             c.campaign_algorithms.end();
+}
+
 std::vector<CampaignRun> plan_campaign(const CampaignOptions& o) {
   if (o.replicates < 1)
     throw core::InputError(fmt::format("--replicates must be at least 1 (got {})", o.replicates));
-  if (o.preset != "paper" && o.preset != "quick")
-    throw core::InputError(
-        fmt::format("--preset '{}' is not a preset: use one of {}", o.preset, kPresetNames));
-  const std::vector<char> cases = parse_cases(o.cases);
+  harness::preset_params(o.preset);  // refuses a name that is not a preset
+  const std::vector<platform::NamedCase> named = platforms::find(o.platform).named_cases();
+  if (named.empty())
+    throw core::InputError(fmt::format(
+        "the {} platform names no damage cases: a campaign runs on named cases", o.platform));
+  std::vector<std::string> names;
+  for (const platform::NamedCase& c : named) names.push_back(c.name);
+  const std::vector<std::size_t> cases = parse_cases(cases_text(o), names);
   const std::vector<std::size_t> algorithms = parse_algorithms(o.algorithms);
   std::vector<CampaignRun> runs;
-  for (char c : cases)
+  for (std::size_t c : cases)
     for (std::size_t a : algorithms) {
-      const CampaignAlgorithm& algorithm = kCampaignAlgorithms[a];
-      if (std::string_view(algorithm.cases).find(c) == std::string_view::npos) continue;
-      const std::size_t variants = algorithm.has_budget_variants ? 2 : 1;
-      for (std::size_t v = 0; v < variants; ++v)
+      const std::string& algorithm = kCampaignAlgorithms[a];
+      if (!runs_on(named[c], algorithm)) continue;
+      const bool variants = harness::has_budget_variants(algorithm);
+      for (std::size_t v = 0; v < (variants ? 2 : 1); ++v)
         for (int r = 1; r <= o.replicates; ++r) {
-          CampaignRun run{c, algorithm.name, std::nullopt, r, run_seed(o.seed, c, a, v, r), ""};
-          if (algorithm.has_budget_variants) run.budget = kBudgets[v];
-          run.name = run.budget ? fmt::format("{}-{}-{}-r{}", c, run.algorithm, *run.budget, r)
-                                : fmt::format("{}-{}-r{}", c, run.algorithm, r);
+          CampaignRun run{names[c], algorithm, std::nullopt, r, run_seed(o.seed, names[c], a, v, r),
+                          ""};
+          if (variants) run.budget = kBudgets[v];
+          run.name = run.budget
+                         ? fmt::format("{}-{}-{}-r{}", run.case_name, algorithm, *run.budget, r)
+                         : fmt::format("{}-{}-r{}", run.case_name, algorithm, r);
           runs.push_back(std::move(run));
         }
     }
   if (runs.empty())
     throw core::InputError(fmt::format(
-        "--cases {} with --algorithms {}: the paper ran none of these algorithms on these cases",
-        o.cases, o.algorithms));
+        "--cases {} with --algorithms {}: the campaign's design runs none of these algorithms on "
+        "these cases",
+        cases_text(o), o.algorithms));
   return runs;
 }
 
 ordered_json campaign_json(const CampaignOptions& o, const std::vector<CampaignRun>& runs) {
   ordered_json j;
   j["format"] = 1;
+  j["platform"] = o.platform;
   j["seed"] = o.seed;
   j["preset"] = o.preset;
-  j["cases"] = o.cases;
+  j["cases"] = cases_text(o);
   j["algorithms"] = o.algorithms;
   j["replicates"] = o.replicates;
-  ordered_json overrides = ordered_json::object();
-  for (const CampaignOverride& knob : kCampaignOverrides)  // keyed by the flag without "--"
-    if (const auto& value = o.overrides.*knob.field) overrides[knob.flag + 2] = *value;
+  ordered_json overrides = ordered_json::object();  // keyed by the flag without "--"
+  for (const auto& [flag, value] : o.overrides.algorithm_options)
+    overrides[flag.substr(2)] = std::visit([](const auto& v) { return ordered_json(v); }, value);
   j["overrides"] = overrides;
   ordered_json list = ordered_json::array();
   for (const CampaignRun& r : runs)
     list.push_back({{"name", r.name},
-                    {"case", std::string(1, r.case_letter)},
+                    {"case", r.case_name},
                     {"algorithm", r.algorithm},
                     {"budget", r.budget ? ordered_json(*r.budget) : ordered_json(nullptr)},
                     {"replicate", r.replicate},
@@ -186,7 +204,10 @@ void prepare_directory(const fs::path& dir, const ordered_json& plan, const Clus
   }
   cluster.barrier();
   if (!refusal.empty()) throw core::InputError(refusal);
-  const nlohmann::json written = core::read_json_file(file.string(), "campaign plan");
+  nlohmann::json written = core::read_json_file(file.string(), "campaign plan");
+  // Plans written before platforms name none: they are the hexapod's.
+  if (written.is_object() && !written.contains("platform"))
+    written["platform"] = platforms::kDefaultPlatform;
   if (written != nlohmann::json::parse(plan.dump()))
     throw core::InputError(fmt::format(
         "{} holds another campaign (other cases, algorithms, replicates, preset or seed): give a "
@@ -194,28 +215,28 @@ void prepare_directory(const fs::path& dir, const ordered_json& plan, const Clus
         file.string()));
 }
 
-AdaptOptions adapt_options(const CampaignOptions& o, const CampaignRun& run, const fs::path& dir) {
-  AdaptOptions a;
-  if (fs::exists(dir / "config.json")) {
+harness::AdaptOptions adapt_options(const CampaignOptions& o, const CampaignRun& run,
+                                    const fs::path& dir) {
+  harness::AdaptOptions a;
+  if (fs::exists(dir / harness::kConfigFile)) {
     a.resume = dir.string();
     return a;
   }
-  a.damage = std::string(1, run.case_letter);
+  a.platform = o.platform;
+  a.damage = run.case_name;
   a.seed = run.seed;
-  // Only these two take a preset: it sizes their computing, never their robot budget.
-  if (run.algorithm == "t-resilience" || run.algorithm == "self-modeling") a.preset = o.preset;
   a.algorithm = run.algorithm;
   a.budget = run.budget;
-  for (const CampaignOverride& knob : kCampaignOverrides)
-    if (run.algorithm == knob.algorithm) a.*knob.field = o.overrides.*knob.field;
+  // The preset and the overrides go to the algorithms that own them (a preset sizes their
+  // computing, never their robot budget).
+  for (const harness::AlgorithmOption& option : harness::find_algorithm(run.algorithm).options)
+    if (std::string(option.flag) == "--preset")
+      a.set(option.flag, o.preset);
+    else if (const auto given = o.overrides.algorithm_options.find(option.flag);
+             given != o.overrides.algorithm_options.end())
+      a.set(option.flag, given->second);
   a.out = dir.string();
   return a;
-}
-
-std::string clock_text(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)
-                   : fmt::format("{}:{:02}", s / 60, s % 60);
 }
 
 // Finished runs' wall times, per algorithm, for the ETA of the rest.
@@ -274,13 +295,10 @@ class Progress {
   std::mutex mutex_;
 };
 
-std::string result_text(const nlohmann::json& r) {
-  auto metres = [&](const char* key) {
-    return r.contains(key) && r[key].is_number() ? fmt::format("{:+.3f} m", r[key].get<double>())
-                                                 : std::string("none");
-  };
-  return fmt::format("done: {} (reference gait {}), {} trials", metres("true_displacement"),
-                     metres("reference_true_displacement"), r.value("trials", 0));
+std::string result_text(const harness::RunResult& r) {
+  return fmt::format("done: {} (reference gait {}), {} trials",
+                     harness::metres(r.true_displacement),
+                     harness::metres(r.reference_true_displacement), r.trials);
 }
 
 }  // namespace
@@ -298,7 +316,7 @@ CampaignOutcome run_campaign(const CampaignOptions& o, const Cluster& cluster,
   if (progress && cluster.is_root())
     fmt::print(progress,
                "tres campaign: {} runs ({} cases, algorithms {}, {} replicates) in {}{}\n",
-               runs.size(), o.cases, o.algorithms, o.replicates, dir.string(),
+               runs.size(), cases_text(o), o.algorithms, o.replicates, dir.string(),
                cluster.size() > 1 ? fmt::format(", over {} MPI ranks", cluster.size()) : "");
 
   Progress shown(progress, cluster, mine);
@@ -311,7 +329,7 @@ CampaignOutcome run_campaign(const CampaignOptions& o, const Cluster& cluster,
   // Runs side by side: each is parallel inside too, and oneTBB shares the cores among them.
   tbb::parallel_for_each(mine.begin(), mine.end(), [&](const CampaignRun* run) {
     const fs::path run_dir = dir / "runs" / run->name;
-    if (fs::exists(run_dir / "result.json")) {
+    if (fs::exists(run_dir / harness::kResultFile)) {
       count(&CampaignOutcome::skipped);
       shown.report(*run, "already finished", std::nullopt);
       return;
@@ -321,11 +339,11 @@ CampaignOutcome run_campaign(const CampaignOptions& o, const Cluster& cluster,
                                                         std::fclose);
     const auto start = std::chrono::steady_clock::now();
     try {
-      AdaptHooks hooks;
+      harness::AdaptHooks hooks;
       hooks.progress = log.get();
-      const AdaptOutcome r = run_adapt(adapt_options(o, *run, run_dir), hooks);
+      const harness::AdaptOutcome r = harness::run_adapt(adapt_options(o, *run, run_dir), hooks);
       count(&CampaignOutcome::finished);
-      shown.report(*run, result_text(r.result),
+      shown.report(*run, result_text(harness::read_result(run_dir)),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     } catch (const std::exception& e) {
       if (log) fmt::print(log.get(), "tres: failed: {}\n", e.what());
@@ -337,4 +355,4 @@ CampaignOutcome run_campaign(const CampaignOptions& o, const Cluster& cluster,
   return outcome;
 }
 
-}  // namespace tres::app
+}  // namespace tres::experiments

@@ -13,36 +13,30 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/adapt.hpp"
-#include "app/cluster.hpp"
+#include "experiments/cluster.hpp"
+#include "harness/adapt.hpp"
+#include "platforms/platforms.hpp"
 
-namespace tres::app {
+namespace tres::experiments {
 
 struct CampaignOptions {
-  std::string cases = "A-G";       // "A-G", "B,C,F", "D"
+  std::string platform = platforms::kDefaultPlatform;
+  // The platform's named cases: a range ("A-G"), a list ("B,C,F") or one ("D"); none: all.
+  std::optional<std::string> cases;
   std::string algorithms = "all";  // "all" or names from kCampaignAlgorithms, comma-separated
   int replicates = 5;
   std::string out;
   std::string preset = "paper";
   std::uint64_t seed = 1;
   long long threads = 0;  // oneTBB worker cap per rank; 0: all cores
-  // Sizes smaller than any preset or budget, for smoke tests: only the fields named in
-  // kCampaignOverrides are read, each for its own algorithm's runs.
-  AdaptOptions overrides;
+  // Sizes smaller than any preset or budget, for smoke tests: algorithm options declared with
+  // `campaign` (harness::AlgorithmOption), each given to the runs of the algorithms that own it.
+  harness::AdaptOptions overrides;
 };
-
-// A size of tres adapt that a campaign can override for all runs of one algorithm.
-struct CampaignOverride {
-  const char* flag;       // as tres adapt names it, "--population"
-  const char* algorithm;  // the runs it applies to
-  std::optional<long long> AdaptOptions::*field;
-  const char* what;
-};
-extern const std::vector<CampaignOverride> kCampaignOverrides;
 
 // One run of the campaign.
 struct CampaignRun {
-  char case_letter = 'A';
+  std::string case_name;  // one of the platform's named cases
   std::string algorithm;
   std::optional<std::string> budget;  // "tests" | "time" for the algorithms that have both
   int replicate = 1;
@@ -50,15 +44,10 @@ struct CampaignRun {
   std::string name;  // directory under DIR/runs/, e.g. "C-local-search-time-r2"
 };
 
-// The algorithms the paper compares, with the cases it ran them on.
-struct CampaignAlgorithm {
-  const char* name;
-  bool has_budget_variants;  // runs once per variant: "tests" and "time"
-  const char* cases;         // the paper's cases for it
-};
-extern const std::vector<CampaignAlgorithm> kCampaignAlgorithms;
-// Whether `algorithm` runs in two variants ("tests" and "time"); false for unknown names.
-bool has_budget_variants(const std::string& algorithm);
+// The algorithms a campaign runs, in the order seeds are derived from. A case's
+// platform::NamedCase::campaign_algorithms says which run on it; an algorithm with budget
+// variants (harness::has_budget_variants) runs once per variant, "tests" and "time".
+extern const std::vector<std::string> kCampaignAlgorithms;
 
 // The campaign's runs, in a fixed order; throws core::InputError for bad options.
 std::vector<CampaignRun> plan_campaign(const CampaignOptions& options);
@@ -75,4 +64,4 @@ struct CampaignOutcome {
 CampaignOutcome run_campaign(const CampaignOptions& options, const Cluster& cluster,
                              std::FILE* progress = stdout);
 
-}  // namespace tres::app
+}  // namespace tres::experiments

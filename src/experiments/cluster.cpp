@@ -1,4 +1,4 @@
-#include "app/cluster.hpp"
+#include "experiments/cluster.hpp"
 
 #include <cstdint>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 
 #include <mpi.h>
 
-namespace tres::app {
+namespace tres::experiments {
 namespace {
 
 // OpenMPI's launcher (and PMIx-based ones) set these in every rank's environment.
@@ -42,4 +42,4 @@ std::size_t Cluster::sum(std::size_t value) const {
   return static_cast<std::size_t>(total);
 }
 
-}  // namespace tres::app
+}  // namespace tres::experiments

@@ -3,7 +3,7 @@
 // when tres was started without mpirun (MPI is then never initialised).
 #include <cstddef>
 
-namespace tres::app {
+namespace tres::experiments {
 
 class Cluster {
  public:
@@ -26,4 +26,4 @@ class Cluster {
   bool initialised_ = false;
 };
 
-}  // namespace tres::app
+}  // namespace tres::experiments

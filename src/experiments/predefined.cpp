@@ -1,39 +1,36 @@
-#include "app/predefined.hpp"
+#include "experiments/predefined.hpp"
 
 #include <chrono>
 
 #include <fmt/format.h>
 
-#include "app/adapt.hpp"
-#include "app/hexapod_bindings.hpp"
-#include "app/progress.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
-#include "hexapod/mujoco_self_model.hpp"
+#include "harness/adapt.hpp"
+#include "harness/progress.hpp"
+#include "harness/version.hpp"
 #include "regression/linear_nu_svr.hpp"
 #include "resilience/t_resilience.hpp"
 
-#ifndef TRES_VERSION
-#define TRES_VERSION "unknown"
-#endif
+namespace tres::experiments {
 
-namespace tres::app {
+using namespace harness;
 
 nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& o, std::FILE* progress) {
   if (o.count < 1)
     throw core::InputError(fmt::format("--count must be at least 1 (got {})", o.count));
   AdaptOptions adapt;
   adapt.damage = o.learned_on;
-  adapt.preset = o.preset;
-  adapt.population = o.population;
-  adapt.generations = o.generations;
-  adapt.transfer_every = o.transfer_every;
+  adapt.set("--preset", o.preset);
+  if (o.population) adapt.set("--population", *o.population);
+  if (o.generations) adapt.set("--generations", *o.generations);
+  if (o.transfer_every) adapt.set("--transfer-every", *o.transfer_every);
   const AdaptConfig base = new_run_config(adapt);  // validates the options
 
   nlohmann::ordered_json file;
   file["format"] = 1;
   file["kind"] = "tres predefined controllers (section 4.5)";
-  file["learned_on"] = hexapod::to_string(base.damage);
+  file["learned_on"] = base.damage.text;
   file["method"] =
       "transferability approach: T-Resilience with the accurate self-model (MuJoCo, same "
       "damage) and trials on the simulated robot (ODE) with that damage; each run's best "
@@ -44,22 +41,21 @@ nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& o, std::FI
                     {"transfer_every", base.params.transfer_every}};
   file["seed"] = o.seed;
   file["count"] = o.count;
-  file["tres_version"] = TRES_VERSION;
+  file["tres_version"] = harness::kVersion;
   file["controllers"] = nlohmann::ordered_json::array();
 
   // The accurate self-model: the same damage as the robot it is learned for.
-  const hexapod::MujocoHexapod model(hexapod::paper_hexapod(), base.damage, base.self_model);
-  const HexapodSelfModel self_model(model);
+  const platform::Platform& platform = platform_of(base);
+  const std::unique_ptr<adaptation::SelfModel> self_model =
+      platform.self_model(base.self_model, base.damage);
   for (long long run = 1; run <= o.count; ++run) {
     const auto start = std::chrono::steady_clock::now();
     adapt.seed = core::derive_seed(o.seed, static_cast<std::uint64_t>(run));
     const AdaptConfig config = new_run_config(adapt);
-    hexapod::GroundTruthLog unread_truth;
-    const auto simulated = make_simulated_robot(config, unread_truth);
-    HexapodRobot robot(*simulated);
+    const platform::SimulatedRobot robot = platform.simulated_robot(robot_spec(config));
     regression::LinearNuSvr regression(config.regression);
     const resilience::Result result =
-        resilience::run(config.params, self_model, robot, regression, config.seed);
+        resilience::run(config.params, *self_model, *robot.robot, regression, config.seed);
     const std::optional<double> truth = true_displacement(config, result.best, result.best_trial);
     file["controllers"].push_back({{"run", run},
                                    {"seed", config.seed},
@@ -68,7 +64,8 @@ nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& o, std::FI
                                    {"true_displacement", optional_json(truth)}});
     if (progress) {
       fmt::print(progress, "run {:>2}/{}  {}  estimate {}  ground truth {}  ({:.0f} s)\n", run,
-                 o.count, short_form(result.best, 5), metres(result.best_measured), metres(truth),
+                 o.count, short_form(result.best, platform.levels()), metres(result.best_measured),
+                 metres(truth),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       std::fflush(progress);
     }
@@ -76,4 +73,4 @@ nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& o, std::FI
   return file;
 }
 
-}  // namespace tres::app
+}  // namespace tres::experiments

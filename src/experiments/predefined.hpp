@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace tres::app {
+namespace tres::experiments {
 
 inline constexpr const char* kPredefinedLearnedOn = "lose:1+lose:4";  // the two middle legs
 
@@ -31,4 +31,4 @@ struct PredefinedLearnOptions {
 // right box). core::InputError for bad options.
 nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& options, std::FILE* progress);
 
-}  // namespace tres::app
+}  // namespace tres::experiments

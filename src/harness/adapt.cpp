@@ -1,4 +1,4 @@
-#include "app/adapt.hpp"
+#include "harness/adapt.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,30 +8,26 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include "adaptation/journal.hpp"
-#include "app/adapt_algorithms.hpp"
-#include "app/hexapod_bindings.hpp"
-#include "app/progress.hpp"
-#include "app/render_trial.hpp"
-#include "app/robots.hpp"
-#include "app/rollout_json.hpp"
-#include "app/run_directory.hpp"
 #include "core/clock.hpp"
 #include "core/error.hpp"
+#include "core/field_reader.hpp"
 #include "core/parse.hpp"
 #include "core/rng.hpp"
+#include "core/thread_cap.hpp"
+#include "harness/adapt_algorithms.hpp"
+#include "harness/progress.hpp"
+#include "harness/robots.hpp"
+#include "harness/run_directory.hpp"
+#include "harness/version.hpp"
+#include "platforms/platforms.hpp"
 #include "protocol/connection.hpp"
 #include "protocol/messages.hpp"
 
-#ifndef TRES_VERSION
-#define TRES_VERSION "unknown"
-#endif
-
-namespace tres::app {
+namespace tres::harness {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using nlohmann::ordered_json;
@@ -85,29 +81,46 @@ namespace {
 // Stream names under the run's seed: the sensor noise must not share the algorithm's.
 constexpr std::uint64_t kSensorStream = 0x5e5507;
 
-constexpr const char* kConfigFile = "config.json";
-constexpr const char* kTrialsFile = "trials.jsonl";
-constexpr const char* kActionsFile = "actions.jsonl";
-constexpr const char* kResultFile = "result.json";
-constexpr const char* kGroundTruthFile = "ground_truth.json";
-
 }  // namespace
+
+std::optional<long long> AdaptOptions::integer(const std::string& flag) const {
+  const auto found = algorithm_options.find(flag);
+  if (found == algorithm_options.end()) return std::nullopt;
+  return std::get<long long>(found->second);
+}
+
+std::optional<std::string> AdaptOptions::text(const std::string& flag) const {
+  const auto found = algorithm_options.find(flag);
+  if (found == algorithm_options.end()) return std::nullopt;
+  return std::get<std::string>(found->second);
+}
 
 std::uint64_t sensor_seed_for(std::uint64_t run_seed) {
   return core::derive_seed(run_seed, kSensorStream);
 }
 
+const platform::Platform& platform_of(const AdaptConfig& config) {
+  return platforms::find(config.platform);
+}
+
+platform::RobotSpec robot_spec(const AdaptConfig& config) {
+  return {config.damage, config.sensor_seed, config.robot};
+}
+
 AdaptConfig new_run_config(const AdaptOptions& o) {
   AdaptConfig config;
+  config.platform = o.platform.value_or(platforms::kDefaultPlatform);
+  const platform::Platform& platform = platforms::find(config.platform);
+  config.robot = platform.robot_settings();
   config.algorithm = o.algorithm.value_or(kAlgorithm);
   const Algorithm& algorithm = find_algorithm(config.algorithm);
-  refuse_foreign_options(o, config.algorithm);
+  check_algorithm_options(o, config.algorithm);
   if (!o.damage)
     throw core::InputError(
         "--damage is required for a new run (e.g. --damage C), or continue one with --resume DIR");
   config.damage_given = *o.damage;
   try {
-    config.damage = hexapod::parse_damage(*o.damage);
+    config.damage = platform.parse_damage(*o.damage);
   } catch (const core::InputError& e) {
     throw core::InputError(fmt::format("--damage '{}': {}", *o.damage, e.what()));
   }
@@ -119,7 +132,7 @@ AdaptConfig new_run_config(const AdaptOptions& o) {
     if (!std::isfinite(*o.reset_time) || *o.reset_time < 0)
       throw core::InputError(
           fmt::format("--reset-time must be a number of seconds >= 0 (got {})", *o.reset_time));
-    config.sensors.reset_time = *o.reset_time;
+    config.robot.reset_time = *o.reset_time;
   }
   if (o.robot) {
     if (o.reset_time)
@@ -141,10 +154,11 @@ ordered_json config_json(const AdaptConfig& c) {
   const Algorithm& algorithm = find_algorithm(c.algorithm);
   ordered_json j;
   j["format"] = kRunFormat;
+  j["platform"] = c.platform;
   j["algorithm"] = c.algorithm;
-  j["tres_version"] = TRES_VERSION;
-  j["damage"] = hexapod::to_string(c.damage);
-  j["damage_json"] = hexapod::to_json(c.damage);
+  j["tres_version"] = kVersion;
+  j["damage"] = c.damage.text;
+  j["damage_json"] = c.damage.json;
   j["damage_given"] = c.damage_given;
   j["seed"] = c.seed;
   j["sensor_seed"] = c.sensor_seed;
@@ -152,10 +166,7 @@ ordered_json config_json(const AdaptConfig& c) {
   const ordered_json head = algorithm.config_head(c), tail = algorithm.config_tail(c);
   for (const auto& [key, value] : head.items()) j[key] = value;
   j["planned_trials"] = algorithm.planned_trials(c);
-  j["robot"] = {{"engine", "ode"},
-                {"reset_time", c.sensors.reset_time},
-                {"sensors", sensors_json(c.sensors)},
-                {"physics", physics_json(c.physics)}};
+  j["robot"] = platform_of(c).robot_settings_json(c.robot);
   if (c.robot_address)
     j["remote_robot"] = {{"address", *c.robot_address}, {"session", c.robot_session}};
   for (const auto& [key, value] : tail.items()) j[key] = value;
@@ -171,7 +182,7 @@ std::string config_text(const AdaptConfig& c) {
 }  // namespace
 
 AdaptConfig config_from_json(const json& j, const std::string& what) {
-  const ConfigReader r(j, what);
+  const core::FieldReader r(j, what);
   if (!j.is_object()) throw core::InputError(fmt::format("{} is not a JSON object", what));
   AdaptConfig c;
   c.algorithm = r.get<std::string>("algorithm");
@@ -183,17 +194,21 @@ AdaptConfig config_from_json(const json& j, const std::string& what) {
                                        what, c.algorithm, e.what()));
   }
   const int format = r.get<int>("format");
-  if (format != kRunFormat)
+  if (format != kRunFormat && format != 1)
     throw core::InputError(
-        fmt::format("{} has format {}; this tres ({}) reads run directories of format {} only",
-                    what, format, TRES_VERSION, kRunFormat));
+        fmt::format("{} has format {}; this tres ({}) reads run directories of formats 1 to {}",
+                    what, format, kVersion, kRunFormat));
+  // Format 1 was written before platforms, by the hexapod's program.
+  c.platform =
+      format == 1 ? std::string(platforms::kDefaultPlatform) : r.get<std::string>("platform");
+  const platform::Platform& platform = platforms::find(c.platform);
   c.damage_given = r.get<std::string>("damage_given");
   try {
-    c.damage = hexapod::damage_from_json(r.get<json>("damage_json"));
+    c.damage = platform.damage_from_json(r.get<json>("damage_json"));
   } catch (const core::InputError& e) {
     throw core::InputError(fmt::format("{}: field 'damage_json': {}", what, e.what()));
   }
-  if (hexapod::to_string(c.damage) != r.get<std::string>("damage"))
+  if (c.damage.text != r.get<std::string>("damage"))
     throw core::InputError(fmt::format("{}: fields 'damage' and 'damage_json' disagree", what));
   c.seed = r.get<std::uint64_t>("seed");
   c.sensor_seed = r.get<std::uint64_t>("sensor_seed");
@@ -206,11 +221,7 @@ AdaptConfig config_from_json(const json& j, const std::string& what) {
     if (std::string(e.what()).starts_with(what)) throw;
     throw core::InputError(fmt::format("{}: {}", what, e.what()));
   }
-  c.sensors.reset_time = r.get<double>("robot.reset_time");
-  for (const auto& f : kSensorFields)
-    c.sensors.*f.field = r.get<double>(fmt::format("robot.sensors.{}", f.name));
-  for (const auto& f : kPhysicsFields)
-    c.physics.*f.field = r.get<double>(fmt::format("robot.physics.{}", f.name));
+  c.robot = platform.read_robot_settings(r.get<json>("robot"), what);
   if (j.contains("remote_robot")) {
     c.robot_address = r.get<std::string>("remote_robot.address");
     c.robot_session = r.get<std::string>("remote_robot.session");
@@ -221,33 +232,15 @@ AdaptConfig config_from_json(const json& j, const std::string& what) {
 // ---------------------------------------------------------------------------------------
 // The robot
 
-std::unique_ptr<hexapod::SimulatedRobot> make_simulated_robot(const AdaptConfig& c,
-                                                              hexapod::GroundTruthLog& truth) {
-  return build_simulated_robot(simulated_robot_spec(c), truth);
+RunRobot make_robot(const AdaptConfig& config, const fs::path& dir, const RobotLinkOptions& link) {
+  return make_robot(platform_of(config),
+                    {robot_spec(config), config.robot_address, config.robot_session}, dir, link);
 }
-
-namespace {
-
-std::optional<double> true_distance(const hexapod::GroundTruthLog& log) {
-  const auto* rollout = std::get_if<hexapod::Rollout>(&log.last().outcome);
-  return rollout ? std::optional(rollout->x_displacement) : std::nullopt;
-}
-
-// The ground truth of `controller`'s trial `trial_id` on a fresh robot built from `spec`.
-std::optional<double> true_distance_on(const SimulatedRobotSpec& spec,
-                                       const hexapod::Controller& controller,
-                                       std::uint64_t trial_id) {
-  hexapod::GroundTruthLog log;
-  build_simulated_robot(spec, log)->run(controller, trial_id);
-  return true_distance(log);
-}
-
-}  // namespace
 
 std::optional<double> true_displacement(const AdaptConfig& config,
                                         const adaptation::Parameters& parameters,
                                         std::uint64_t trial_id) {
-  return true_distance_on(simulated_robot_spec(config), to_controller(parameters), trial_id);
+  return platform_of(config).true_trial(robot_spec(config), parameters, trial_id).displacement;
 }
 
 namespace {
@@ -272,52 +265,30 @@ AdaptConfig read_run_directory(const fs::path& dir) {
 // The run
 
 struct GroundTruth {
-  bool known = false;                       // false for a robot the harness cannot simulate
-  std::optional<double> chosen, reference;  // empty when the physics diverged
-  std::optional<double> chosen_estimate;    // the re-run's on-board reading
-  nlohmann::json chosen_trajectory, reference_trajectory;  // [[x, y, yaw]...]; null: diverged
+  bool known = false;  // false for a robot the harness cannot simulate
+  platform::TrueTrial chosen, reference;
 };
 
-nlohmann::json true_trajectory(const hexapod::GroundTruthLog& log) {
-  const auto* rollout = std::get_if<hexapod::Rollout>(&log.last().outcome);
-  return rollout ? trajectory_json(*rollout) : nlohmann::json(nullptr);
-}
-
-// ground_truth.json: what the motion capture saw of the chosen controller and of the
-// reference gait (the report's Fig. 9). Written by the harness only, after the run.
-ordered_json ground_truth_json(const GroundTruth& truth) {
-  ordered_json j;
-  j["chosen"] = {{"true_displacement", optional_json(truth.chosen)},
-                 {"trajectory", truth.chosen_trajectory}};
-  j["reference"] = {{"true_displacement", optional_json(truth.reference)},
-                    {"trajectory", truth.reference_trajectory}};
-  return j;
+// ground_truth.json's content (the report's Fig. 9), after the run.
+TrueTrialRecord record_of(const platform::TrueTrial& trial) {
+  TrueTrialRecord record{trial.displacement, std::nullopt};
+  if (trial.displacement) record.trajectory = trial.trajectory;
+  return record;
 }
 
 // Only the harness reads ground truth, after the algorithm has finished. The chosen controller
-// runs again on a fresh robot with the same damage, sensor seed and trial id: the ODE physics
-// is deterministic (dWorldStep, a world per trial), so this is exactly what its trial did, and
-// its reading equals the journaled one. The reference gait runs on another fresh robot.
-GroundTruth ground_truth(const std::optional<SimulatedRobotSpec>& robot,
+// runs again on a fresh robot with the same damage, sensor seed and trial id: the simulated
+// physics is deterministic (a world per trial), so this is exactly what its trial did, and its
+// reading equals the journaled one. The reference controller runs on another fresh robot.
+GroundTruth ground_truth(const platform::Platform& platform,
+                         const std::optional<platform::RobotSpec>& robot,
                          const adaptation::Parameters& chosen, std::uint64_t chosen_trial) {
   GroundTruth truth;
   if (!robot) return truth;
   truth.known = true;
   tbb::parallel_invoke(
-      [&] {
-        hexapod::GroundTruthLog log;
-        truth.chosen_estimate = build_simulated_robot(*robot, log)
-                                    ->run(to_controller(chosen), chosen_trial)
-                                    .displacement;
-        truth.chosen = true_distance(log);
-        truth.chosen_trajectory = true_trajectory(log);
-      },
-      [&] {
-        hexapod::GroundTruthLog log;
-        build_simulated_robot(*robot, log)->run(hexapod::reference_gait(), 0);
-        truth.reference = true_distance(log);
-        truth.reference_trajectory = true_trajectory(log);
-      });
+      [&] { truth.chosen = platform.true_trial(*robot, chosen, chosen_trial); },
+      [&] { truth.reference = platform.true_trial(*robot, platform.reference_controller(), 0); });
   return truth;
 }
 
@@ -325,24 +296,22 @@ GroundTruth ground_truth(const std::optional<SimulatedRobotSpec>& robot,
 // algorithm tried, not only of the chosen one, and on the robot they were learned for when the
 // file says which. Each runs again on a fresh robot with its own trial id, exactly as its trial
 // did; the algorithm has finished and never sees these.
-void score_candidates(const std::optional<SimulatedRobotSpec>& robot, const std::string& learned_on,
-                      ordered_json& details) {
-  if (!robot || !details.contains("candidates")) return;
-  SimulatedRobotSpec learned_for = *robot;
-  if (!learned_on.empty()) learned_for.damage = hexapod::parse_damage(learned_on);
-  ordered_json& candidates = details["candidates"];
-  std::vector<std::optional<double>> truth(candidates.size()), learned(candidates.size());
-  tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
-    const hexapod::Controller controller =
-        to_controller(candidates[i].at("controller").get<adaptation::Parameters>());
-    const auto trial_id = candidates[i].at("trial_id").get<std::uint64_t>();
-    truth[i] = true_distance_on(*robot, controller, trial_id);
-    if (!learned_on.empty()) learned[i] = true_distance_on(learned_for, controller, trial_id);
+void score_candidates(const platform::Platform& platform,
+                      const std::optional<platform::RobotSpec>& robot,
+                      const std::string& learned_on,
+                      std::optional<std::vector<Candidate>>& candidates) {
+  if (!robot || !candidates) return;
+  platform::RobotSpec learned_for = *robot;
+  if (!learned_on.empty()) learned_for.damage = platform.parse_damage(learned_on);
+  tbb::parallel_for(std::size_t{0}, candidates->size(), [&](std::size_t i) {
+    Candidate& c = (*candidates)[i];
+    c.scored = true;
+    c.true_displacement = platform.true_trial(*robot, c.controller, c.trial_id).displacement;
+    c.scored_where_learned = !learned_on.empty();
+    if (c.scored_where_learned)
+      c.learned_true_displacement =
+          platform.true_trial(learned_for, c.controller, c.trial_id).displacement;
   });
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    candidates[i]["true_displacement"] = optional_json(truth[i]);
-    if (!learned_on.empty()) candidates[i]["learned_true_displacement"] = optional_json(learned[i]);
-  }
 }
 
 void print_header(std::FILE* out, const AdaptConfig& config, const fs::path& dir, bool resuming,
@@ -350,8 +319,7 @@ void print_header(std::FILE* out, const AdaptConfig& config, const fs::path& dir
   if (!out) return;
   const Algorithm& algorithm = find_algorithm(config.algorithm);
   fmt::print(out, "tres adapt: {}, damage {} ({}), seed {}{}\n", algorithm.title,
-             hexapod::to_string(config.damage), config.damage_given, config.seed,
-             algorithm.header(config));
+             config.damage.text, config.damage_given, config.seed, algorithm.header(config));
   fmt::print(out, "  run directory {}\n", dir.string());
   if (resuming && actions)
     fmt::print(out,
@@ -364,42 +332,46 @@ void print_header(std::FILE* out, const AdaptConfig& config, const fs::path& dir
   std::fflush(out);
 }
 
-ordered_json result_json(const AdaptConfig& config, const AlgorithmOutcome& outcome,
-                         const GroundTruth& truth, double compute_seconds, double wall_seconds) {
-  ordered_json r;
-  r["algorithm"] = config.algorithm;
-  r["damage"] = hexapod::to_string(config.damage);
-  r["seed"] = config.seed;
-  r["budget"] = config.budget;
-  for (const auto& [key, value] : outcome.settings.items()) r[key] = value;
-  r["trials"] = outcome.trials;
-  r["planned_trials"] = planned_trials(config);
-  r["robot_time_s"] = outcome.robot_time;
-  r["controller"] = outcome.best;
-  r["best_trial"] = outcome.best_trial;
-  for (const auto& [key, value] : outcome.about_best.items()) r[key] = value;
-  r["measured_displacement"] = optional_json(outcome.best_measured);
-  r["true_displacement"] = optional_json(truth.chosen);
-  r["reference_true_displacement"] = optional_json(truth.reference);
-  for (const auto& [key, value] : outcome.details.items()) r[key] = value;
-  r["tres_version"] = TRES_VERSION;
-  r["compute_time_s"] = compute_seconds;
-  r["wall_time_s"] = wall_seconds;
-  r["finished"] = core::utc_timestamp();
+RunResult run_result(const AdaptConfig& config, const AlgorithmOutcome& outcome,
+                     const GroundTruth& truth, double compute_seconds, double wall_seconds) {
+  RunResult r;
+  r.algorithm = config.algorithm;
+  r.damage = config.damage.text;
+  r.seed = config.seed;
+  r.budget = config.budget;
+  r.settings = outcome.settings;
+  r.trials = outcome.trials;
+  r.planned_trials = planned_trials(config);
+  r.robot_time_s = outcome.robot_time;
+  r.controller = outcome.best;
+  r.best_trial = outcome.best_trial;
+  r.about_best = outcome.about_best;
+  r.measured_displacement = outcome.best_measured;
+  r.true_displacement = truth.chosen.displacement;
+  r.reference_true_displacement = truth.reference.displacement;
+  r.final_choice = outcome.final_choice;
+  r.candidates = outcome.candidates;
+  r.details = outcome.details;
+  r.tres_version = kVersion;
+  r.compute_time_s = compute_seconds;
+  r.wall_time_s = wall_seconds;
+  r.finished = core::utc_timestamp();
   return r;
 }
 
-void print_summary(std::FILE* out, const AlgorithmOutcome& result, const GroundTruth& truth,
-                   std::size_t replayed, double compute_seconds, const fs::path& dir) {
+void print_summary(std::FILE* out, const platform::Platform& platform,
+                   const AlgorithmOutcome& result, const GroundTruth& truth, std::size_t replayed,
+                   double compute_seconds, const fs::path& dir) {
   if (!out) return;
   fmt::print(out, "\nchosen controller  {}  (trial {} of {}: {})\n",
-             hexapod::to_string(to_controller(result.best)), result.best_trial, result.trials,
-             short_form(result.best, 5));
+             platform.controller_text(result.best), result.best_trial, result.trials,
+             short_form(result.best, platform.levels()));
   fmt::print(out, "  estimate         {}  (on-board)\n", metres(result.best_measured));
   const std::string unknown = "unknown (real robot)";
-  fmt::print(out, "  ground truth     {}\n", truth.known ? metres(truth.chosen) : unknown);
+  fmt::print(out, "  ground truth     {}\n",
+             truth.known ? metres(truth.chosen.displacement) : unknown);
   fmt::print(out, "reference gait on the damaged robot: {}\n",
-             truth.known ? metres(truth.reference) + " (ground truth)" : unknown);
+             truth.known ? metres(truth.reference.displacement) + " (ground truth)" : unknown);
   fmt::print(
       out, "trials {} ({} from the journal), robot time {:.0f} s ({}), compute time {:.1f} s\n",
       result.trials, replayed, result.robot_time, clock_text(result.robot_time), compute_seconds);
@@ -442,6 +414,7 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   const std::size_t planned = algorithm.planned_trials(config);
 
   // The algorithm gets only the robot's measurements; ground truth is scored after the run.
+  const platform::Platform& platform = platform_of(config);
   const RunRobot robot = make_robot(config, dir, link);
   if (algorithm.one_leg_actions && !robot.actions)
     throw core::InputError(fmt::format(
@@ -458,7 +431,7 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   if (out) fmt::print(out, "  robot: {}\n", robot.description);
 
   const auto algorithm_start = std::chrono::steady_clock::now();
-  RunContext context{config, dir, journal, actions.journal.get(), out};
+  RunContext context{config, platform, dir, journal, actions.journal.get(), out};
   AlgorithmOutcome result;
   try {
     result = algorithm.run(context);
@@ -478,27 +451,29 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   confirm_journal(journal, "trials");
   if (actions.journal) confirm_journal(*actions.journal, "one-leg actions");
 
-  const GroundTruth truth = ground_truth(robot.truth, result.best, result.best_trial);
-  score_candidates(robot.truth, config.controllers_learned_on, result.details);
-  if (truth.known && truth.chosen_estimate != result.best_measured)
+  const GroundTruth truth = ground_truth(platform, robot.truth, result.best, result.best_trial);
+  score_candidates(platform, robot.truth, config.controllers_learned_on, result.candidates);
+  if (truth.known && truth.chosen.estimate != result.best_measured)
     fmt::print(stderr,
                "tres: warning: running trial {} again gave the estimate {} instead of the "
                "journaled {}: the robot is not what this run's journal was recorded on\n",
-               result.best_trial, metres(truth.chosen_estimate), metres(result.best_measured));
+               result.best_trial, metres(truth.chosen.estimate), metres(result.best_measured));
 
   for (const auto& [name, text] : result.files) write_atomically(dir / name, text);
   if (truth.known)
-    write_atomically(dir / kGroundTruthFile, ground_truth_json(truth).dump(1) + "\n");
+    write_atomically(
+        dir / kGroundTruthFile,
+        ground_truth_json({record_of(truth.chosen), record_of(truth.reference)}).dump(1) + "\n");
 
   const double compute_seconds = algorithm_seconds - timed.seconds();
-  const ordered_json r = result_json(
+  const ordered_json r = result_json(run_result(
       config, result, truth, compute_seconds,
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count());
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count()));
   write_atomically(dir / kResultFile, r.dump(2) + "\n");
 
   const std::size_t replayed =
       journal.replayed() + (actions.journal ? actions.journal->replayed() : 0);
-  print_summary(out, result, truth, replayed, compute_seconds, dir);
+  print_summary(out, platform, result, truth, replayed, compute_seconds, dir);
   AdaptOutcome outcome{dir, json::parse(r.dump()), journal.replayed(), journal.recorded()};
   if (actions.journal) {
     outcome.actions_replayed = actions.journal->replayed();
@@ -507,12 +482,26 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   return outcome;
 }
 
+// `tres adapt --render`: the chosen controller next to the reference controller on the same
+// damaged robot, drawn by the platform.
+void render_result(const AdaptOutcome& outcome, const AdaptConfig& config, std::FILE* progress) {
+  const platform::Renderer* renderer = platform_of(config).renderer();
+  const auto parameters = outcome.result.at("controller").get<adaptation::Parameters>();
+  try {
+    const auto files =
+        renderer->render_comparison(outcome.directory, robot_spec(config), parameters);
+    if (progress)
+      for (const auto& file : files) fmt::print(progress, "drawn: {}\n", file.string());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("the run is finished ({}), but drawing it failed: {}",
+                                         (outcome.directory / kResultFile).string(), e.what()));
+  }
+}
+
 }  // namespace
 
 AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
-  if (o.threads < 0)
-    throw core::InputError(
-        fmt::format("--threads must be 0 (all cores) or a positive number (got {})", o.threads));
+  const core::ThreadCap threads_cap(o.threads);  // before anything is written
   if (o.robot_timeout && !(*o.robot_timeout > 0))
     throw core::InputError(
         fmt::format("--robot-timeout must be a number of seconds > 0 (got {})", *o.robot_timeout));
@@ -521,18 +510,12 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
   const bool resuming = o.resume.has_value();
   if (resuming) {
     std::vector<std::string> given;
+    if (o.platform) given.push_back("--platform");
     if (o.algorithm) given.push_back("--algorithm");
     if (o.budget) given.push_back("--budget");
     if (o.damage) given.push_back("--damage");
     if (o.seed) given.push_back("--seed");
-    if (o.preset) given.push_back("--preset");
-    if (o.population) given.push_back("--population");
-    if (o.generations) given.push_back("--generations");
-    if (o.transfer_every) given.push_back("--transfer-every");
-    if (o.trials) given.push_back("--trials");
-    if (o.iterations) given.push_back("--iterations");
-    if (o.perturbations) given.push_back("--perturbations");
-    if (o.controllers) given.push_back("--controllers");
+    for (const auto& [flag, value] : o.algorithm_options) given.push_back(flag);
     if (o.reset_time) given.push_back("--reset-time");
     if (o.out) given.push_back("--out");
     if (o.robot) given.push_back("--robot");
@@ -543,9 +526,9 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
     dir = *o.resume;
     config = read_run_directory(dir);
     const json written = core::read_json_file((dir / kConfigFile).string(), "run configuration");
-    if (written.value("tres_version", std::string()) != TRES_VERSION && hooks.progress)
+    if (written.value("tres_version", std::string()) != kVersion && hooks.progress)
       fmt::print(stderr, "tres: warning: this run was started by tres {}, this is tres {}\n",
-                 written.value("tres_version", std::string("?")), TRES_VERSION);
+                 written.value("tres_version", std::string("?")), kVersion);
   } else {
     config = new_run_config(o);
     dir = create_run_directory(
@@ -554,13 +537,12 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
                            config.seed, core::timestamp("%Y%m%d-%H%M%S", false)));
     write_atomically(dir / kConfigFile, config_text(config));
   }
-  std::unique_ptr<tbb::global_control> limit;
-  if (o.threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<std::size_t>(o.threads));
+  if (o.render && !platform_of(config).renderer())
+    throw core::InputError(
+        fmt::format("--render: the {} platform draws no trials; run without it", config.platform));
   AdaptOutcome outcome = execute(dir, config, resuming, {o.robot_token, o.robot_timeout}, hooks);
-  if (o.render) render_adapt_result(outcome, config, hooks.progress);
+  if (o.render) render_result(outcome, config, hooks.progress);
   return outcome;
 }
 
-}  // namespace tres::app
+}  // namespace tres::harness

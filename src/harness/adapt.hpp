@@ -1,6 +1,6 @@
 #pragma once
 // `tres adapt`: an adaptation algorithm (T-Resilience or one of the paper's compared
-// algorithms, see adapt_algorithms.hpp) on the simulated damaged hexapod, as a library
+// algorithms, see adapt_algorithms.hpp) on a platform's damaged robot (src/platform), as a library
 // function so tests can drive it. The harness owns the run directory (config.json,
 // trials.jsonl, result.json, and each algorithm's own files; README.md, section "tres adapt")
 // and the ground truth; the algorithm sees only an adaptation::Robot (and a self-model).
@@ -9,27 +9,30 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "adaptation/robot.hpp"
-#include "app/self_modeling_bindings.hpp"
 #include "baselines/local_search.hpp"
 #include "baselines/policy_gradient.hpp"
-#include "hexapod/damage.hpp"
-#include "hexapod/mujoco_self_model.hpp"
-#include "hexapod/simulated_robot.hpp"
+#include "harness/robots.hpp"
+#include "harness/run_format.hpp"
+#include "platform/platform.hpp"
 #include "regression/linear_nu_svr.hpp"
 #include "resilience/t_resilience.hpp"
+#include "self_modeling/self_modeling.hpp"
 
-namespace tres::app {
+namespace tres::harness {
 
 inline constexpr const char* kAlgorithm = "t-resilience";  // the default --algorithm
-inline constexpr int kRunFormat = 1;                       // version of the run directory's layout
+// The run directory's layout: 2 records the platform; 1 (before platforms) is the hexapod's.
+inline constexpr int kRunFormat = 2;
 inline constexpr const char* kPresetNames = "paper | quick";
 
 // The one place presets are defined: "paper" is the paper's set-up (resilience::Params{}),
@@ -49,18 +52,27 @@ baselines::PolicyGradientParams policy_gradient_params(const std::string& budget
 // The default controllers of --algorithm predefined: this file, built into the program.
 inline constexpr const char* kDefaultPredefinedFile = "data/predefined-G.json";
 
+// An option that belongs to some algorithms, declared by each in its adapter
+// (adapt_algorithms.cpp): the command line, the refusal of foreign options, the resume
+// refusals and the campaign's overrides are all derived from these declarations.
+struct AlgorithmOption {
+  const char* flag;       // "--population"
+  const char* help;       // for --help, after the owners' names
+  bool text = false;      // a text (a file, a name); otherwise a whole number
+  long long minimum = 1;  // a whole number's smallest accepted value
+  bool campaign = false;  // tres campaign may set it for all runs of its algorithms
+};
+using OptionValue = std::variant<long long, std::string>;
+
 // What the command line asked. Unset fields come from the preset (new run) or from the run
 // directory (--resume, which accepts only `threads` besides itself).
 struct AdaptOptions {
+  std::optional<std::string> platform;   // default platforms::kDefaultPlatform
   std::optional<std::string> algorithm;  // default kAlgorithm
   std::optional<std::string> budget;     // default kDefaultBudget
   std::optional<std::string> damage;
   std::optional<std::uint64_t> seed;
-  std::optional<std::string> preset;
-  std::optional<long long> population, generations, transfer_every;  // t-resilience
-  std::optional<long long> trials;                                   // local-search
-  std::optional<long long> iterations, perturbations;                // policy-gradient
-  std::optional<std::string> controllers;                            // predefined: the file
+  std::map<std::string, OptionValue> algorithm_options;  // the AlgorithmOptions given, by flag
   std::optional<double> reset_time;
   std::optional<std::string> out;
   std::optional<std::string> resume;
@@ -70,14 +82,21 @@ struct AdaptOptions {
   std::optional<std::string> robot, robot_token;
   std::optional<double> robot_timeout;
   bool render = false;  // afterwards, draw the result next to the reference gait (render.*)
+
+  void set(const std::string& flag, OptionValue value) { algorithm_options[flag] = value; }
+  // An algorithm option's value, empty when not given; std::logic_error when it was given with
+  // the other type (a flag is declared with one type).
+  std::optional<long long> integer(const std::string& flag) const;
+  std::optional<std::string> text(const std::string& flag) const;
 };
 
 // Everything that fixes a run's outcome; config.json holds it.
 struct AdaptConfig {
+  std::string platform;  // the platform's name (platforms::find)
   std::string algorithm = kAlgorithm;
   std::string budget = kDefaultBudget;
   std::string damage_given;  // as the user wrote it
-  hexapod::Damage damage;
+  platform::Damage damage;
   std::uint64_t seed = 1;         // the algorithm's seed
   std::uint64_t sensor_seed = 0;  // the robot's sensor noise, derived from seed
   std::string preset = "paper";   // t-resilience
@@ -87,22 +106,20 @@ struct AdaptConfig {
   std::string controllers_source;      // predefined: the file they were read from
   std::string controllers_learned_on;  // predefined: the damage they were learned for ("": unsaid)
   std::vector<adaptation::Parameters> controllers;  // reference: the gait; predefined: the file's
-  hexapod::SensorSpec sensors;
-  hexapod::OdeSettings physics;
-  hexapod::MujocoSettings self_model;
+  platform::RobotSettings robot;                    // the simulated robot's (the platform's)
+  nlohmann::ordered_json self_model;  // t-resilience: the platform's self-model settings
   regression::NuSvrParams regression;
   std::optional<std::string> robot_address;  // tcp://HOST:PORT; empty: the built-in robot
   std::string robot_session;                 // the run's key in the remote robot's record
-  SelfModelingSettings self_modeling;        // self-modeling
+  self_modeling::Params self_modeling;       // self-modeling
 };
 
 // The sensor-noise seed of a run's simulated robot, derived from the run's seed: the built-in
 // robot and `tres robot-server --seed N` both use it, so they give the same readings.
 std::uint64_t sensor_seed_for(std::uint64_t run_seed);
-// The simulated robot of a run (damage, sensor seed, sensors and physics of `config`). Its
-// trials' ground truth goes to `truth`, which only the harness reads.
-std::unique_ptr<hexapod::SimulatedRobot> make_simulated_robot(const AdaptConfig& config,
-                                                              hexapod::GroundTruthLog& truth);
+// The platform of a run, and its simulated robot (damage, sensor seed and settings of `config`).
+const platform::Platform& platform_of(const AdaptConfig& config);
+platform::RobotSpec robot_spec(const AdaptConfig& config);
 
 // Ground truth (the harness's motion capture) of trial `trial_id` of `parameters` on a fresh
 // simulated robot of `config`: what that trial really did (ODE is deterministic). Empty when
@@ -110,6 +127,11 @@ std::unique_ptr<hexapod::SimulatedRobot> make_simulated_robot(const AdaptConfig&
 std::optional<double> true_displacement(const AdaptConfig& config,
                                         const adaptation::Parameters& parameters,
                                         std::uint64_t trial_id);
+
+// The run's robot (harness/robots.hpp) for `config`: the built-in simulated one or the remote
+// robot of config.robot_address.
+RunRobot make_robot(const AdaptConfig& config, const std::filesystem::path& dir,
+                    const RobotLinkOptions& link);
 
 // A new run's configuration; throws core::InputError naming the bad option.
 AdaptConfig new_run_config(const AdaptOptions& options);
@@ -140,9 +162,4 @@ struct AdaptOutcome {
 // stops (its message says how to resume).
 AdaptOutcome run_adapt(const AdaptOptions& options, const AdaptHooks& hooks = {});
 
-// The fields of result.json that depend on timing: all others are the same for the same
-// configuration, whatever the threads and however often the run was interrupted.
-inline constexpr std::array<const char*, 3> kTimingFields = {"compute_time_s", "wall_time_s",
-                                                             "finished"};
-
-}  // namespace tres::app
+}  // namespace tres::harness

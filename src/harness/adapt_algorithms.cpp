@@ -1,4 +1,4 @@
-#include "app/adapt_algorithms.hpp"
+#include "harness/adapt_algorithms.hpp"
 
 #include <unistd.h>
 
@@ -9,43 +9,29 @@
 
 #include <fmt/format.h>
 
-#include "app/hexapod_bindings.hpp"
-#include "app/predefined_controllers.hpp"
-#include "app/progress.hpp"
-#include "app/self_modeling_bindings.hpp"
 #include "baselines/trials.hpp"
 #include "core/error.hpp"
+#include "core/field_reader.hpp"
 #include "core/parse.hpp"
-#include "hexapod/controller.hpp"
-#include "hexapod/damage.hpp"
-#include "hexapod/mujoco_self_model.hpp"
+#include "harness/predefined_controllers.hpp"
+#include "harness/progress.hpp"
 
-namespace tres::app {
+namespace tres::harness {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-adaptation::Parameters reference_parameters() {
-  const auto& gait = hexapod::reference_gait().parameters;
-  return adaptation::Parameters(gait.begin(), gait.end());
-}
-
 namespace {
 
-constexpr const char* kTransfersFile = "transfers.jsonl";
-constexpr const char* kGenerationsFile = "generations.csv";
-constexpr const char* kParetoFile = "pareto.json";
 constexpr const char* kGenerationsHeader =
     "generation,trials,best_self_performance,best_predicted_discrepancy,evaluations,cache_hits,"
     "elapsed_s";
-constexpr int kLevels = 5;  // the controller's grid, for the short form
 
-std::size_t at_least(const std::optional<long long>& value, std::size_t preset, const char* option,
-                     long long minimum) {
-  if (!value) return preset;
-  if (*value < minimum)
-    throw core::InputError(fmt::format("{} must be at least {} (got {})", option, minimum, *value));
-  return static_cast<std::size_t>(*value);
+// A size given with `flag` (its minimum already checked, see check_algorithm_options), or the
+// preset's.
+std::size_t size_option(const AdaptOptions& o, const char* flag, std::size_t preset) {
+  const std::optional<long long> value = o.integer(flag);
+  return value ? static_cast<std::size_t>(*value) : preset;
 }
 
 ordered_json no_fields(const AdaptConfig&) {
@@ -56,13 +42,12 @@ ordered_json no_fields(const AdaptConfig&) {
 // T-Resilience
 
 void configure_t_resilience(const AdaptOptions& o, AdaptConfig& config) {
-  config.preset = o.preset.value_or("paper");
+  config.self_model = platform_of(config).self_model_settings();
+  config.preset = o.text("--preset").value_or("paper");
   config.params = preset_params(config.preset);
-  config.params.population = at_least(o.population, config.params.population, "--population", 4);
-  config.params.generations =
-      at_least(o.generations, config.params.generations, "--generations", 1);
-  config.params.transfer_every =
-      at_least(o.transfer_every, config.params.transfer_every, "--transfer-every", 1);
+  config.params.population = size_option(o, "--population", config.params.population);
+  config.params.generations = size_option(o, "--generations", config.params.generations);
+  config.params.transfer_every = size_option(o, "--transfer-every", config.params.transfer_every);
   if (config.params.transfer_every > config.params.generations)
     throw core::InputError(fmt::format(
         "--transfer-every ({}) must not exceed --generations ({}): there would be no transfer "
@@ -89,11 +74,9 @@ ordered_json t_resilience_head(const AdaptConfig& c) {
 
 ordered_json t_resilience_tail(const AdaptConfig& c) {
   ordered_json j;
-  j["self_model"] = {{"engine", "mujoco"},
-                     {"timestep", c.self_model.timestep},
-                     {"servo_velocity_gain", c.self_model.servo_velocity_gain}};
+  j["self_model"] = c.self_model;
   j["regression"] = {{"type", "linear-nu-svr"},
-                     {"descriptor", "foot contacts, 6 x 100"},
+                     {"descriptor", platform_of(c).descriptor_text()},
                      {"nu", c.regression.nu},
                      {"c", c.regression.c},
                      {"tolerance", c.regression.tolerance},
@@ -102,7 +85,7 @@ ordered_json t_resilience_tail(const AdaptConfig& c) {
   return j;
 }
 
-void read_t_resilience(const ConfigReader& r, AdaptConfig& c) {
+void read_t_resilience(const core::FieldReader& r, AdaptConfig& c) {
   c.preset = r.get<std::string>("preset");
   c.params.population = r.get<std::size_t>("params.population");
   c.params.generations = r.get<std::size_t>("params.generations");
@@ -111,8 +94,7 @@ void read_t_resilience(const ConfigReader& r, AdaptConfig& c) {
   c.params.mutation_probability = r.get<double>("params.mutation_probability");
   c.params.transferable_threshold = r.get<double>("params.transferable_threshold");
   resilience::validate(c.params);
-  c.self_model.timestep = r.get<double>("self_model.timestep");
-  c.self_model.servo_velocity_gain = r.get<double>("self_model.servo_velocity_gain");
+  c.self_model = platform_of(c).read_self_model_settings(r.get<json>("self_model"), r.what());
   c.regression.nu = r.get<double>("regression.nu");
   c.regression.c = r.get<double>("regression.c");
   c.regression.tolerance = r.get<double>("regression.tolerance");
@@ -247,25 +229,23 @@ class Harness final : public resilience::Observer {
   bool drawn_ = false;
 };
 
-ordered_json pareto_json(const resilience::Result& result) {
-  ordered_json pareto = ordered_json::array();
+std::vector<ParetoPoint> pareto_of(const resilience::Result& result) {
+  std::vector<ParetoPoint> front;
   for (const resilience::ParetoEntry& e : result.pareto)
-    pareto.push_back({{"controller", e.parameters},
-                      {"self_performance", e.self_performance},
-                      {"predicted_discrepancy", optional_json(e.predicted_discrepancy)}});
-  return pareto;
+    front.push_back({e.parameters, e.self_performance, e.predicted_discrepancy});
+  return front;
 }
 
 AlgorithmOutcome run_t_resilience(RunContext& run) {
   const AdaptConfig& config = run.config;
-  const hexapod::MujocoHexapod model(hexapod::paper_hexapod(), {}, config.self_model);
-  const HexapodSelfModel self_model(model);
+  const std::unique_ptr<adaptation::SelfModel> self_model =
+      run.platform.self_model(config.self_model);
   regression::LinearNuSvr regression(config.regression);
   Harness harness(config, run.directory, run.robot, run.out);
   resilience::Result result;
   try {
     result =
-        resilience::run(config.params, self_model, run.robot, regression, config.seed, &harness);
+        resilience::run(config.params, *self_model, run.robot, regression, config.seed, &harness);
   } catch (...) {
     harness.finish_line();
     throw;
@@ -286,16 +266,13 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
   const resilience::Transfer& best = result.transfers.at(result.best_trial - 1);
   const resilience::Transfer& final_transfer = result.transfers.back();
   outcome.about_best["self_performance"] = best.self_performance;
-  outcome.details["final_choice"] = {
-      {"trial_id", final_transfer.trial_id},
-      {"controller", final_transfer.parameters},
-      {"self_performance", final_transfer.self_performance},
-      {"predicted_discrepancy", optional_json(final_transfer.predicted_discrepancy)},
-      {"measured_displacement", optional_json(final_transfer.measurement.performance)}};
+  outcome.final_choice = FinalChoice{
+      final_transfer.trial_id, final_transfer.parameters, final_transfer.self_performance,
+      final_transfer.predicted_discrepancy, final_transfer.measurement.performance};
   outcome.details["pareto_size"] = result.pareto.size();
   outcome.details["evaluations"] = result.evaluations;
   outcome.details["cache_hits"] = result.cache_hits;
-  outcome.files.emplace_back(kParetoFile, pareto_json(result).dump(2) + "\n");
+  outcome.files.emplace_back(kParetoFile, pareto_json(pareto_of(result)).dump(2) + "\n");
   return outcome;
 }
 
@@ -304,9 +281,12 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
 
 class TrialPrinter final : public baselines::Observer {
  public:
-  TrialPrinter(const adaptation::JournaledRobot& journal, std::FILE* out, std::size_t planned,
-               std::size_t per_iteration = 0)
-      : journal_(journal), out_(out), planned_(planned), per_iteration_(per_iteration) {}
+  TrialPrinter(const RunContext& run, std::size_t planned, std::size_t per_iteration = 0)
+      : journal_(run.robot),
+        out_(run.out),
+        levels_(run.platform.levels()),
+        planned_(planned),
+        per_iteration_(per_iteration) {}
 
   void on_trial(const baselines::Trial& t) override {
     if (t.new_best) best_ = t.measurement.performance;
@@ -315,7 +295,7 @@ class TrialPrinter final : public baselines::Observer {
     if (per_iteration_ > 0)
       text += fmt::format("  iteration {}/{}", (t.trial_id - 1) / per_iteration_ + 1,
                           planned_ / per_iteration_);
-    text += fmt::format("  {}", short_form(t.parameters, kLevels));
+    text += fmt::format("  {}", short_form(t.parameters, levels_));
     text += t.measurement.performance
                 ? fmt::format("  estimate {:+.3f}", *t.measurement.performance)
                 : fmt::format("  lost: {}", t.measurement.lost_reason);
@@ -329,6 +309,7 @@ class TrialPrinter final : public baselines::Observer {
  private:
   const adaptation::JournaledRobot& journal_;
   std::FILE* out_;
+  int levels_;
   std::size_t planned_, per_iteration_;
   std::optional<double> best_;
 };
@@ -347,7 +328,7 @@ AlgorithmOutcome common_outcome(const baselines::Result& result) {
 
 void configure_local_search(const AdaptOptions& o, AdaptConfig& config) {
   config.local_search = local_search_params(config.budget);
-  config.local_search.trials = at_least(o.trials, config.local_search.trials, "--trials", 1);
+  config.local_search.trials = size_option(o, "--trials", config.local_search.trials);
   baselines::validate(config.local_search);
 }
 std::size_t local_search_trials(const AdaptConfig& c) {
@@ -360,7 +341,7 @@ ordered_json local_search_head(const AdaptConfig& c) {
                  {"step", c.local_search.step}};
   return j;
 }
-void read_local_search(const ConfigReader& r, AdaptConfig& c) {
+void read_local_search(const core::FieldReader& r, AdaptConfig& c) {
   c.local_search.trials = r.get<std::size_t>("params.trials");
   c.local_search.levels = r.get<int>("params.levels");
   c.local_search.step = r.get<double>("params.step");
@@ -373,9 +354,9 @@ std::string local_search_header(const AdaptConfig& c) {
       c.budget, c.local_search.trials, c.local_search.step, c.local_search.step);
 }
 AlgorithmOutcome run_local_search(RunContext& run) {
-  TrialPrinter printer(run.robot, run.out, local_search_trials(run.config));
+  TrialPrinter printer(run, local_search_trials(run.config));
   const baselines::LocalSearchResult result =
-      baselines::local_search(run.config.local_search, hexapod::kControllerParameters, run.robot,
+      baselines::local_search(run.config.local_search, run.platform.parameter_count(), run.robot,
                               run.config.seed, &printer);
   AlgorithmOutcome outcome = common_outcome(result);
   outcome.details["accepted_trials"] = result.accepted;
@@ -387,8 +368,8 @@ AlgorithmOutcome run_local_search(RunContext& run) {
 void configure_policy_gradient(const AdaptOptions& o, AdaptConfig& config) {
   config.policy_gradient = policy_gradient_params(config.budget);
   auto& p = config.policy_gradient;
-  p.iterations = at_least(o.iterations, p.iterations, "--iterations", 1);
-  p.perturbations = at_least(o.perturbations, p.perturbations, "--perturbations", 1);
+  p.iterations = size_option(o, "--iterations", p.iterations);
+  p.perturbations = size_option(o, "--perturbations", p.perturbations);
   baselines::validate(p);
 }
 std::size_t policy_gradient_trials(const AdaptConfig& c) {
@@ -403,7 +384,7 @@ ordered_json policy_gradient_head(const AdaptConfig& c) {
                  {"step", p.step}};
   return j;
 }
-void read_policy_gradient(const ConfigReader& r, AdaptConfig& c) {
+void read_policy_gradient(const core::FieldReader& r, AdaptConfig& c) {
   auto& p = c.policy_gradient;
   p.iterations = r.get<std::size_t>("params.iterations");
   p.perturbations = r.get<std::size_t>("params.perturbations");
@@ -418,9 +399,9 @@ std::string policy_gradient_header(const AdaptConfig& c) {
 }
 AlgorithmOutcome run_policy_gradient(RunContext& run) {
   const auto& p = run.config.policy_gradient;
-  TrialPrinter printer(run.robot, run.out, baselines::planned_trials(p), p.perturbations);
+  TrialPrinter printer(run, baselines::planned_trials(p), p.perturbations);
   const baselines::PolicyGradientResult result = baselines::policy_gradient(
-      p, hexapod::kControllerParameters, run.robot, run.config.seed, &printer);
+      p, run.platform.parameter_count(), run.robot, run.config.seed, &printer);
   AlgorithmOutcome outcome = common_outcome(result);
   ordered_json iterations = ordered_json::array();
   for (const baselines::PolicyIteration& i : result.iterations)
@@ -443,7 +424,8 @@ ordered_json controllers_head(const AdaptConfig& c) {
 std::size_t controllers_trials(const AdaptConfig& c) {
   return c.controllers.size();
 }
-std::vector<adaptation::Parameters> read_controller_list(const json& list,
+std::vector<adaptation::Parameters> read_controller_list(const platform::Platform& platform,
+                                                         const json& list,
                                                          const std::string& what) {
   if (!list.is_array() || list.empty())
     throw core::InputError(fmt::format("{}: not a non-empty list of controllers", what));
@@ -458,7 +440,7 @@ std::vector<adaptation::Parameters> read_controller_list(const json& list,
       p.push_back(value.get<double>());
     }
     try {
-      to_controller(p);  // 24 values in [0, 1]
+      platform.check_controller(p);
     } catch (const core::InputError& e) {
       throw core::InputError(
           fmt::format("{}: controller {}: {}", what, controllers.size() + 1, e.what()));
@@ -467,31 +449,34 @@ std::vector<adaptation::Parameters> read_controller_list(const json& list,
   }
   return controllers;
 }
-void read_controllers(const ConfigReader& r, AdaptConfig& c) {
-  c.controllers = read_controller_list(r.get<json>("params.controllers"), "params.controllers");
+void read_controllers(const core::FieldReader& r, AdaptConfig& c) {
+  c.controllers =
+      read_controller_list(platform_of(c), r.get<json>("params.controllers"), "params.controllers");
   if (c.algorithm != "predefined") return;
   c.controllers_source = r.get<std::string>("source");
   c.controllers_learned_on = r.get<std::string>("learned_on");
 }
 AlgorithmOutcome run_controllers(RunContext& run) {
-  TrialPrinter printer(run.robot, run.out, run.config.controllers.size());
+  TrialPrinter printer(run, run.config.controllers.size());
   const baselines::Result result =
       baselines::try_controllers(run.robot, run.config.controllers, &printer);
   AlgorithmOutcome outcome = common_outcome(result);
   if (run.config.algorithm == "predefined") {
-    ordered_json candidates = ordered_json::array();
-    for (const baselines::Trial& t : result.trials)
-      candidates.push_back({{"trial_id", t.trial_id},
-                            {"controller", t.parameters},
-                            {"measured_displacement", optional_json(t.measurement.performance)},
-                            {"lost_reason", t.measurement.lost_reason}});
-    outcome.details["candidates"] = candidates;
+    outcome.candidates.emplace();
+    for (const baselines::Trial& t : result.trials) {
+      Candidate c;
+      c.trial_id = t.trial_id;
+      c.controller = t.parameters;
+      c.measured_displacement = t.measurement.performance;
+      c.lost_reason = t.measurement.lost_reason;
+      outcome.candidates->push_back(std::move(c));
+    }
   }
   return outcome;
 }
 
 void configure_reference(const AdaptOptions&, AdaptConfig& config) {
-  config.controllers = {reference_parameters()};
+  config.controllers = {platform_of(config).reference_controller()};
 }
 std::string reference_header(const AdaptConfig&) {
   return "\n  one trial of the reference tripod gait (appendix C), no adaptation";
@@ -499,18 +484,18 @@ std::string reference_header(const AdaptConfig&) {
 
 void configure_predefined(const AdaptOptions& o, AdaptConfig& config) {
   json file;
-  if (o.controllers) {
-    config.controllers_source = *o.controllers;
-    file = read_predefined_file(*o.controllers);
+  if (const std::optional<std::string> path = o.text("--controllers")) {
+    config.controllers_source = *path;
+    file = read_predefined_file(*path);
   } else {
     config.controllers_source = fmt::format("{} (built in)", kDefaultPredefinedFile);
     file = json::parse(kBuiltInPredefinedControllers);
   }
-  config.controllers = controllers_of(file, config.controllers_source);
+  config.controllers = controllers_of(platform_of(config), file, config.controllers_source);
   // Only the harness uses it: to score the candidates on the robot they were learned for.
   config.controllers_learned_on = file.value("learned_on", std::string{});
   if (!config.controllers_learned_on.empty())  // refused now, not after the trials
-    hexapod::parse_damage(config.controllers_learned_on);
+    platform_of(config).parse_damage(config.controllers_learned_on);
 }
 std::string predefined_header(const AdaptConfig& c) {
   return fmt::format(
@@ -550,19 +535,22 @@ void shrink_for_quick(self_modeling::Params& p) {
 }
 
 void configure_self_modeling(const AdaptOptions& o, AdaptConfig& config) {
-  config.preset = o.preset.value_or("paper");
-  if (config.preset != "paper" && config.preset != "quick")
-    throw core::InputError(
-        fmt::format("--preset '{}' is not a preset: use one of {}", config.preset, kPresetNames));
-  config.self_modeling = self_modeling_settings(budget_of(config));
-  if (config.preset == "quick") shrink_for_quick(config.self_modeling.params);
-  self_modeling::validate(config.self_modeling.params);
+  config.preset = o.text("--preset").value_or("paper");
+  preset_params(config.preset);  // refuses a name that is not a preset
+  if (!platform_of(config).one_leg_actions())
+    throw core::InputError(fmt::format(
+        "--algorithm self-modeling needs one-leg actions and candidate models, which the {} "
+        "platform does not have",
+        config.platform));
+  config.self_modeling = self_modeling::paper_params(budget_of(config));
+  if (config.preset == "quick") shrink_for_quick(config.self_modeling);
+  self_modeling::validate(config.self_modeling);
 }
 std::size_t self_modeling_trials(const AdaptConfig& c) {
-  return c.self_modeling.params.actions + 1;  // the actions, then one gait trial
+  return c.self_modeling.actions + 1;  // the actions, then one gait trial
 }
 ordered_json self_modeling_head(const AdaptConfig& c) {
-  const self_modeling::Params& p = c.self_modeling.params;
+  const self_modeling::Params& p = c.self_modeling;
   ordered_json j;
   j["preset"] = c.preset;
   j["params"] = {{"actions", p.actions},
@@ -575,10 +563,10 @@ ordered_json self_modeling_head(const AdaptConfig& c) {
                  {"controller_mutation", p.controller_mutation}};
   return j;
 }
-void read_self_modeling(const ConfigReader& r, AdaptConfig& c) {
+void read_self_modeling(const core::FieldReader& r, AdaptConfig& c) {
   c.preset = r.get<std::string>("preset");
-  c.self_modeling = self_modeling_settings(budget_of(c));
-  self_modeling::Params& p = c.self_modeling.params;
+  c.self_modeling = self_modeling::paper_params(budget_of(c));
+  self_modeling::Params& p = c.self_modeling;
   p.actions = r.get<std::size_t>("params.actions");
   p.model_population = r.get<std::size_t>("params.model_population");
   p.generations_per_action = r.get<std::size_t>("params.generations_per_action");
@@ -590,20 +578,22 @@ void read_self_modeling(const ConfigReader& r, AdaptConfig& c) {
   self_modeling::validate(p);
 }
 std::string self_modeling_header(const AdaptConfig& c) {
-  const self_modeling::Params& p = c.self_modeling.params;
+  const self_modeling::Params& p = c.self_modeling;
   return fmt::format(
       ", budget {}, preset {}\n  {} one-leg actions ({} candidate models, {} generations "
       "each), then one gait trial of the best controller of the best model",
       c.budget, c.preset, p.actions, p.model_population, p.generations_per_action);
 }
 AlgorithmOutcome run_self_modeling(RunContext& run) {
-  const self_modeling::Params& p = run.config.self_modeling.params;
+  const self_modeling::Params& p = run.config.self_modeling;
   GaitTrialNumbering gait(run.robot, p.actions);
+  const platform::OneLegActions& actions = *run.platform.one_leg_actions();
   std::optional<SelfModelingPrinter> progress;
-  if (run.out) progress.emplace(run.out, run.actions->opened_with());
+  if (run.out) progress.emplace(actions, run.out, run.actions->opened_with());
+  const std::unique_ptr<self_modeling::ModelFamily> models = actions.candidate_models();
   const self_modeling::Result r =
-      app::run_self_modeling(run.config.self_modeling, run.config.seed, gait, *run.actions,
-                             progress ? &*progress : nullptr);
+      self_modeling::run(run.config.self_modeling, *models, *run.actions, gait, run.config.seed,
+                         progress ? &*progress : nullptr);
   AlgorithmOutcome outcome;
   outcome.best = r.controller;
   outcome.best_measured = r.measurement.performance;
@@ -635,11 +625,13 @@ json read_predefined_file(const std::string& path) {
   return core::read_json_file(path, "predefined controllers");
 }
 
-std::vector<adaptation::Parameters> read_controllers_file(const std::string& path) {
-  return controllers_of(read_predefined_file(path), path);
+std::vector<adaptation::Parameters> read_controllers_file(const platform::Platform& platform,
+                                                          const std::string& path) {
+  return controllers_of(platform, read_predefined_file(path), path);
 }
 
-std::vector<adaptation::Parameters> controllers_of(const json& file, const std::string& path) {
+std::vector<adaptation::Parameters> controllers_of(const platform::Platform& platform,
+                                                   const json& file, const std::string& path) {
   if (!file.is_object() || !file.contains("controllers") || !file["controllers"].is_array())
     throw core::InputError(
         fmt::format("{}: not a predefined-controllers file (no list 'controllers')", path));
@@ -650,25 +642,93 @@ std::vector<adaptation::Parameters> controllers_of(const json& file, const std::
           fmt::format("{}: an entry of 'controllers' has no 'controller'", path));
     list.push_back(entry["controller"]);
   }
-  return read_controller_list(list, path);
+  return read_controller_list(platform, list, path);
 }
+
+// The options each algorithm owns. A campaign may override the sizes (for smoke tests).
+const AlgorithmOption kPresetOption = {
+    "--preset",
+    "paper: the paper's set-up; quick: about a minute on two cores (self-modeling: its "
+    "computing only, not its 25 or 11 actions) [paper]",
+    true};
 
 const std::vector<Algorithm>& algorithms() {
   static const std::vector<Algorithm> table = {
-      {kAlgorithm, "T-Resilience", configure_t_resilience, t_resilience_trials, t_resilience_head,
-       t_resilience_tail, read_t_resilience, t_resilience_header, run_t_resilience},
-      {"local-search", "stochastic local search", configure_local_search, local_search_trials,
-       local_search_head, no_fields, read_local_search, local_search_header, run_local_search},
-      {"policy-gradient", "policy gradient (Kohl & Stone)", configure_policy_gradient,
-       policy_gradient_trials, policy_gradient_head, no_fields, read_policy_gradient,
-       policy_gradient_header, run_policy_gradient},
-      {"self-modeling", "self-modeling (Bongard)", configure_self_modeling, self_modeling_trials,
-       self_modeling_head, no_fields, read_self_modeling, self_modeling_header, run_self_modeling,
-       /*one_leg_actions=*/true},
-      {"reference", "reference gait", configure_reference, controllers_trials, controllers_head,
-       no_fields, read_controllers, reference_header, run_controllers},
-      {"predefined", "predefined controllers", configure_predefined, controllers_trials,
-       controllers_head, no_fields, read_controllers, predefined_header, run_controllers},
+      {.name = kAlgorithm,
+       .title = "T-Resilience",
+       .configure = configure_t_resilience,
+       .planned_trials = t_resilience_trials,
+       .config_head = t_resilience_head,
+       .config_tail = t_resilience_tail,
+       .read_config = read_t_resilience,
+       .header = t_resilience_header,
+       .run = run_t_resilience,
+       .options = {kPresetOption,
+                   {"--population", "population size (at least 4; overrides the preset)", false, 4,
+                    true},
+                   {"--generations", "generations (overrides the preset)", false, 1, true},
+                   {"--transfer-every",
+                    "a robot trial every this many generations, 1..generations (overrides the "
+                    "preset)",
+                    false, 1, true}}},
+      {.name = "local-search",
+       .title = "stochastic local search",
+       .configure = configure_local_search,
+       .planned_trials = local_search_trials,
+       .config_head = local_search_head,
+       .config_tail = no_fields,
+       .read_config = read_local_search,
+       .header = local_search_header,
+       .run = run_local_search,
+       .budget_variants = true,
+       .options = {{"--trials", "robot trials in all (overrides the budget)", false, 1, true}}},
+      {.name = "policy-gradient",
+       .title = "policy gradient (Kohl & Stone)",
+       .configure = configure_policy_gradient,
+       .planned_trials = policy_gradient_trials,
+       .config_head = policy_gradient_head,
+       .config_tail = no_fields,
+       .read_config = read_policy_gradient,
+       .header = policy_gradient_header,
+       .run = run_policy_gradient,
+       .budget_variants = true,
+       .options = {{"--iterations", "iterations (overrides the budget)", false, 1, true},
+                   {"--perturbations", "perturbations per iteration [15]", false, 1, true}}},
+      {.name = "self-modeling",
+       .title = "self-modeling (Bongard)",
+       .configure = configure_self_modeling,
+       .planned_trials = self_modeling_trials,
+       .config_head = self_modeling_head,
+       .config_tail = no_fields,
+       .read_config = read_self_modeling,
+       .header = self_modeling_header,
+       .run = run_self_modeling,
+       .one_leg_actions = true,
+       .budget_variants = true,
+       .options = {kPresetOption}},
+      {.name = "reference",
+       .title = "reference gait",
+       .configure = configure_reference,
+       .planned_trials = controllers_trials,
+       .config_head = controllers_head,
+       .config_tail = no_fields,
+       .read_config = read_controllers,
+       .header = reference_header,
+       .run = run_controllers,
+       .options = {}},
+      {.name = "predefined",
+       .title = "predefined controllers",
+       .configure = configure_predefined,
+       .planned_trials = controllers_trials,
+       .config_head = controllers_head,
+       .config_tail = no_fields,
+       .read_config = read_controllers,
+       .header = predefined_header,
+       .run = run_controllers,
+       .options = {{"--controllers",
+                    "the controllers file (tres predefined learn) [data/predefined-G.json, built "
+                    "in]",
+                    true}}},
   };
   return table;
 }
@@ -680,6 +740,12 @@ std::string algorithm_names() {
   return names;
 }
 
+bool has_budget_variants(const std::string& name) {
+  for (const Algorithm& a : algorithms())
+    if (name == a.name) return a.budget_variants;
+  return false;
+}
+
 const Algorithm& find_algorithm(const std::string& name) {
   for (const Algorithm& a : algorithms())
     if (name == a.name) return a;
@@ -687,27 +753,34 @@ const Algorithm& find_algorithm(const std::string& name) {
       fmt::format("--algorithm '{}' is not an algorithm: use one of {}", name, algorithm_names()));
 }
 
-void refuse_foreign_options(const AdaptOptions& o, const std::string& algorithm) {
-  struct Owned {
-    bool given;
-    const char* option;
-    const char* owner;
-  };
-  const Owned owned[] = {
-      // --preset also sizes self-modeling's computing (its robot budget stays the paper's).
-      {o.preset.has_value() && algorithm != "self-modeling", "--preset", kAlgorithm},
-      {o.population.has_value(), "--population", kAlgorithm},
-      {o.generations.has_value(), "--generations", kAlgorithm},
-      {o.transfer_every.has_value(), "--transfer-every", kAlgorithm},
-      {o.trials.has_value(), "--trials", "local-search"},
-      {o.iterations.has_value(), "--iterations", "policy-gradient"},
-      {o.perturbations.has_value(), "--perturbations", "policy-gradient"},
-      {o.controllers.has_value(), "--controllers", "predefined"},
-  };
-  for (const Owned& item : owned)
-    if (item.given && algorithm != item.owner)
-      throw core::InputError(fmt::format("{} applies to --algorithm {} only, not to {}",
-                                         item.option, item.owner, algorithm));
+std::vector<AlgorithmFlag> algorithm_flags() {
+  std::vector<AlgorithmFlag> flags;
+  for (const Algorithm& a : algorithms())
+    for (const AlgorithmOption& option : a.options) {
+      auto same = [&](const AlgorithmFlag& f) { return std::string(f.option.flag) == option.flag; };
+      auto found = std::find_if(flags.begin(), flags.end(), same);
+      if (found == flags.end()) found = flags.insert(flags.end(), {option, {}});
+      found->owners.push_back(a.name);
+    }
+  return flags;
 }
 
-}  // namespace tres::app
+void check_algorithm_options(const AdaptOptions& o, const std::string& algorithm) {
+  const std::vector<AlgorithmFlag> flags = algorithm_flags();
+  for (const auto& [flag, value] : o.algorithm_options) {
+    const auto f = std::find_if(flags.begin(), flags.end(), [&](const AlgorithmFlag& known) {
+      return flag == known.option.flag;
+    });
+    if (f == flags.end())
+      throw core::InputError(fmt::format("{} is not an option of any algorithm", flag));
+    if (std::find(f->owners.begin(), f->owners.end(), algorithm) == f->owners.end())
+      throw core::InputError(fmt::format("{} applies to --algorithm {} only, not to {}", flag,
+                                         fmt::join(f->owners, ", "), algorithm));
+    if (const long long* number = std::get_if<long long>(&value);
+        number && *number < f->option.minimum)
+      throw core::InputError(
+          fmt::format("{} must be at least {} (got {})", flag, f->option.minimum, *number));
+  }
+}
+
+}  // namespace tres::harness

@@ -15,14 +15,16 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/journal.hpp"
-#include "app/adapt.hpp"
-#include "app/run_directory.hpp"
+#include "core/field_reader.hpp"
+#include "harness/adapt.hpp"
+#include "harness/run_directory.hpp"
 
-namespace tres::app {
+namespace tres::harness {
 
 // What an adapter has to work with during a run.
 struct RunContext {
   const AdaptConfig& config;
+  const platform::Platform& platform;
   const std::filesystem::path& directory;
   adaptation::JournaledRobot& robot;  // the algorithm's only way to the robot
   // Its one-leg actions, journaled in actions.jsonl: for algorithms that ask for them
@@ -43,6 +45,8 @@ struct AlgorithmOutcome {
   double robot_time = 0;   // their durations' sum [s]
   nlohmann::ordered_json settings = nlohmann::ordered_json::object();
   nlohmann::ordered_json about_best = nlohmann::ordered_json::object();
+  std::optional<FinalChoice> final_choice;           // t-resilience
+  std::optional<std::vector<Candidate>> candidates;  // controllers tried, scored by the harness
   nlohmann::ordered_json details = nlohmann::ordered_json::object();
   std::vector<std::pair<std::string, std::string>> files;  // extra files: name, content
 };
@@ -57,29 +61,41 @@ struct Algorithm {
   // config.json: fields after "budget" (at least "params") and after "robot".
   nlohmann::ordered_json (*config_head)(const AdaptConfig&);
   nlohmann::ordered_json (*config_tail)(const AdaptConfig&);
-  void (*read_config)(const ConfigReader&, AdaptConfig&);  // the inverse of both
-  std::string (*header)(const AdaptConfig&);               // second line of the progress header
+  void (*read_config)(const core::FieldReader&, AdaptConfig&);  // the inverse of both
+  std::string (*header)(const AdaptConfig&);  // second line of the progress header
   AlgorithmOutcome (*run)(RunContext&);
   bool one_leg_actions = false;  // it asks the robot for one-leg actions (RunContext::actions)
+  bool budget_variants = false;  // --budget tests and time are two variants of it (Table 5)
+  std::vector<AlgorithmOption> options;  // the options it owns (its adapter reads them)
 };
 
 const std::vector<Algorithm>& algorithms();
 // core::InputError listing the known names when there is no such algorithm.
 const Algorithm& find_algorithm(const std::string& name);
 std::string algorithm_names();  // "t-resilience | local-search | ..."
+// Whether `algorithm` has two budget variants; false for unknown names.
+bool has_budget_variants(const std::string& algorithm);
 
-// The options that belong to one algorithm only: giving one with another algorithm is an
-// error naming both.
-void refuse_foreign_options(const AdaptOptions& options, const std::string& algorithm);
+// Every algorithm option once, with the algorithms that declare it (in table order).
+struct AlgorithmFlag {
+  AlgorithmOption option;
+  std::vector<std::string> owners;
+};
+std::vector<AlgorithmFlag> algorithm_flags();
 
-// The reference gait of the hexapod as parameters (appendix C).
-adaptation::Parameters reference_parameters();
-// Reads a predefined-controllers file (`tres predefined learn`), core::InputError naming it.
-std::vector<adaptation::Parameters> read_controllers_file(const std::string& path);
+// core::InputError for an algorithm option given with an algorithm that does not declare it
+// (naming the ones that do), or below its minimum.
+void check_algorithm_options(const AdaptOptions& options, const std::string& algorithm);
+
+// Reads a predefined-controllers file (`tres predefined learn`) of the platform's
+// controllers, core::InputError naming it.
+std::vector<adaptation::Parameters> read_controllers_file(const platform::Platform& platform,
+                                                          const std::string& path);
 // The JSON of a predefined-controllers file; InputError when there is no such file.
 nlohmann::json read_predefined_file(const std::string& path);
 // The same from a file already read; `path` names it in messages.
-std::vector<adaptation::Parameters> controllers_of(const nlohmann::json& file,
+std::vector<adaptation::Parameters> controllers_of(const platform::Platform& platform,
+                                                   const nlohmann::json& file,
                                                    const std::string& path);
 
-}  // namespace tres::app
+}  // namespace tres::harness

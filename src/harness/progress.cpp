@@ -1,4 +1,4 @@
-#include "app/progress.hpp"
+#include "harness/progress.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-namespace tres::app {
+namespace tres::harness {
 
 nlohmann::json optional_json(const std::optional<double>& value) {
   return value ? nlohmann::json(*value) : nlohmann::json();
@@ -45,4 +45,39 @@ adaptation::ActionMeasurement TimedRobot::act(std::size_t action, std::uint64_t 
   return timed([&] { return actions_->act(action, trial_id); });
 }
 
-}  // namespace tres::app
+SelfModelingPrinter::SelfModelingPrinter(const platform::OneLegActions& actions, std::FILE* out,
+                                         std::size_t journaled_actions)
+    : actions_(&actions), out_(out), journaled_actions_(journaled_actions) {}
+
+double SelfModelingPrinter::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void SelfModelingPrinter::on_action(const self_modeling::ActionRecord& a) {
+  const auto& o = a.measurement.orientation;
+  fmt::print(
+      out_, "action {:2} after generation {:4}: {:<14} disagreement {:.2e} rad^2 -> {}{}\n",
+      a.trial_id, a.generation, actions_->name(a.action), a.disagreement,
+      o ? fmt::format("roll {:+.4f} pitch {:+.4f} rad", o->roll, o->pitch) : a.measurement.failure,
+      a.trial_id <= journaled_actions_ ? "  (from journal)" : "");
+  std::fflush(out_);
+}
+
+void SelfModelingPrinter::on_model_generation(const self_modeling::ModelGenerationReport& r) {
+  if (r.generation % 80 != 0 && r.generation != r.generations) return;
+  fmt::print(out_,
+             "  model generation {}/{}: best error {:.3e} rad^2, {} predictions ({} simulated), "
+             "{:.0f} s\n",
+             r.generation, r.generations, r.best_error, r.predictions, r.simulated, elapsed());
+  std::fflush(out_);
+}
+
+void SelfModelingPrinter::on_controller_generation(
+    const self_modeling::ControllerGenerationReport& r) {
+  if (r.generation % 100 != 0 && r.generation != r.generations) return;
+  fmt::print(out_, "  controller generation {}/{}: best in model {:.3f} m, {:.0f} s\n",
+             r.generation, r.generations, r.best_self_performance, elapsed());
+  std::fflush(out_);
+}
+
+}  // namespace tres::harness

@@ -11,8 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/robot.hpp"
+#include "platform/platform.hpp"
+#include "self_modeling/self_modeling.hpp"
 
-namespace tres::app {
+namespace tres::harness {
 
 nlohmann::json optional_json(const std::optional<double>& value);
 
@@ -51,4 +53,23 @@ class TimedRobot final : public adaptation::Robot, public adaptation::ActionRobo
   double seconds_ = 0;
 };
 
-}  // namespace tres::app
+// Progress of a run as lines on `out`: every action, the model search once per action
+// period, the controller search every 100 generations, with the time since construction.
+class SelfModelingPrinter final : public self_modeling::Observer {
+ public:
+  // Actions 1..journaled_actions were replayed from actions.jsonl: marked "(from journal)".
+  SelfModelingPrinter(const platform::OneLegActions& actions, std::FILE* out = stdout,
+                      std::size_t journaled_actions = 0);
+  void on_action(const self_modeling::ActionRecord& a) override;
+  void on_model_generation(const self_modeling::ModelGenerationReport& r) override;
+  void on_controller_generation(const self_modeling::ControllerGenerationReport& r) override;
+
+ private:
+  double elapsed() const;
+  const platform::OneLegActions* actions_;
+  std::FILE* out_;
+  std::size_t journaled_actions_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace tres::harness

@@ -1,4 +1,4 @@
-#include "app/run_directory.hpp"
+#include "harness/run_directory.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 
 #include "core/clock.hpp"
 
-namespace tres::app {
+namespace tres::harness {
 namespace fs = std::filesystem;
 
 namespace {
@@ -115,4 +115,4 @@ fs::path create_run_directory(const std::optional<std::string>& out, const std::
   }
 }
 
-}  // namespace tres::app
+}  // namespace tres::harness

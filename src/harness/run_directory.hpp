@@ -1,12 +1,11 @@
 #pragma once
 // The run directory's files: written whole or not at all (write_atomically), regenerated files
 // committed once a resumed run is confirmed (DerivedFile), a new directory named after the
-// run, and a reader of config.json's dotted fields that names the file and the bad field.
+// run.
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
-#include <type_traits>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -14,7 +13,7 @@
 #include "adaptation/journal.hpp"
 #include "core/error.hpp"
 
-namespace tres::app {
+namespace tres::harness {
 
 // Writes `path` whole or not at all: a temporary file, synced, renamed over it; Ctrl-C waits
 // until it is done.
@@ -61,54 +60,4 @@ class DerivedFile {
   std::unique_ptr<adaptation::LineAppender> appender_;
 };
 
-// Reads dotted fields ("params.population") of a JSON object, naming the file and the field
-// when one is missing or of the wrong type.
-class ConfigReader {
- public:
-  ConfigReader(const nlohmann::json& root, std::string what)
-      : root_(root), what_(std::move(what)) {}
-
-  template <class T>
-  T get(const std::string& dotted) const {
-    const nlohmann::json* node = &root_;
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t dot = dotted.find('.', start);
-      const std::string key = dotted.substr(start, dot - start);
-      if (!node->is_object() || !node->contains(key)) throw bad(dotted, "missing");
-      node = &(*node)[key];
-      if (dot == std::string::npos) break;
-      start = dot + 1;
-    }
-    try {
-      if constexpr (std::is_same_v<T, nlohmann::json>) {
-        return *node;
-      } else if constexpr (std::is_same_v<T, std::string>) {
-        if (!node->is_string()) throw bad(dotted, "not a string");
-        return node->get<std::string>();
-      } else if constexpr (std::is_same_v<T, bool>) {
-        if (!node->is_boolean()) throw bad(dotted, "not true or false");
-        return node->get<bool>();
-      } else if constexpr (std::is_integral_v<T>) {
-        if (std::is_unsigned_v<T> ? !node->is_number_unsigned() : !node->is_number_integer())
-          throw bad(dotted,
-                    std::is_unsigned_v<T> ? "not a whole number >= 0" : "not a whole number");
-        return node->get<T>();
-      } else {
-        if (!node->is_number()) throw bad(dotted, "not a number");
-        return node->get<T>();
-      }
-    } catch (const nlohmann::json::exception& e) {
-      throw bad(dotted, e.what());
-    }
-  }
-
- private:
-  core::InputError bad(const std::string& field, const std::string& why) const {
-    return core::InputError(fmt::format("{}: field '{}' is {}", what_, field, why));
-  }
-  const nlohmann::json& root_;
-  std::string what_;
-};
-
-}  // namespace tres::app
+}  // namespace tres::harness

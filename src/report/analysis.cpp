@@ -1,4 +1,4 @@
-#include "app/report/analysis.hpp"
+#include "report/analysis.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "stats/rank_tests.hpp"
 
-namespace tres::app::report {
+namespace tres::report {
 namespace {
 
 // The paper's column order of Tables 3 and 6.
@@ -345,4 +345,4 @@ Analysis analyze(const Campaign& campaign) {
   return a;
 }
 
-}  // namespace tres::app::report
+}  // namespace tres::report

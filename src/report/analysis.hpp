@@ -9,10 +9,10 @@
 #include <utility>
 #include <vector>
 
-#include "app/report/campaign.hpp"
+#include "report/campaign.hpp"
 #include "stats/descriptive.hpp"
 
-namespace tres::app::report {
+namespace tres::report {
 
 inline const Variant kTResilience{"t-resilience", std::nullopt};
 inline const Variant kReferenceGait{"reference", std::nullopt};
@@ -126,4 +126,4 @@ struct Analysis {
 
 Analysis analyze(const Campaign& campaign);
 
-}  // namespace tres::app::report
+}  // namespace tres::report

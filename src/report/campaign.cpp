@@ -1,4 +1,4 @@
-#include "app/report/campaign.hpp"
+#include "report/campaign.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -9,22 +9,23 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/campaign.hpp"
-#include "app/report/analysis.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
-#include "hexapod/damage.hpp"
+#include "harness/adapt_algorithms.hpp"
+#include "harness/run_format.hpp"
+#include "platforms/platforms.hpp"
+#include "report/analysis.hpp"
 
-namespace tres::app::report {
+namespace tres::report {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr const char* kConfigFile = "config.json";
-constexpr const char* kResultFile = "result.json";
-constexpr const char* kParetoFile = "pareto.json";
-constexpr const char* kGroundTruthFile = "ground_truth.json";
+using harness::kConfigFile;
+using harness::kGroundTruthFile;
+using harness::kParetoFile;
+using harness::kResultFile;
 
 bool is_run_directory(const fs::path& directory) {
   std::error_code ec;
@@ -50,108 +51,77 @@ std::vector<fs::path> find_run_directories(const fs::path& root) {
   return found;
 }
 
-// A number, or nothing for null or an absent field.
-std::optional<double> optional_number(const json& object, const char* field) {
-  if (!object.contains(field) || object.at(field).is_null()) return std::nullopt;
-  return object.at(field).get<double>();
+std::vector<Pose> poses_of(const std::optional<std::vector<platform::Pose>>& trajectory) {
+  return trajectory ? *trajectory : std::vector<Pose>{};
 }
 
-std::vector<Pose> read_trajectory(const json& side) {
-  std::vector<Pose> poses;
-  if (!side.contains("trajectory")) return poses;
-  for (const json& pose : side.at("trajectory"))
-    poses.push_back({pose.at(0).get<double>(), pose.at(1).get<double>(), pose.at(2).get<double>()});
-  return poses;
-}
-
-GroundTruthRecord read_ground_truth(const fs::path& file) {
-  const json truth = core::read_json_file(file.string(), "ground truth");
-  GroundTruthRecord record;
-  if (truth.contains("chosen")) {
-    record.chosen_distance = optional_number(truth.at("chosen"), "true_displacement");
-    record.chosen_trajectory = read_trajectory(truth.at("chosen"));
-  }
-  if (truth.contains("reference")) {
-    record.reference_distance = optional_number(truth.at("reference"), "true_displacement");
-    record.reference_trajectory = read_trajectory(truth.at("reference"));
-  }
-  return record;
-}
-
-std::vector<ParetoPoint> read_pareto(const fs::path& file) {
-  std::vector<ParetoPoint> front;
-  for (const json& point : core::read_json_file(file.string(), "Pareto front"))
-    front.push_back({point.at("self_performance").get<double>(),
-                     point.at("predicted_discrepancy").get<double>()});
-  return front;
-}
-
-std::vector<Candidate> read_candidates(const json& result) {
-  std::vector<Candidate> candidates;
-  if (!result.contains("candidates")) return candidates;
-  for (const json& c : result.at("candidates"))
-    candidates.push_back(
-        {c.value("controller", std::vector<double>{}), optional_number(c, "measured_displacement"),
-         optional_number(c, "true_displacement"), optional_number(c, "learned_true_displacement")});
-  return candidates;
-}
-
-void read_config(const json& config, RunRecord& run) {
-  run.preset = config.value("preset", std::string{});
-  run.group = case_group(config.value("damage_given", std::string{}), run.damage);
-  if (config.contains("params")) {
-    run.transferable_threshold = optional_number(config.at("params"), "transferable_threshold");
-    run.settings = config.at("params").dump();
-  }
+GroundTruthRecord ground_truth_of(const harness::GroundTruthRecord& truth) {
+  return {truth.chosen.true_displacement, truth.reference.true_displacement,
+          poses_of(truth.chosen.trajectory), poses_of(truth.reference.trajectory)};
 }
 
 RunRecord read_run(const fs::path& directory) {
-  const json result = core::read_json_file((directory / kResultFile).string(), "run result");
+  const harness::RunResult result = harness::read_result(directory);
   RunRecord run;
   run.directory = directory;
-  run.variant.algorithm = result.at("algorithm").get<std::string>();
+  run.variant.algorithm = result.algorithm;
   // tres adapt records a budget for every run; it names a variant only where there are two.
-  if (has_budget_variants(run.variant.algorithm) && result.contains("budget") &&
-      !result.at("budget").is_null())
-    run.variant.budget = result.at("budget").get<std::string>();
-  run.damage = result.at("damage").get<std::string>();
-  run.seed = result.at("seed").get<std::uint64_t>();
-  run.trials = result.at("trials").get<int>();
-  run.robot_time_s = result.at("robot_time_s").get<double>();
-  run.compute_time_s = result.at("compute_time_s").get<double>();
-  run.wall_time_s = result.value("wall_time_s", 0.0);
-  run.measured = optional_number(result, "measured_displacement");
-  run.true_distance = optional_number(result, "true_displacement");
-  run.reference_distance = optional_number(result, "reference_true_displacement");
-  if (result.contains("final_choice")) {
-    const json& choice = result.at("final_choice");
-    const auto discrepancy = optional_number(choice, "predicted_discrepancy");
-    if (discrepancy && choice.contains("self_performance"))
-      run.final_choice = ParetoPoint{choice.at("self_performance").get<double>(), *discrepancy};
+  if (harness::has_budget_variants(run.variant.algorithm)) run.variant.budget = result.budget;
+  run.damage = result.damage;
+  run.seed = result.seed;
+  run.trials = static_cast<int>(result.trials);
+  run.robot_time_s = result.robot_time_s;
+  run.compute_time_s = result.compute_time_s;
+  run.wall_time_s = result.wall_time_s;
+  run.measured = result.measured_displacement;
+  run.true_distance = result.true_displacement;
+  run.reference_distance = result.reference_true_displacement;
+  if (result.final_choice && result.final_choice->predicted_discrepancy)
+    run.final_choice = ParetoPoint{result.final_choice->self_performance,
+                                   *result.final_choice->predicted_discrepancy};
+  if (result.candidates)
+    for (const harness::Candidate& c : *result.candidates)
+      run.candidates.push_back({c.controller, c.measured_displacement, c.true_displacement,
+                                c.learned_true_displacement});
+  const platform::Platform* platform = &platforms::find(platforms::kDefaultPlatform);
+  std::string damage_given;
+  if (fs::exists(directory / kConfigFile)) {
+    const harness::RunLabels labels = harness::read_labels(directory);
+    platform = &platforms::find(labels.platform);
+    damage_given = labels.damage_given;
+    run.preset = labels.preset;
+    if (labels.params) {
+      if (labels.params->contains("transferable_threshold") &&
+          labels.params->at("transferable_threshold").is_number())
+        run.transferable_threshold = labels.params->at("transferable_threshold").get<double>();
+      run.settings = labels.params->dump();
+    }
   }
-  run.candidates = read_candidates(result);
-  run.group = case_group("", run.damage);
-  if (fs::exists(directory / kConfigFile))
-    read_config(core::read_json_file((directory / kConfigFile).string(), "run configuration"), run);
-  if (run.preset.empty()) run.preset = result.value("preset", std::string{});
-  if (fs::exists(directory / kParetoFile)) run.pareto = read_pareto(directory / kParetoFile);
+  run.group = case_group(*platform, damage_given, run.damage);
+  if (run.preset.empty() && result.settings.contains("preset"))
+    run.preset = result.settings.at("preset").get<std::string>();
+  if (fs::exists(directory / kParetoFile))
+    for (const harness::ParetoPoint& p : harness::read_pareto(directory)) {
+      if (!p.predicted_discrepancy)
+        throw core::InputError(fmt::format("{}: a point of the front has no predicted discrepancy",
+                                           (directory / kParetoFile).string()));
+      run.pareto.push_back({p.self_performance, *p.predicted_discrepancy});
+    }
   if (fs::exists(directory / kGroundTruthFile))
-    run.ground_truth = read_ground_truth(directory / kGroundTruthFile);
+    run.ground_truth = ground_truth_of(harness::read_ground_truth(directory));
   return run;
 }
 
 int group_rank(const std::string& group) {
-  return group.size() == 1 && std::strchr(hexapod::kNamedCases, group[0]) != nullptr ? 0 : 1;
+  return platforms::find_case(group) ? 0 : 1;
 }
 
 }  // namespace
 
-std::string case_group(const std::string& damage_given, const std::string& damage) {
-  for (const char* name = hexapod::kNamedCases; *name != '\0'; ++name) {
-    const std::string letter(1, *name);
-    if (damage_given == letter) return letter;
-    if (damage == hexapod::to_string(hexapod::named_damage(*name))) return letter;
-  }
+std::string case_group(const platform::Platform& platform, const std::string& damage_given,
+                       const std::string& damage) {
+  for (const platform::NamedCase& c : platform.named_cases())
+    if (damage_given == c.name || damage == c.damage.text) return c.name;
   return damage;
 }
 
@@ -234,4 +204,4 @@ std::string shown_path(const Campaign& campaign, const fs::path& directory) {
   return fs::relative(directory, campaign.roots.front()).string();
 }
 
-}  // namespace tres::app::report
+}  // namespace tres::report

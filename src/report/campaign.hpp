@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-namespace tres::app::report {
+#include "platform/platform.hpp"
 
-// One trajectory pose at the end of a 30 ms control step, relative to the start (m, m, rad).
-struct Pose {
-  double x = 0, y = 0, yaw = 0;
-};
+namespace tres::report {
+
+// One trajectory pose at the end of a control step, relative to the start (m, m, rad).
+using Pose = platform::Pose;
 
 // ground_truth.json: what the harness measured after the run (optional file).
 struct GroundTruthRecord {
@@ -83,11 +83,13 @@ Campaign read_campaign(const std::vector<std::filesystem::path>& roots);
 // found (root included) when there are several.
 std::string shown_path(const Campaign& campaign, const std::filesystem::path& directory);
 
-// "A".."G" when `damage_given` is a case letter or `damage` is a named case's canonical text;
-// otherwise `damage` itself.
-std::string case_group(const std::string& damage_given, const std::string& damage);
+// The platform's named case ("A".."G" for the hexapod) when `damage_given` names it or `damage`
+// is its canonical text; otherwise `damage` itself.
+std::string case_group(const platform::Platform& platform, const std::string& damage_given,
+                       const std::string& damage);
 
-// Groups in report order: the paper's cases A..G first, then other damages alphabetically.
+// Groups in report order: named cases first (the hexapod's A..G), then other damages
+// alphabetically.
 bool group_before(const std::string& a, const std::string& b);
 
-}  // namespace tres::app::report
+}  // namespace tres::report

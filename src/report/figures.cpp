@@ -12,13 +12,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/report/figures_script.hpp"
-#include "app/report/report.hpp"
-#include "app/run_directory.hpp"
+#include "harness/run_directory.hpp"
+#include "report/figures_script.hpp"
+#include "report/report.hpp"
 
 extern char** environ;
 
-namespace tres::app::report {
+namespace tres::report {
+
+using harness::write_atomically;
 namespace {
 
 namespace fs = std::filesystem;
@@ -203,4 +205,4 @@ std::optional<std::string> draw_figures(const std::string& python, const fs::pat
   return missing;
 }
 
-}  // namespace tres::app::report
+}  // namespace tres::report

@@ -7,11 +7,11 @@
 
 #include <fmt/format.h>
 
-#include "app/report/paper_values.hpp"
-#include "app/report/report.hpp"
-#include "app/report/text.hpp"
+#include "report/paper_values.hpp"
+#include "report/report.hpp"
+#include "report/text.hpp"
 
-namespace tres::app::report {
+namespace tres::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -449,4 +449,4 @@ std::string markdown(const Campaign& campaign, const Analysis& a,
          table6(a) + signed_rank(a) + pareto(figures) + skipped(campaign);
 }
 
-}  // namespace tres::app::report
+}  // namespace tres::report

@@ -1,12 +1,12 @@
-#include "app/report/paper_values.hpp"
+#include "report/paper_values.hpp"
 
 #include <array>
 #include <limits>
 #include <map>
 
-#include "app/report/analysis.hpp"
+#include "report/analysis.hpp"
 
-namespace tres::app::report::paper {
+namespace tres::report::paper {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -129,4 +129,4 @@ std::optional<double> robot_share_percent(const Variant& v) {
   return row->second;
 }
 
-}  // namespace tres::app::report::paper
+}  // namespace tres::report::paper

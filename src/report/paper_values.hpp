@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "app/report/campaign.hpp"
+#include "report/campaign.hpp"
 
-namespace tres::app::report::paper {
+namespace tres::report::paper {
 
 // Table 2: the reference gait, CODA (ground truth) and SLAM (on-board estimate), cases A-F.
 std::optional<double> reference_true(const std::string& group);
@@ -42,4 +42,4 @@ inline constexpr double kPTResilienceVsPredefined = 0.063;
 // Section 5.2: T-Resilience beats the reference gait in cases B-F, signed-rank p = 0.0625.
 inline constexpr double kSignedRankP = 0.0625;
 
-}  // namespace tres::app::report::paper
+}  // namespace tres::report::paper

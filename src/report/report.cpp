@@ -1,27 +1,22 @@
-#include "app/report/report.hpp"
+#include "report/report.hpp"
 
 #include <map>
 
 #include <fmt/format.h>
 
-#include "app/run_directory.hpp"
 #include "core/error.hpp"
+#include "harness/run_directory.hpp"
+#include "platforms/platforms.hpp"
 
-namespace tres::app::report {
+namespace tres::report {
+
+using harness::write_atomically;
 
 namespace fs = std::filesystem;
 
 std::string group_title(const std::string& group) {
-  static const std::map<std::string, std::string> titles = {
-      {"A", "Undamaged robot (case A)"},
-      {"B", "Middle left leg not powered (case B)"},
-      {"C", "Front right leg shortened by half (case C)"},
-      {"D", "Hind right leg lost (case D)"},
-      {"E", "Middle right leg lost (case E)"},
-      {"F", "Middle right and front left legs lost (case F)"},
-      {"G", "Middle legs blocked (case G)"}};
-  const auto title = titles.find(group);
-  return title == titles.end() ? group : title->second;
+  const platform::NamedCase* named = platforms::find_case(group);
+  return named ? named->title : group;
 }
 
 ReportOutcome write_report(const ReportOptions& options) {
@@ -46,4 +41,4 @@ ReportOutcome write_report(const ReportOptions& options) {
   return outcome;
 }
 
-}  // namespace tres::app::report
+}  // namespace tres::report

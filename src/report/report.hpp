@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "app/report/analysis.hpp"
-#include "app/report/campaign.hpp"
+#include "report/analysis.hpp"
+#include "report/campaign.hpp"
 
-namespace tres::app::report {
+namespace tres::report {
 
 inline constexpr const char* kDefaultPython = "/usr/bin/python3";  // Debian's, with matplotlib
 
@@ -62,4 +62,4 @@ std::string markdown(const Campaign& campaign, const Analysis& a,
 // The paper's title for a group ("Middle left leg not powered (case B)"), or the damage.
 std::string group_title(const std::string& group);
 
-}  // namespace tres::app::report
+}  // namespace tres::report

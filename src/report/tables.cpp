@@ -4,12 +4,14 @@
 #include <string>
 #include <vector>
 
-#include "app/report/paper_values.hpp"
-#include "app/report/report.hpp"
-#include "app/report/text.hpp"
-#include "app/run_directory.hpp"
+#include "harness/run_directory.hpp"
+#include "report/paper_values.hpp"
+#include "report/report.hpp"
+#include "report/text.hpp"
 
-namespace tres::app::report {
+namespace tres::report {
+
+using harness::write_atomically;
 namespace {
 
 namespace fs = std::filesystem;
@@ -164,4 +166,4 @@ std::vector<fs::path> write_tables(const Campaign& campaign, const Analysis& a,
   return written;
 }
 
-}  // namespace tres::app::report
+}  // namespace tres::report

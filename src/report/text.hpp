@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-namespace tres::app::report {
+namespace tres::report {
 
 // A cell nobody ran: never written as 0.
 inline constexpr const char* kMissing = "—";
@@ -78,4 +78,4 @@ inline std::string markdown_table(const std::vector<std::string>& header,
   return text;
 }
 
-}  // namespace tres::app::report
+}  // namespace tres::report

@@ -1,4 +1,4 @@
-#include "app/hexapod_bindings.hpp"
+#include "hexapod/platform/bindings.hpp"
 
 #include <algorithm>
 #include <variant>
@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 
-namespace tres::app {
+namespace tres::hexapod {
 
 hexapod::Controller to_controller(std::span<const double> parameters) {
   if (parameters.size() != hexapod::kControllerParameters)
@@ -41,4 +41,4 @@ adaptation::Measurement HexapodRobot::trial(std::span<const double> parameters,
   return {reading.displacement, std::move(reading.lost_reason), reading.duration};
 }
 
-}  // namespace tres::app
+}  // namespace tres::hexapod

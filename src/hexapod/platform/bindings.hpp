@@ -13,7 +13,7 @@
 #include "hexapod/rollout.hpp"
 #include "hexapod/simulated_robot.hpp"
 
-namespace tres::app {
+namespace tres::hexapod {
 
 // Exactly 24 parameters in [0, 1] as a controller; throws core::InputError otherwise.
 hexapod::Controller to_controller(std::span<const double> parameters);
@@ -45,4 +45,4 @@ class HexapodRobot final : public adaptation::Robot {
   hexapod::SimulatedRobot* robot_;
 };
 
-}  // namespace tres::app
+}  // namespace tres::hexapod

@@ -1,4 +1,4 @@
-#include "app/controller_source.hpp"
+#include "hexapod/platform/controller_source.hpp"
 
 #include <charconv>
 
@@ -8,7 +8,7 @@
 #include "core/error.hpp"
 #include "core/parse.hpp"
 
-namespace tres::app {
+namespace tres::hexapod {
 namespace {
 
 using core::InputError;
@@ -50,4 +50,4 @@ hexapod::Controller load_controller(const std::string& source) {
   throw InputError(fmt::format("unknown controller '{}'; allowed: {}", source, kControllerHelp));
 }
 
-}  // namespace tres::app
+}  // namespace tres::hexapod

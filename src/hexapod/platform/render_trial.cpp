@@ -1,16 +1,14 @@
-#include "app/render_trial.hpp"
+#include "hexapod/platform/render_trial.hpp"
 
 #include <stdexcept>
 #include <variant>
 
 #include <fmt/format.h>
 
-#include "app/hexapod_bindings.hpp"
 #include "hexapod/mujoco_self_model.hpp"
+#include "hexapod/platform/bindings.hpp"
 
-namespace tres::app {
-
-using namespace tres::hexapod;
+namespace tres::hexapod {
 
 render::TrialPanel record_trial(Engine engine, const Controller& controller, const Damage& damage,
                                 const render::VideoSettings& settings, const OdeSettings& physics) {
@@ -45,18 +43,4 @@ std::vector<std::filesystem::path> render_comparison(const std::filesystem::path
   return written;
 }
 
-void render_adapt_result(const AdaptOutcome& outcome, const AdaptConfig& config,
-                         std::FILE* progress) {
-  const auto parameters = outcome.result.at("controller").get<std::vector<double>>();
-  try {
-    const auto files = render_comparison(outcome.directory, config.damage, config.physics,
-                                         to_controller(parameters));
-    if (progress)
-      for (const auto& file : files) fmt::print(progress, "drawn: {}\n", file.string());
-  } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("the run is finished ({}), but drawing it failed: {}",
-                                         (outcome.directory / "result.json").string(), e.what()));
-  }
-}
-
-}  // namespace tres::app
+}  // namespace tres::hexapod

@@ -6,13 +6,12 @@
 #include <filesystem>
 #include <string>
 
-#include "app/adapt.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/ode_robot.hpp"
 #include "render/trial_video.hpp"
 
-namespace tres::app {
+namespace tres::hexapod {
 
 enum class Engine { self_model, robot };
 
@@ -33,10 +32,4 @@ std::vector<std::filesystem::path> render_comparison(const std::filesystem::path
                                                      const hexapod::Controller& chosen,
                                                      const render::VideoSettings& settings = {});
 
-// The hook of `tres adapt --render`: render_comparison of the run's result (result.json's
-// "controller") on its damaged robot; says what it wrote on `progress` (when not null).
-// Throws std::runtime_error saying that the run itself is finished when drawing fails.
-void render_adapt_result(const AdaptOutcome& outcome, const AdaptConfig& config,
-                         std::FILE* progress);
-
-}  // namespace tres::app
+}  // namespace tres::hexapod

@@ -1,6 +1,6 @@
-#include "app/rollout_json.hpp"
+#include "hexapod/platform/rollout_json.hpp"
 
-namespace tres::app {
+namespace tres::hexapod {
 
 nlohmann::json contacts_json(const hexapod::ContactMatrix& contacts) {
   nlohmann::json legs = nlohmann::json::array();
@@ -14,4 +14,4 @@ nlohmann::json trajectory_json(const hexapod::Rollout& rollout) {
   return poses;
 }
 
-}  // namespace tres::app
+}  // namespace tres::hexapod

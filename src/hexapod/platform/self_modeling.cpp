@@ -1,13 +1,13 @@
-#include "app/self_modeling_bindings.hpp"
+#include "hexapod/platform/self_modeling.hpp"
 
 #include <variant>
 
 #include <fmt/format.h>
 
-#include "app/hexapod_bindings.hpp"
 #include "core/error.hpp"
+#include "hexapod/platform/bindings.hpp"
 
-namespace tres::app {
+namespace tres::hexapod {
 namespace {
 
 // A chosen candidate as the controller optimization's self-model: F_self and foot contacts,
@@ -28,40 +28,6 @@ class CandidateSelfModel final : public adaptation::SelfModel {
 };
 
 }  // namespace
-
-SelfModelingPrinter::SelfModelingPrinter(std::FILE* out, std::size_t journaled_actions)
-    : out_(out), journaled_actions_(journaled_actions) {}
-
-double SelfModelingPrinter::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-}
-
-void SelfModelingPrinter::on_action(const self_modeling::ActionRecord& a) {
-  const auto& o = a.measurement.orientation;
-  fmt::print(
-      out_, "action {:2} after generation {:4}: {:<14} disagreement {:.2e} rad^2 -> {}{}\n",
-      a.trial_id, a.generation, hexapod::action_name(static_cast<int>(a.action)), a.disagreement,
-      o ? fmt::format("roll {:+.4f} pitch {:+.4f} rad", o->roll, o->pitch) : a.measurement.failure,
-      a.trial_id <= journaled_actions_ ? "  (from journal)" : "");
-  std::fflush(out_);
-}
-
-void SelfModelingPrinter::on_model_generation(const self_modeling::ModelGenerationReport& r) {
-  if (r.generation % 80 != 0 && r.generation != r.generations) return;
-  fmt::print(out_,
-             "  model generation {}/{}: best error {:.3e} rad^2, {} predictions ({} simulated), "
-             "{:.0f} s\n",
-             r.generation, r.generations, r.best_error, r.predictions, r.simulated, elapsed());
-  std::fflush(out_);
-}
-
-void SelfModelingPrinter::on_controller_generation(
-    const self_modeling::ControllerGenerationReport& r) {
-  if (r.generation % 100 != 0 && r.generation != r.generations) return;
-  fmt::print(out_, "  controller generation {}/{}: best in model {:.3f} m, {:.0f} s\n",
-             r.generation, r.generations, r.best_self_performance, elapsed());
-  std::fflush(out_);
-}
 
 std::vector<int> HexapodModelFamily::gene_levels() const {
   return hexapod::candidate_gene_levels();
@@ -117,4 +83,4 @@ self_modeling::Result run_self_modeling(const SelfModelingSettings& settings, st
   return self_modeling::run(settings.params, family, action_robot, gait_robot, seed, observer);
 }
 
-}  // namespace tres::app
+}  // namespace tres::hexapod

@@ -2,9 +2,7 @@
 // The hexapod as Bongard's self-modeling sees it: the candidate MuJoCo models of appendix
 // D.3 as a self_modeling::ModelFamily, the simulated robot's one-leg actions and
 // accelerometer as an adaptation::ActionRobot, and the one entry point the harness calls.
-#include <chrono>
 #include <cstdint>
-#include <cstdio>
 #include <memory>
 #include <optional>
 #include <span>
@@ -15,7 +13,7 @@
 #include "hexapod/simulated_robot.hpp"
 #include "self_modeling/self_modeling.hpp"
 
-namespace tres::app {
+namespace tres::hexapod {
 
 class HexapodModelFamily final : public self_modeling::ModelFamily {
  public:
@@ -57,30 +55,13 @@ struct SelfModelingSettings {
 // The paper's settings for the budget (`tests`: 25 actions, `time`: 11).
 SelfModelingSettings self_modeling_settings(self_modeling::Budget budget);
 
-// Progress of a run as lines on `out`: every action, the model search once per action
-// period, the controller search every 100 generations, with the time since construction.
-class SelfModelingPrinter final : public self_modeling::Observer {
- public:
-  // Actions 1..journaled_actions were replayed from actions.jsonl: marked "(from journal)".
-  explicit SelfModelingPrinter(std::FILE* out = stdout, std::size_t journaled_actions = 0);
-  void on_action(const self_modeling::ActionRecord& a) override;
-  void on_model_generation(const self_modeling::ModelGenerationReport& r) override;
-  void on_controller_generation(const self_modeling::ControllerGenerationReport& r) override;
-
- private:
-  double elapsed() const;
-  std::FILE* out_;
-  std::size_t journaled_actions_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
-// The harness's entry: Algorithm 4 with the hexapod's candidate models. `action_robot` does
-// the one-leg actions (trial ids 1..actions), `gait_robot` the final controller trial
-// (trial id actions + 1); both must be the same damaged robot. The seed fixes the run
+// Algorithm 4 with the hexapod's candidate models (for `tres self-modeling` and tests).
+// `action_robot` does the one-leg actions (trial ids 1..actions), `gait_robot` the final controller
+// trial (trial id actions + 1); both must be the same damaged robot. The seed fixes the run
 // whatever the number of threads.
 self_modeling::Result run_self_modeling(const SelfModelingSettings& settings, std::uint64_t seed,
                                         adaptation::Robot& gait_robot,
                                         adaptation::ActionRobot& action_robot,
                                         self_modeling::Observer* observer = nullptr);
 
-}  // namespace tres::app
+}  // namespace tres::hexapod

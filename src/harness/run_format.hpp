@@ -1,0 +1,116 @@
+#pragma once
+// The run directory of `tres adapt` (README, "tres adapt"), file by file, as C++ types with one
+// writer and one reader each: the harness writes them, `tres report`, `tres summarize` and
+// `tres campaign` read them. config.json is AdaptConfig's (adapt.hpp: config_json and
+// config_from_json); trials.jsonl and actions.jsonl are the journals (src/adaptation). Readers
+// take directories of format 1 (before platforms) and 2, and name the file and the field of
+// anything they cannot use.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "adaptation/robot.hpp"
+#include "platform/platform.hpp"
+
+namespace tres::harness {
+
+inline constexpr const char* kConfigFile = "config.json";
+inline constexpr const char* kTrialsFile = "trials.jsonl";
+inline constexpr const char* kActionsFile = "actions.jsonl";
+inline constexpr const char* kResultFile = "result.json";
+inline constexpr const char* kGroundTruthFile = "ground_truth.json";
+inline constexpr const char* kParetoFile = "pareto.json";
+inline constexpr const char* kTransfersFile = "transfers.jsonl";
+inline constexpr const char* kGenerationsFile = "generations.csv";
+inline constexpr const char* kRequestLogFile = "robot-requests.jsonl";
+
+// T-Resilience's final choice (trial 26): the best transferable controller of the front.
+struct FinalChoice {
+  std::uint64_t trial_id = 0;
+  adaptation::Parameters controller;
+  double self_performance = 0;
+  std::optional<double> predicted_discrepancy;
+  std::optional<double> measured_displacement;
+};
+
+// One controller a predefined run tried, with its ground truth (harness only).
+struct Candidate {
+  std::uint64_t trial_id = 0;
+  adaptation::Parameters controller;
+  std::optional<double> measured_displacement;
+  std::string lost_reason;
+  // Ground truth, when the harness could score it (a simulated robot): on the damaged robot,
+  // and on the robot the controllers were learned for when their file says which.
+  bool scored = false, scored_where_learned = false;
+  std::optional<double> true_displacement, learned_true_displacement;  // empty: diverged
+};
+
+// result.json: what a finished run found. Fields in the file's order.
+struct RunResult {
+  std::string algorithm;
+  std::string damage;  // canonical
+  std::uint64_t seed = 0;
+  std::optional<std::string> budget;  // absent in runs before --budget
+  nlohmann::ordered_json settings = nlohmann::ordered_json::object();  // e.g. preset, sizes
+  std::size_t trials = 0, planned_trials = 0;
+  double robot_time_s = 0;
+  adaptation::Parameters controller;
+  std::uint64_t best_trial = 0;
+  nlohmann::ordered_json about_best = nlohmann::ordered_json::object();  // e.g. self_performance
+  std::optional<double> measured_displacement;  // on-board estimate; empty when all were lost
+  std::optional<double> true_displacement;      // ground truth; empty for a real robot
+  std::optional<double> reference_true_displacement;
+  std::optional<FinalChoice> final_choice;                            // t-resilience
+  std::optional<std::vector<Candidate>> candidates;                   // predefined
+  nlohmann::ordered_json details = nlohmann::ordered_json::object();  // the algorithm's own
+  std::string tres_version;
+  double compute_time_s = 0, wall_time_s = 0;
+  std::string finished;  // UTC time stamp
+};
+nlohmann::ordered_json result_json(const RunResult& result);
+// core::InputError naming `what` (the file) and the field.
+RunResult result_from_json(const nlohmann::ordered_json& json, const std::string& what);
+RunResult read_result(const std::filesystem::path& directory);
+
+// The fields of result.json that depend on timing: all others are the same for the same
+// configuration, whatever the threads and however often the run was interrupted.
+inline constexpr const char* kTimingFields[] = {"compute_time_s", "wall_time_s", "finished"};
+
+// ground_truth.json: what motion capture saw of the chosen controller and of the reference
+// controller on the damaged robot (the report's Fig. 9). Written by the harness only.
+struct TrueTrialRecord {
+  std::optional<double> true_displacement;                // empty when the physics diverged
+  std::optional<std::vector<platform::Pose>> trajectory;  // empty when diverged
+};
+struct GroundTruthRecord {
+  TrueTrialRecord chosen, reference;
+};
+nlohmann::ordered_json ground_truth_json(const GroundTruthRecord& truth);
+GroundTruthRecord read_ground_truth(const std::filesystem::path& directory);
+
+// pareto.json: T-Resilience's final front (performance in the self-model, predicted
+// discrepancy).
+struct ParetoPoint {
+  adaptation::Parameters controller;
+  double self_performance = 0;
+  std::optional<double> predicted_discrepancy;
+};
+nlohmann::ordered_json pareto_json(const std::vector<ParetoPoint>& front);
+std::vector<ParetoPoint> read_pareto(const std::filesystem::path& directory);
+
+// What a reader of results needs of config.json, read leniently (a run of any format, and
+// runs of other programs' versions): the platform, the damage as given, the preset and the
+// algorithm's parameters.
+struct RunLabels {
+  std::string platform;  // "hexapod" for format 1
+  std::string damage_given;
+  std::string preset;  // empty when not said
+  std::optional<nlohmann::json> params;
+};
+RunLabels read_labels(const std::filesystem::path& directory);
+
+}  // namespace tres::harness

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""The layering of src/ (README, "Where things are"): every room may include only the rooms
+listed for it here, so dependencies point down. Fails naming each include that points up or
+sideways, and each folder under src/ that is not a room."""
+import pathlib
+import re
+import sys
+
+# room -> the rooms it may include (besides itself). Generic libraries know no robot;
+# platforms know no algorithm; the program's rooms sit on top.
+ALLOWED = {
+    "core": [],
+    "stats": ["core"],
+    "optimizer": ["core"],
+    "regression": ["core"],
+    "adaptation": ["core"],
+    "resilience": ["core", "optimizer", "regression", "adaptation"],
+    "baselines": ["core", "adaptation"],
+    "self_modeling": ["core", "optimizer", "adaptation"],
+    "protocol": ["core", "adaptation"],
+    "platform": ["core", "adaptation", "self_modeling"],
+    "hexapod": ["core"],
+    "render": ["core", "hexapod"],
+    "hexapod/platform": ["core", "adaptation", "self_modeling", "platform", "hexapod", "render"],
+    "harness": ["core", "stats", "optimizer", "regression", "adaptation", "resilience",
+                "baselines", "self_modeling", "protocol", "platform", "platforms"],
+    "platforms": ["core", "platform", "hexapod/platform"],
+    "experiments": ["core", "stats", "regression", "adaptation", "baselines", "resilience",
+                    "platform", "platforms", "harness"],
+    "report": ["core", "stats", "platform", "platforms", "harness"],
+    "cli": ["core", "stats", "adaptation", "protocol", "platform", "platforms", "harness",
+            "experiments", "report"],
+}
+
+# Commands that are still the hexapod's own tools, not yet behind the platform interface
+# (issue "One program for any robot"): each may include the hexapod's rooms, and no other
+# file of the command line may.
+HEXAPOD_COMMANDS = {
+    f"cli/{name}_command.cpp": ["hexapod", "hexapod/platform", "render"]
+    for name in ("eval", "model", "render", "self_modeling", "validate")
+}
+
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.MULTILINE)
+
+
+def room_of(relative: str) -> str:
+    """The longest room that is a prefix of a path under src/."""
+    parts = relative.split("/")
+    for n in range(len(parts) - 1, 0, -1):
+        candidate = "/".join(parts[:n])
+        if candidate in ALLOWED:
+            return candidate
+    return parts[0]
+
+
+def main() -> int:
+    src = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "src")
+    problems = []
+    for path in sorted(src.rglob("*")):
+        if path.suffix not in (".hpp", ".cpp", ".in") or not path.is_file():
+            continue
+        relative = path.relative_to(src).as_posix()
+        room = room_of(relative)
+        if room not in ALLOWED:
+            problems.append(f"{relative}: folder '{room}' is not a room of tests/layering_test.py")
+            continue
+        for included in INCLUDE.findall(path.read_text()):
+            if "/" not in included:
+                continue  # a generated header next to the file
+            target = room_of(included)
+            allowed = ALLOWED[room] + HEXAPOD_COMMANDS.get(relative, [])
+            if target != room and target not in allowed and target in ALLOWED:
+                problems.append(f"{relative}: includes {included}: '{room}' may not depend on "
+                                f"'{target}'")
+    for problem in problems:
+        print(problem)
+    print(f"layering: {len(problems)} includes against the layering" if problems
+          else "layering: every include points down")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

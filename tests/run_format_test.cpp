@@ -1,0 +1,148 @@
+// The run directory's types (src/harness/run_format.hpp): each written then read back gives
+// what was written, and a directory of format 1 (docs/results) is still read.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "harness/adapt.hpp"
+#include "harness/run_format.hpp"
+
+namespace tres::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RunFormatTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("tres-run-format-" +
+            std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write(const char* file, const nlohmann::ordered_json& json) const {
+    std::ofstream(dir_ / file) << json.dump(2) << "\n";
+  }
+  fs::path dir_;
+};
+
+RunResult full_result() {
+  RunResult r;
+  r.algorithm = "predefined";
+  r.damage = "block:1+block:4";
+  r.seed = 18446744073709551615ULL;
+  r.budget = "tests";
+  r.settings = {{"preset", "quick"}, {"population", 40}};
+  r.trials = 3;
+  r.planned_trials = 4;
+  r.robot_time_s = 39.5;
+  r.controller = {0, 0.25, 1};
+  r.best_trial = 2;
+  r.about_best = {{"self_performance", 0.3}};
+  r.measured_displacement = 0.25;
+  r.true_displacement = std::nullopt;
+  r.reference_true_displacement = -0.01;
+  r.final_choice = FinalChoice{4, {1, 0.5}, 0.42, std::nullopt, 0.4};
+  r.candidates = std::vector<Candidate>{{.trial_id = 1,
+                                         .controller = {0.5},
+                                         .measured_displacement = std::nullopt,
+                                         .lost_reason = "tracking lost",
+                                         .scored = true,
+                                         .scored_where_learned = true,
+                                         .true_displacement = 0.1,
+                                         .learned_true_displacement = std::nullopt},
+                                        {.trial_id = 2,
+                                         .controller = {1},
+                                         .measured_displacement = 0.25,
+                                         .lost_reason = "",
+                                         .scored = false,
+                                         .scored_where_learned = false,
+                                         .true_displacement = std::nullopt,
+                                         .learned_true_displacement = std::nullopt}};
+  r.details = {{"evaluations", 1234}};
+  r.tres_version = "0.1.0";
+  r.compute_time_s = 1.5;
+  r.wall_time_s = 2.5;
+  r.finished = "2026-12-18T00:00:00Z";
+  return r;
+}
+
+TEST_F(RunFormatTest, ResultReadsBackAsWritten) {
+  const RunResult written = full_result();
+  write(kResultFile, result_json(written));
+  const RunResult read = read_result(dir_);
+  EXPECT_EQ(result_json(read).dump(), result_json(written).dump());
+  ASSERT_TRUE(read.candidates.has_value());
+  EXPECT_TRUE((*read.candidates)[0].scored);
+  EXPECT_FALSE((*read.candidates)[1].scored);
+  EXPECT_FALSE((*read.candidates)[0].learned_true_displacement.has_value());
+  EXPECT_EQ(read.seed, written.seed);
+}
+
+TEST_F(RunFormatTest, ResultNamesTheFileAndTheBadField) {
+  nlohmann::ordered_json bad = result_json(full_result());
+  bad["trials"] = "three";
+  write(kResultFile, bad);
+  try {
+    read_result(dir_);
+    FAIL() << "a result with text for a number was read";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("result.json: field 'trials' is not a whole number"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(RunFormatTest, GroundTruthReadsBackAsWritten) {
+  const GroundTruthRecord written{
+      {0.5, std::vector<platform::Pose>{{0.1, 0.2, 0.3}, {0.4, 0.5, 0.6}}},
+      {std::nullopt, std::nullopt}};
+  write(kGroundTruthFile, ground_truth_json(written));
+  const GroundTruthRecord read = read_ground_truth(dir_);
+  EXPECT_EQ(read.chosen.true_displacement, written.chosen.true_displacement);
+  EXPECT_EQ(read.chosen.trajectory, written.chosen.trajectory);
+  EXPECT_FALSE(read.reference.true_displacement.has_value());
+  EXPECT_FALSE(read.reference.trajectory.has_value());
+}
+
+TEST_F(RunFormatTest, ParetoReadsBackAsWritten) {
+  const std::vector<ParetoPoint> written = {{{0, 1}, 0.5, 0.01}, {{1, 1}, 0.7, std::nullopt}};
+  write(kParetoFile, pareto_json(written));
+  const std::vector<ParetoPoint> read = read_pareto(dir_);
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(pareto_json(read).dump(), pareto_json(written).dump());
+}
+
+TEST_F(RunFormatTest, ConfigReadsBackAsWritten) {
+  AdaptOptions o;
+  o.damage = "lose:1+shorten:0.tibia:0.5";
+  o.seed = 9;
+  o.set("--population", 8);
+  const AdaptConfig written = new_run_config(o);
+  const AdaptConfig read =
+      config_from_json(nlohmann::json::parse(config_json(written).dump()), "config.json");
+  EXPECT_EQ(config_json(read).dump(), config_json(written).dump());
+  EXPECT_EQ(read.platform, "hexapod");
+  EXPECT_EQ(read.damage, written.damage);
+}
+
+// A config.json of format 1 (every run in docs/results): no "platform", read as the hexapod's.
+TEST_F(RunFormatTest, ConfigOfFormatOneIsTheHexapods) {
+  AdaptOptions o;
+  o.damage = "C";
+  nlohmann::ordered_json old = config_json(new_run_config(o));
+  old["format"] = 1;
+  old.erase("platform");
+  const AdaptConfig read = config_from_json(nlohmann::json::parse(old.dump()), "config.json");
+  EXPECT_EQ(read.platform, "hexapod");
+  write(kConfigFile, old);
+  EXPECT_EQ(read_labels(dir_).platform, "hexapod");
+  EXPECT_EQ(read_labels(dir_).damage_given, "C");
+}
+
+}  // namespace
+}  // namespace tres::harness
