@@ -1,9 +1,17 @@
 include(GoogleTest)
+# The fuzzers, shared by the test suite (few inputs) and tres_fuzz (many).
+add_library(tres_fuzzing STATIC fuzz.cpp)
+target_link_libraries(tres_fuzzing PUBLIC ${TRES_LIBRARIES})
+
 # One test binary: every *_test.cpp in this folder.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tres_tests ${test_sources})
-target_link_libraries(tres_tests PRIVATE ${TRES_LIBRARIES} GTest::gtest_main TBB::tbb)
+target_link_libraries(tres_tests PRIVATE ${TRES_LIBRARIES} tres_fuzzing GTest::gtest_main TBB::tbb)
 gtest_discover_tests(tres_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# build/tres_fuzz: 10^5 protocol inputs and 10^4 of the others, with counts (fuzz_main.cpp).
+add_executable(tres_fuzz fuzz_main.cpp)
+target_link_libraries(tres_fuzz PRIVATE tres_fuzzing)
 
 # The campaign over 2 MPI ranks, through the program as a user starts it.
 add_test(NAME Campaign.SameResultsOverTwoMpiRanks

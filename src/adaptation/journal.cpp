@@ -21,6 +21,7 @@
 
 #include "core/clock.hpp"
 #include "core/error.hpp"
+#include "core/json_input.hpp"
 
 namespace tres::adaptation {
 namespace {
@@ -47,9 +48,10 @@ Json parse_object(const std::string& line, const std::filesystem::path& path, st
     throw line_error(path, number, fmt::format("empty line (every line must be one {})", noun));
   Json json;
   try {
-    json = Json::parse(line);
-  } catch (const Json::exception& e) {
-    throw line_error(path, number, fmt::format("not JSON ({})", e.what()));
+    // A journal line nests 2 deep; the limit keeps a hostile one from overflowing the stack.
+    json = core::parse_json(line, "the line", {.max_depth = 16, .max_bytes = 16u << 20});
+  } catch (const core::InputError& e) {
+    throw line_error(path, number, e.what());
   }
   if (!json.is_object()) throw line_error(path, number, "not a JSON object");
   const auto id = json.find("trial_id");

@@ -22,6 +22,9 @@ struct RobotServerArguments {
   int port = 5555;
   double reset_time = hexapod::SensorSpec{}.reset_time;
   std::size_t max_connections = protocol::ServerOptions{}.max_connections;
+  double idle_timeout = protocol::ServerOptions{}.idle_timeout;
+  double hello_timeout = protocol::ServerOptions{}.hello_timeout;
+  std::string record;
   bool quiet = false;
 };
 
@@ -56,6 +59,19 @@ void add_robot_server_command(CLI::App& app) {
   cmd->add_option("--max-connections", a->max_connections, "Clients served at once")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--idle-timeout", a->idle_timeout,
+                  "Close a connection that sends no whole line for this long [s]; clients "
+                  "reconnect")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--hello-timeout", a->hello_timeout,
+                  "Close a connection that has not said hello this long after connecting [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--record", a->record,
+                  "File keeping the record of answered trials and actions (appended, forced to "
+                  "disk before each answer, read back at start): a restarted server still "
+                  "answers repeats. Default: in memory only");
   cmd->add_flag("--quiet", a->quiet, "Do not log connections and trials to standard error");
   cmd->callback([a, token] {
     SimulatedRobotSpec spec;
@@ -76,6 +92,9 @@ void add_robot_server_command(CLI::App& app) {
     options.port = static_cast<std::uint16_t>(a->port);
     if (token->count() > 0) options.token = a->token;
     options.max_connections = a->max_connections;
+    options.idle_timeout = a->idle_timeout;
+    options.hello_timeout = a->hello_timeout;
+    if (!a->record.empty()) options.record = a->record;
     options.log = a->quiet ? nullptr : stderr;
     protocol::Server server(service, options);
     if (!loopback(a->host) && !options.token)
@@ -88,6 +107,9 @@ void add_robot_server_command(CLI::App& app) {
                protocol::Address{a->host, server.port()}.text(), hexapod::to_string(spec.damage),
                a->seed);
     std::fflush(stdout);
+    if (options.record && !a->quiet)
+      fmt::print(stderr, "tres robot-server: record file {}: {} answers read back\n", a->record,
+                 server.recorded());
     server.serve();
   });
 }

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -60,18 +59,28 @@ void validate(const Controller& c) {
 
 Controller parse_controller_list(const std::string& text) {
   Controller c;
-  std::stringstream in(text);
-  std::string item;
+  std::size_t start = 0;
   int count = 0;
-  while (std::getline(in, item, ',')) {
+  // Every comma separates two numbers: "0,...,1," is refused (std::getline dropped the empty
+  // last item, and with it the sign that the list was cut or mistyped).
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (item.find_first_not_of(" \t") == std::string::npos)
+      throw core::InputError(fmt::format(
+          "controller parameter {} is empty (two commas in a row, or one at an end?); give {} "
+          "numbers separated by commas",
+          count, kControllerParameters));
     if (count == kControllerParameters)
       throw core::InputError(
           fmt::format("a controller has {} parameters; more were given", kControllerParameters));
     const std::optional<double> value = core::parse_number(item);
     if (!value)
-      throw core::InputError(
-          fmt::format("controller parameter {} is '{}', not a number", count, item));
+      throw core::InputError(fmt::format(
+          "controller parameter {} is '{}', not a decimal number", count, item.substr(0, 40)));
     c.parameters[count++] = *value;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
   if (count != kControllerParameters)
     throw core::InputError(

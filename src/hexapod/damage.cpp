@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/json_input.hpp"
 #include "core/parse.hpp"
 
 namespace tres::hexapod {
@@ -148,6 +149,13 @@ Item parse_item(const std::string& text) {
 
 void merge_named(char name, const std::string& label, Damage& damage);
 
+// A JSON damage item as messages show it: short, and encodable whatever it holds.
+std::string label_of(const nlohmann::json& entry) {
+  std::string text = entry.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (text.size() > 200) text = text.substr(0, 200) + "...";
+  return text;
+}
+
 Damage parse_text(const std::string& text) {
   if (text.empty()) throw InputError(std::string("damage is empty; ") + kSyntaxHelp);
   Damage damage;
@@ -236,15 +244,19 @@ Damage damage_from_json(const nlohmann::json& json) {
         "{\"items\": [{\"type\": \"lose\", \"leg\": 1}]}");
   Damage damage;
   for (const nlohmann::json& entry : json["items"]) {
-    const std::string label = entry.dump();
+    const std::string label = label_of(entry);
     if (!entry.is_object() || !entry.contains("type") || !entry["type"].is_string() ||
         !entry.contains("leg") || !entry["leg"].is_number_integer())
       throw InputError(
           fmt::format("damage item {} needs a string \"type\" and an integer \"leg\"", label));
     Item item;
     item.type = entry["type"].get<std::string>();
-    item.leg = entry["leg"].get<int>();
-    check_leg(item.leg, label);
+    // Checked before any cast: 4294967297 cast to int would be leg 1.
+    const std::optional<int> leg = core::json_integer<int>(entry["leg"]);
+    if (!leg || *leg < 0 || *leg >= kLegs)
+      throw InputError(fmt::format("damage item {}: leg {} does not exist; legs are 0..5", label,
+                                   entry["leg"].dump()));
+    item.leg = *leg;
     if (item.type == "shorten") {
       if (!entry.contains("segment") || !entry["segment"].is_string() ||
           !entry.contains("factor") || !entry["factor"].is_number())

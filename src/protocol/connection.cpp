@@ -6,6 +6,7 @@
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -205,6 +206,17 @@ bool Connection::closed_or_noisy() {
   if (!buffer_.empty()) return true;
   pollfd p{fd_, POLLIN, 0};
   return ::poll(&p, 1, 0) != 0;
+}
+
+void Connection::set_send_timeout(double timeout_s) {
+  timeval limit{};
+  if (timeout_s >= 0) {
+    const double seconds = std::min(timeout_s, 1.0e9);
+    limit.tv_sec = static_cast<time_t>(seconds);
+    limit.tv_usec = static_cast<suseconds_t>((seconds - static_cast<double>(limit.tv_sec)) * 1e6);
+    if (limit.tv_sec == 0 && limit.tv_usec == 0) limit.tv_usec = 1;  // zero would mean forever
+  }
+  ::setsockopt(fd_, SOL_SOCKET, SO_SNDTIMEO, &limit, sizeof limit);
 }
 
 void Connection::shut_down() {

@@ -55,6 +55,9 @@ class Connection {
   ReadResult read_line(double timeout_s, std::size_t max_bytes);
   // True when the peer has closed its side (or sent bytes nobody asked for) while idle.
   bool closed_or_noisy();
+  // A write that cannot go on for `timeout_s` fails (a peer that stopped reading); negative:
+  // writes wait forever.
+  void set_send_timeout(double timeout_s);
   // Wakes a reader blocked on this connection from another thread (it then reads `closed`).
   void shut_down();
   int fd() const { return fd_; }

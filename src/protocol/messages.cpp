@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "core/json_input.hpp"
+
 namespace tres::protocol {
 namespace {
 
@@ -53,10 +55,13 @@ class Fields {
       throw bad(name, "is not a whole number >= 1");
     return value.get<std::uint64_t>();
   }
+  // A whole number that fits an int64 (a larger one would wrap when cast).
   std::int64_t integer(const char* name) const {
     const json& value = need(name);
     if (!value.is_number_integer()) throw bad(name, "is not a whole number");
-    return value.get<std::int64_t>();
+    const std::optional<std::int64_t> checked = core::json_integer<std::int64_t>(value);
+    if (!checked) throw bad(name, "is out of range");
+    return *checked;
   }
   std::vector<double> numbers(const char* name, std::size_t max_size) const {
     const json& value = need(name);
@@ -97,14 +102,20 @@ json optional_json(const std::optional<double>& value) {
   return value ? json(*value) : json();
 }
 
+// One message as a line. Invalid UTF-8 in a string (a robot's free text, say) is replaced,
+// not thrown: an encoder that throws inside the server's error path would end the process.
+std::string line(const ordered_json& j) {
+  return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
+}
+
 }  // namespace
 
-json parse_message(const std::string& line) {
+json parse_message(const std::string& text) {
   json m;
   try {
-    m = json::parse(line);
-  } catch (const json::exception& e) {
-    throw MessageError(fmt::format("not JSON ({})", e.what()));
+    m = core::parse_json(text, "the line", {.max_depth = kMaxDepth, .max_bytes = kMaxLineBytes});
+  } catch (const core::InputError& e) {
+    throw MessageError(e.what());
   }
   if (!m.is_object()) throw MessageError("not a JSON object");
   const auto type = m.find("type");
@@ -120,14 +131,14 @@ std::string encode(const Hello& m) {
   ordered_json j{{"type", "hello"}, {"protocol", m.protocol}, {"session", m.session}};
   if (!m.client.empty()) j["client"] = m.client;
   if (m.token) j["token"] = *m.token;
-  return j.dump();
+  return line(j);
 }
 
 std::string encode(const TrialRequest& m) {
   ordered_json j{{"type", "trial"}, {"trial_id", m.trial_id}, {"parameters", m.parameters}};
   if (m.duration) j["duration"] = *m.duration;
   if (m.resend) j["resend"] = true;
-  return j.dump();
+  return line(j);
 }
 
 std::string encode(const OneLegAction& m) {
@@ -137,7 +148,7 @@ std::string encode(const OneLegAction& m) {
                  {"joint_targets", m.joint_targets}};
   if (m.duration) j["duration"] = *m.duration;
   if (m.resend) j["resend"] = true;
-  return j.dump();
+  return line(j);
 }
 
 std::string encode(const RobotHello& m) {
@@ -150,7 +161,7 @@ std::string encode(const RobotHello& m) {
   if (m.message.is_object())
     for (const auto& [key, value] : m.message.items())
       if (!j.contains(key)) j[key] = value;
-  return j.dump();
+  return line(j);
 }
 
 std::string encode(const TrialAnswer& m) {
@@ -161,7 +172,7 @@ std::string encode(const TrialAnswer& m) {
                  {"duration", m.measurement.duration}};
   if (!m.readings.empty()) j["readings"] = m.readings;
   if (m.replayed) j["replayed"] = true;
-  return j.dump();
+  return line(j);
 }
 
 std::string encode(const OneLegAnswer& m) {
@@ -175,13 +186,13 @@ std::string encode(const OneLegAnswer& m) {
   if (!o) j["failure"] = m.failure;
   if (!m.readings.empty()) j["readings"] = m.readings;
   if (m.replayed) j["replayed"] = true;
-  return j.dump();
+  return line(j);
 }
 
 std::string encode(const ErrorReply& m) {
   ordered_json j{{"type", "error"}, {"code", m.code}, {"message", m.message}};
   if (m.id) j["id"] = *m.id;
-  return j.dump();
+  return line(j);
 }
 
 std::string ping_message() {
@@ -194,7 +205,7 @@ std::string pong_message() {
 Hello decode_hello(const json& m) {
   const Fields f(m);
   Hello hello;
-  hello.protocol = static_cast<int>(f.integer("protocol"));
+  hello.protocol = f.integer("protocol");
   hello.token = f.optional_string("token");
   hello.session = f.optional_string("session").value_or("");
   if (hello.session.size() > 256) throw MessageError("'hello' message: 'session' is too long");
@@ -229,7 +240,7 @@ OneLegAction decode_one_leg_action(const json& m) {
 RobotHello decode_robot_hello(const json& m) {
   const Fields f(m);
   RobotHello hello;
-  hello.protocol = static_cast<int>(f.integer("protocol"));
+  hello.protocol = f.integer("protocol");
   hello.robot = f.string("robot");
   const json& capabilities = f.need("capabilities");
   if (!capabilities.is_array()) throw MessageError("'hello' message: 'capabilities' is not a list");

@@ -18,6 +18,7 @@ namespace tres::protocol {
 
 inline constexpr int kProtocolVersion = 1;
 inline constexpr std::size_t kMaxLineBytes = 1 << 20;  // 1 MiB: far above any real message
+inline constexpr std::size_t kMaxDepth = 32;  // arrays and objects nested; real messages: 3
 
 // Capabilities a robot may declare in its hello.
 inline constexpr const char* kGaitTrial = "gait_trial";
@@ -36,6 +37,7 @@ inline constexpr const char* conflict = "conflict";                      // know
 inline constexpr const char* no_record = "no_record";  // a resend of a request it never answered
 inline constexpr const char* robot_failure = "robot_failure";  // the robot failed while running
 inline constexpr const char* busy = "busy";                    // too many connections
+inline constexpr const char* timeout = "timeout";  // no hello, or no whole line, in time; closes
 }  // namespace code
 
 // A message that does not follow the protocol.
@@ -61,7 +63,7 @@ nlohmann::json parse_message(const std::string& line);
 // --- client -> robot -------------------------------------------------------------------
 
 struct Hello {
-  int protocol = kProtocolVersion;
+  std::int64_t protocol = kProtocolVersion;  // as sent: any whole number, to answer it by value
   std::optional<std::string> token;
   std::string session;  // the client's run: trial ids are unique within it
   std::string client;   // free text, e.g. "tres 0.1.0"
@@ -85,7 +87,7 @@ struct OneLegAction {
 // --- robot -> client -------------------------------------------------------------------
 
 struct RobotHello {
-  int protocol = kProtocolVersion;
+  std::int64_t protocol = kProtocolVersion;
   std::string robot;  // its name
   std::vector<std::string> capabilities;
   std::optional<std::size_t> parameter_count;

@@ -9,6 +9,7 @@
 
 #include "core/clock.hpp"
 #include "core/error.hpp"
+#include "core/json_input.hpp"
 
 namespace tres::protocol {
 namespace {
@@ -30,9 +31,9 @@ std::optional<json> last_logged_request(const std::filesystem::path& path, bool&
   const std::size_t previous = whole.rfind('\n', whole.size() - 2);
   const std::string line = whole.substr(previous == std::string::npos ? 0 : previous + 1);
   try {
-    json entry = json::parse(line);
+    json entry = core::parse_json(line, "the request log's last line");
     if (entry.is_object() && entry.contains("request")) return entry;
-  } catch (const json::exception&) {
+  } catch (const core::InputError&) {
   }
   return std::nullopt;  // a line cut short by a crash (and then ended): never sent
 }
@@ -193,7 +194,7 @@ std::optional<json> RemoteRobot::await(const char* kind, std::uint64_t id, doubl
 
 template <class Request>
 json RemoteRobot::request(Request request, const char* kind, std::uint64_t id) {
-  json canonical = json::parse(encode(request));
+  json canonical = core::parse_json(encode(request), "a request");
   canonical.erase("resend");
   // Sent by an earlier process without an answer that reached the journal: it may have run.
   request.resend = logged_as_sent(canonical);

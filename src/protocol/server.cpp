@@ -1,11 +1,29 @@
 #include "protocol/server.hpp"
 
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <fstream>
+#include <iterator>
+
 #include <fmt/format.h>
+
+#include "core/clock.hpp"
+#include "core/error.hpp"
+#include "core/json_input.hpp"
 
 namespace tres::protocol {
 namespace {
 
 using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+// A reply as a line; never throws on bad UTF-8 (see messages.cpp).
+std::string line_of(const json& j) {
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
 
 bool same_token(const std::string& a, const std::string& b) {
   // Compares every byte whatever the first difference, so timing does not leak the token.
@@ -39,6 +57,7 @@ Server::Server(RobotService& service, ServerOptions options)
       options_(std::move(options)),
       listener_(options_.host, options_.port) {
   description_.protocol = kProtocolVersion;
+  if (options_.record) open_record(*options_.record);
 }
 
 Server::~Server() {
@@ -111,30 +130,65 @@ void Server::serve() {
 }
 
 void Server::handle(Client& client, std::uint64_t number) {
-  std::optional<std::string> session;
   log(fmt::format("connection {} opened", number));
-  while (!stopping_) {
-    const ReadResult read = client.connection.read_line(-1, options_.max_line_bytes);
-    if (read.status == ReadResult::Status::closed) break;
-    if (read.status == ReadResult::Status::too_long) {
-      client.connection.write_line(error_line(
-          code::line_too_long, fmt::format("a line is at most {} bytes; closing this connection",
-                                           options_.max_line_bytes)));
-      log(fmt::format("connection {}: line too long, closed", number));
-      break;
-    }
-    Reply reply;
-    try {
-      reply = dispatch(parse_message(read.line), session, number);
-    } catch (const MessageError& e) {
-      reply.line = error_line(code::bad_request, e.what());
-    } catch (const std::exception& e) {
-      reply.line = error_line(code::robot_failure, e.what());
-    }
-    if (!client.connection.write_line(reply.line) || reply.close) break;
+  // Nothing a client sends may end the process: an exception escaping a connection thread
+  // would (std::terminate). Whatever happens, only this connection closes.
+  try {
+    converse(client.connection, number);
+  } catch (const std::exception& e) {
+    log(fmt::format("connection {}: closed on an internal error: {}", number, e.what()));
+  } catch (...) {
+    log(fmt::format("connection {}: closed on an unknown internal error", number));
   }
   log(fmt::format("connection {} closed", number));
   client.done = true;
+}
+
+// Reads lines and answers each until the client leaves, breaks the framing, or is silent past
+// its deadline: the hello's (from connecting), then the idle timeout for each whole line.
+void Server::converse(Connection& connection, std::uint64_t number) {
+  std::optional<std::string> session;
+  const Clock::time_point hello_deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(std::max(options_.hello_timeout, 0.0)));
+  connection.set_send_timeout(options_.idle_timeout);  // a client that never reads its replies
+  while (!stopping_) {
+    double wait = options_.idle_timeout;
+    if (!session && options_.hello_timeout >= 0) {
+      const double left = std::chrono::duration<double>(hello_deadline - Clock::now()).count();
+      wait = wait < 0 ? std::max(left, 0.0) : std::clamp(left, 0.0, wait);
+    }
+    const ReadResult read = connection.read_line(wait, options_.max_line_bytes);
+    if (read.status == ReadResult::Status::closed) return;
+    if (read.status == ReadResult::Status::timeout) {
+      const std::string why =
+          session ? fmt::format("no whole line within {} s", options_.idle_timeout)
+                  : fmt::format("no hello within {} s of connecting", options_.hello_timeout);
+      connection.write_line(error_line(code::timeout, why + "; closing this connection"));
+      log(fmt::format("connection {}: {}, closed", number, why));
+      return;
+    }
+    if (read.status == ReadResult::Status::too_long) {
+      connection.write_line(error_line(
+          code::line_too_long, fmt::format("a line is at most {} bytes; closing this connection",
+                                           options_.max_line_bytes)));
+      log(fmt::format("connection {}: line too long, closed", number));
+      return;
+    }
+    const Reply reply = answer(read.line, session, number);
+    if (!connection.write_line(reply.line) || reply.close) return;
+  }
+}
+
+Server::Reply Server::answer(const std::string& line, std::optional<std::string>& session,
+                             std::uint64_t number) {
+  try {
+    return dispatch(parse_message(line), session, number);
+  } catch (const MessageError& e) {
+    return {error_line(code::bad_request, e.what())};
+  } catch (const std::exception& e) {
+    return {error_line(code::robot_failure, e.what())};
+  }
 }
 
 namespace {
@@ -168,7 +222,13 @@ void decode_answer(const json& answer, const OneLegAnswer*) {
 // can read would be replayed, unreadable, to every resend.
 template <class Answer>
 json checked_encoding(const Answer& answer) {
-  json encoded = json::parse(encode(answer));
+  json encoded;
+  try {
+    encoded = core::parse_json(encode(answer), "the robot's answer",
+                               {.max_depth = kMaxDepth, .max_bytes = kMaxLineBytes});
+  } catch (const core::InputError& e) {
+    throw std::runtime_error(fmt::format("{}; nothing was recorded", e.what()));
+  }
   try {
     decode_answer(encoded, &answer);
   } catch (const MessageError& e) {
@@ -176,6 +236,35 @@ json checked_encoding(const Answer& answer) {
         "the robot's answer is not a valid message ({}); nothing was recorded", e.what()));
   }
   return encoded;
+}
+
+double canonical_number(double x) {
+  return x == 0 ? 0.0 : x;  // -0 and 0 are the same request
+}
+void canonical_numbers(std::vector<double>& values) {
+  for (double& x : values) x = canonical_number(x);
+}
+
+// What tells a repeat from a conflict: the typed request, encoded. Unknown fields, "resend",
+// and the spelling of numbers (1, 1.0, 1e0) do not count; the protocol ignores them.
+std::string canonical(TrialRequest request) {
+  request.resend = false;
+  canonical_numbers(request.parameters);
+  if (request.duration) request.duration = canonical_number(*request.duration);
+  return encode(request);
+}
+std::string canonical(OneLegAction action) {
+  action.resend = false;
+  canonical_numbers(action.joint_targets);
+  if (action.duration) action.duration = canonical_number(*action.duration);
+  return encode(action);
+}
+
+// The canonical request of a record file's entry (of either type).
+std::string canonical_of(const std::string& type, const json& request) {
+  if (type == "trial") return canonical(decode_trial(request));
+  if (type == "one_leg_action") return canonical(decode_one_leg_action(request));
+  throw MessageError(fmt::format("unknown request type '{}'", type));
 }
 
 }  // namespace
@@ -191,14 +280,15 @@ Server::Reply Server::measurement(const json& m, const std::string& session, con
     const Request request = decode(m, static_cast<const Request*>(nullptr));
     if (!description_.can(capability)) throw ServiceError(code::unsupported, unsupported);
     const std::uint64_t number = request_number(request);
-    json reply = recorded({session, type, number}, m, request.resend, [&] {
+    json reply = recorded({session, type, number}, canonical(request), request.resend, [&] {
       auto answer = run(request);
       request_number(answer) = number;
       answer.replayed = false;
       return checked_encoding(answer);
     });
-    log(fmt::format("session '{}' {} {}: {}", session, type, number, reply.dump()));
-    return {reply.dump()};
+    const std::string line = line_of(reply);
+    log(fmt::format("session '{}' {} {}: {}", session, type, number, line));
+    return {line};
   } catch (const ServiceError& e) {
     return {error_line(e.code(), e.what(), id)};
   } catch (const MessageError& e) {
@@ -244,10 +334,7 @@ Server::Reply Server::dispatch(const json& m, std::optional<std::string>& sessio
 // Runs a request at most once per (session, type, id): a repeat waits for the first to finish
 // and gets its answer; a failed or refused run leaves no record (nothing was measured).
 template <class Run>
-json Server::recorded(const Key& key, const json& message, bool resend, Run run) {
-  json canonical = message;
-  canonical.erase("resend");
-  const std::string request = canonical.dump();
+json Server::recorded(const Key& key, const std::string& request, bool resend, Run run) {
   std::unique_lock lock(record_mutex_);
   while (true) {
     const auto it = record_.find(key);
@@ -276,6 +363,8 @@ json Server::recorded(const Key& key, const json& message, bool resend, Run run)
     std::lock_guard robot(robot_mutex_);
     reply = run();
     ++requests_run_;
+    // On disk before anyone is answered (and under the robot's lock: one append at a time).
+    keep(key, Entry{request, reply, false});
   } catch (...) {
     lock.lock();
     record_.erase(key);
@@ -288,6 +377,106 @@ json Server::recorded(const Key& key, const json& message, bool resend, Run run)
   entry.running = false;
   record_changed_.notify_all();
   return reply;
+}
+
+std::size_t Server::recorded() const {
+  std::lock_guard lock(record_mutex_);
+  return record_.size();
+}
+
+// --- the record file -----------------------------------------------------------------
+// One line per answer: {"session": S, "type": "trial", "id": N, "request": {...},
+// "answer": {...}, "time": "..."}. Appended with one write and fsynced before the answer is
+// sent, so a line cut short by a crash was never answered: it is dropped on reading.
+
+namespace {
+
+core::InputError record_error(const std::filesystem::path& path, std::size_t number,
+                              const std::string& what) {
+  return core::InputError(fmt::format(
+      "record file '{}' line {}: {} (was it written by another program, or edited?)",
+      path.string(), number, what));
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw core::InputError(core::system_error_text("cannot read the record file", path));
+  return {(std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>()};
+}
+
+// The key and canonical request of one record line; MessageError when it is not one.
+std::pair<std::tuple<std::string, std::string, std::uint64_t>, std::string> record_entry(
+    const json& entry) {
+  const auto text = [&](const char* name) {
+    if (!entry.is_object() || !entry.contains(name) || !entry[name].is_string())
+      throw MessageError(fmt::format("no string '{}'", name));
+    return entry[name].get<std::string>();
+  };
+  const std::string session = text("session"), type = text("type");
+  if (!entry.contains("id") || !entry["id"].is_number_unsigned())
+    throw MessageError("no whole number 'id'");
+  for (const char* name : {"request", "answer"})
+    if (!entry.contains(name) || !entry[name].is_object())
+      throw MessageError(fmt::format("no object '{}'", name));
+  // An answer no client could read would be replayed, unreadable, to every repeat.
+  if (type == "trial")
+    decode_trial_answer(entry["answer"]);
+  else
+    decode_one_leg_answer(entry["answer"]);
+  return {{session, type, entry["id"].get<std::uint64_t>()}, canonical_of(type, entry["request"])};
+}
+
+}  // namespace
+
+void Server::open_record(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw core::InputError(
+        fmt::format("record file '{}' is a directory; give a file name", path.string()));
+  try {
+    record_file_ = std::make_unique<adaptation::LineAppender>(path, false, true);
+  } catch (const std::runtime_error& e) {
+    throw core::InputError(e.what());
+  }
+  if (::flock(record_file_->fd(), LOCK_EX | LOCK_NB) != 0)
+    throw core::InputError(fmt::format(
+        "record file '{}' is in use by another robot server: give each its own", path.string()));
+  const std::string text = read_text(path);
+  const std::size_t whole = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  if (whole < text.size() && ::ftruncate(record_file_->fd(), static_cast<off_t>(whole)) != 0)
+    throw core::InputError(core::system_error_text("cannot drop the cut last line of", path));
+  std::size_t start = 0, number = 0;
+  while (start < whole) {
+    const std::size_t end = text.find('\n', start);
+    ++number;
+    const json entry = core::parse_json(
+        std::string_view(text).substr(start, end - start),
+        fmt::format("record file '{}' line {}", path.string(), number),
+        {.max_depth = kMaxDepth, .max_bytes = 2 * kMaxLineBytes});
+    start = end + 1;
+    try {
+      const auto [key, request] = record_entry(entry);
+      record_[key] = Entry{request, entry["answer"], false};
+    } catch (const MessageError& e) {
+      throw record_error(path, number, e.what());
+    }
+  }
+}
+
+void Server::keep(const Key& key, const Entry& entry) {
+  if (!record_file_) return;
+  nlohmann::ordered_json line{{"session", std::get<0>(key)},
+                              {"type", std::get<1>(key)},
+                              {"id", std::get<2>(key)},
+                              {"request", core::parse_json(entry.request, "a request")},
+                              {"answer", entry.reply},
+                              {"time", core::utc_timestamp()}};
+  try {
+    record_file_->append(line.dump(-1, ' ', false, json::error_handler_t::replace));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(fmt::format(
+        "the robot ran it, but its answer could not be recorded ({}); it is not answered", e.what()));
+  }
 }
 
 }  // namespace tres::protocol

@@ -3,11 +3,13 @@
 // robot itself used by one request at a time, a record of every answered trial and action per
 // client session so that a repeated request is answered from the record instead of being run
 // again. Malformed input gets an error reply; nothing a client sends can stop the server.
+// The record can be kept in a file, so that a restarted server still answers repeats.
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <list>
 #include <map>
 #include <memory>
@@ -19,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "adaptation/journal.hpp"
 #include "protocol/connection.hpp"
 #include "protocol/messages.hpp"
 
@@ -44,13 +47,25 @@ struct ServerOptions {
   std::optional<std::string> token;  // when set, a hello must carry it
   std::size_t max_connections = 16;
   std::size_t max_line_bytes = kMaxLineBytes;
+  // A connection is closed (with a "timeout" error) when it has not said hello this many
+  // seconds after connecting, or later sends no whole line for idle_timeout seconds: else
+  // max_connections silent or dripping clients would lock every other client out. A line is
+  // given one deadline however its bytes trickle in. Negative: no limit. RemoteRobot finds a
+  // connection closed while it was idle by its ping, and reconnects.
+  double hello_timeout = 5;
+  double idle_timeout = 120;
+  // Where to keep the record of answered trials and actions: every answer is appended and
+  // forced to disk before it is sent, and the file is read back at start, so a restarted
+  // server answers repeats and resends from it. Empty: the record is in memory only.
+  std::optional<std::filesystem::path> record;
   std::FILE* log = nullptr;  // a line per connection and per request; nullptr: silent
 };
 
 class Server {
  public:
   // Listens at once (so port() is known before serve()); throws std::runtime_error when the
-  // address cannot be bound.
+  // address cannot be bound, core::InputError when the record file cannot be read or is in
+  // use by another server.
   Server(RobotService& service, ServerOptions options);
   ~Server();  // stops and joins every thread
   Server(const Server&) = delete;
@@ -61,6 +76,7 @@ class Server {
   void start();  // serve() on a thread of its own
   void stop();   // from any thread; closes every connection
   std::size_t requests_run() const { return requests_run_; }  // reached the robot
+  std::size_t recorded() const;  // answers in the record, those read from its file included
 
  private:
   struct Client {
@@ -69,7 +85,7 @@ class Server {
     std::atomic<bool> done = false;
   };
   struct Entry {
-    std::string request;  // canonical text of the request, to tell a conflict from a repeat
+    std::string request;  // canonical encoding of the typed request: a repeat has the same
     nlohmann::json reply;
     bool running = true;
   };
@@ -80,13 +96,18 @@ class Server {
   using Key = std::tuple<std::string, std::string, std::uint64_t>;  // session, type, id
 
   void handle(Client& client, std::uint64_t number);
+  void converse(Connection& connection, std::uint64_t number);
+  Reply answer(const std::string& line, std::optional<std::string>& session,
+               std::uint64_t number);
   Reply dispatch(const nlohmann::json& message, std::optional<std::string>& session,
                  std::uint64_t number);
   template <class Request, class Run>
   Reply measurement(const nlohmann::json& message, const std::string& session, const char* id_field,
                     const char* capability, const char* unsupported, Run run);
   template <class Run>
-  nlohmann::json recorded(const Key& key, const nlohmann::json& message, bool resend, Run run);
+  nlohmann::json recorded(const Key& key, const std::string& request, bool resend, Run run);
+  void open_record(const std::filesystem::path& path);
+  void keep(const Key& key, const Entry& entry);
   void reap(bool all);
   void log(const std::string& line);
 
@@ -98,9 +119,10 @@ class Server {
   std::mutex clients_mutex_;
   std::list<std::unique_ptr<Client>> clients_;
   std::mutex robot_mutex_;  // one request at a time on the robot
-  std::mutex record_mutex_;
+  mutable std::mutex record_mutex_;
   std::condition_variable record_changed_;
   std::map<Key, Entry> record_;
+  std::unique_ptr<adaptation::LineAppender> record_file_;  // holds a lock on it
   std::atomic<std::size_t> requests_run_ = 0;
   std::mutex log_mutex_;
   std::thread background_;

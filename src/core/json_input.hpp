@@ -1,0 +1,186 @@
+#pragma once
+// The one reader of JSON that comes from outside (files, the network, journals): it limits
+// size and nesting depth, refuses invalid UTF-8, and throws core::InputError naming what was
+// being read, with the problem in words rather than the JSON library's exception text.
+//
+// Why a reader of our own: nlohmann's parser accepts any depth, and deeply nested input
+// (a 200 KB line of '[') overflows the stack of the code that walks the result; and its
+// error messages quote the offending bytes raw, so an error reply that echoes them is
+// itself invalid UTF-8 and cannot be encoded.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+
+namespace tres::core {
+
+struct JsonLimits {
+  std::size_t max_depth = 64;           // arrays and objects inside one another
+  std::size_t max_bytes = 64u << 20;    // 64 MiB: far above any file tres reads or writes
+};
+
+namespace json_detail {
+
+// Length of the UTF-8 sequence starting at text[i] (RFC 3629: no overlongs, no surrogates,
+// nothing above U+10FFFF), or 0 when it is not a valid one.
+inline std::size_t utf8_sequence(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;  // range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;
+    if (lead == 0xED) high = 0x9F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k)
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  return length;
+}
+
+// "line L, column C" of byte `offset`, for messages.
+inline std::string position(std::string_view text, std::size_t offset) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return fmt::format("line {}, column {}", line, column);
+}
+
+// Throws unless `text` is valid UTF-8.
+inline void check_utf8(std::string_view text, const std::string& what) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = utf8_sequence(text, i);
+    if (length == 0)
+      throw InputError(fmt::format("{} is not valid UTF-8 (byte 0x{:02x} at {})", what,
+                                   static_cast<unsigned char>(text[i]), position(text, i)));
+    i += length;
+  }
+}
+
+// Throws when arrays and objects nest deeper than `max_depth`. A scan of the text (brackets
+// outside strings), not a walk of a parsed tree, so it cannot overflow the stack itself.
+inline void check_depth(std::string_view text, std::size_t max_depth, const std::string& what) {
+  std::size_t depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth)
+        throw InputError(fmt::format("{} nests arrays and objects more than {} deep (at {})",
+                                     what, max_depth, position(text, i)));
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+// nlohmann's parse error without its "[json.exception.parse_error.101] " prefix, and
+// without the "last read: '...'" part, which quotes the input raw.
+inline std::string describe(const nlohmann::json::exception& e) {
+  std::string text = e.what();
+  if (text.starts_with("[json.exception.")) {
+    const std::size_t end = text.find("] ");
+    if (end != std::string::npos) text.erase(0, end + 2);
+  }
+  const std::size_t quote = text.find("; last read: ");
+  if (quote != std::string::npos) text.erase(quote);
+  return text;
+}
+
+}  // namespace json_detail
+
+// Parses `text` as one JSON document. `what` names it for the user, e.g. "damage file
+// 'd.json'" or "line 3 of trials.jsonl"; it starts every message.
+inline nlohmann::json parse_json(std::string_view text, const std::string& what,
+                                 const JsonLimits& limits = {}) {
+  if (text.size() > limits.max_bytes)
+    throw InputError(fmt::format("{} is {} bytes; at most {} are read", what, text.size(),
+                                 limits.max_bytes));
+  json_detail::check_utf8(text, what);
+  json_detail::check_depth(text, limits.max_depth, what);
+  try {
+    return nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{} is not valid JSON: {}", what, json_detail::describe(e)));
+  }
+}
+
+// Reads and parses a whole file; `what` names the file for the user, e.g. "damage file".
+inline nlohmann::json read_json_file(const std::string& path, const std::string& what,
+                                     const JsonLimits& limits = {}) {
+  const std::string name = fmt::format("{} '{}'", what, path);
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw InputError(fmt::format("{} is a directory, not a file", name));
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(system_error_text("cannot open " + what, path));
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > limits.max_bytes)
+    throw InputError(fmt::format("{} is {} bytes; at most {} are read", name, size,
+                                 limits.max_bytes));
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (file.bad()) throw InputError(system_error_text("cannot read " + what, path));
+  return parse_json(text, name, limits);
+}
+
+// The value of `value` as an integer of type T when it is a JSON integer within T's range;
+// nothing otherwise (a float, a string, or a number that would wrap when cast).
+template <class T>
+std::optional<T> json_integer(const nlohmann::json& value) {
+  if (value.is_number_unsigned()) {
+    const auto v = value.get<std::uint64_t>();
+    if (v > static_cast<std::uint64_t>(std::numeric_limits<T>::max())) return std::nullopt;
+    return static_cast<T>(v);
+  }
+  if (value.is_number_integer()) {
+    const auto v = value.get<std::int64_t>();
+    if constexpr (std::numeric_limits<T>::is_signed) {
+      if (v < static_cast<std::int64_t>(std::numeric_limits<T>::min()) ||
+          v > static_cast<std::int64_t>(std::numeric_limits<T>::max()))
+        return std::nullopt;
+    } else if (v < 0) {
+      return std::nullopt;
+    }
+    return static_cast<T>(v);
+  }
+  return std::nullopt;
+}
+
+}  // namespace tres::core
