@@ -43,7 +43,7 @@ TEST(Damage, CombinationsRoundTripThroughTextAndJson) {
 
 TEST(Damage, RefusesBadInputWithAReason) {
   EXPECT_NE(error_of("lose:7").find("legs are 0..5"), std::string::npos);
-  EXPECT_NE(error_of("shorten:0.tibia:-1").find("between 0 and 1"), std::string::npos);
+  EXPECT_NE(error_of("shorten:0.tibia:-1").find("factor from 0.05"), std::string::npos);
   EXPECT_NE(error_of("lose:1+block:1").find("already lost"), std::string::npos);
   EXPECT_NE(error_of("block:1+lose:1").find("cannot also"), std::string::npos);
   EXPECT_NE(error_of("explode:1").find("unknown damage"), std::string::npos);

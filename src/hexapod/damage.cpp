@@ -19,7 +19,7 @@ using core::InputError;
 constexpr std::array<const char*, kSegmentsPerLeg> kSegmentNames = {"coxa", "femur", "tibia"};
 constexpr std::array<const char*, kJointsPerLeg> kJointNames = {"j0", "j1", "j2"};
 constexpr const char* kSyntaxHelp =
-    "allowed: A..G, none, lose:LEG, shorten:LEG.coxa|femur|tibia:FACTOR (0 < FACTOR < 1), "
+    "allowed: A..G, none, lose:LEG, shorten:LEG.coxa|femur|tibia:FACTOR (0.05 <= FACTOR < 1), "
     "unpower:LEG[.j0|j1|j2], block:LEG[.j0|j1|j2], joined by '+'; LEG is 0..5";
 
 // One damage item in a neutral form, shared by the text and JSON readers.
@@ -76,11 +76,12 @@ void apply(const Item& item, const std::string& label, Damage& damage) {
     refuse_if_lost();
     if (!item.index)
       throw InputError(fmt::format("damage '{}': name the segment; {}", label, kSyntaxHelp));
-    if (!std::isfinite(item.factor) || item.factor <= 0.0 || item.factor >= 1.0)
+    if (!std::isfinite(item.factor) || item.factor < kMinShortenFactor || item.factor >= 1.0)
       throw InputError(
-          fmt::format("damage '{}': factor {} is not allowed; a segment is shortened "
-                      "by a factor strictly between 0 and 1 (use lose:LEG to remove a leg)",
-                      label, item.factor));
+          fmt::format("damage '{}': factor {} is not allowed; a segment is shortened by a "
+                      "factor from {} (shorter segments make the simulation fail) to less than "
+                      "1 (use lose:LEG to remove a leg)",
+                      label, item.factor, kMinShortenFactor));
     double& scale = leg.segment_scale[*item.index];
     if (scale != 1.0)
       throw InputError(fmt::format("damage '{}': that segment is shortened twice", label));

@@ -5,7 +5,7 @@
 //   A..G                      a named case of the paper (A is no damage)
 //   none
 //   lose:LEG                  the leg is gone
-//   shorten:LEG.SEGMENT:F     coxa|femur|tibia scaled by F, 0 < F < 1
+//   shorten:LEG.SEGMENT:F     coxa|femur|tibia scaled by F, kMinShortenFactor <= F < 1
 //   unpower:LEG[.JOINT]       the leg's motors (or one, j0|j1|j2) give no torque
 //   block:LEG[.JOINT]         held where it was at the start of the trial
 // e.g. "lose:1+lose:5", "C+unpower:3.j2", "block:1+block:4".
@@ -17,6 +17,13 @@
 #include "hexapod/description.hpp"
 
 namespace tres::hexapod {
+
+// The shortest a segment may be made: 0.05, with a margin of 100 over what was measured
+// (bench/shorten_bound.cpp: each segment of legs 0 and 3, three controllers, factors 1e-9 to
+// 0.2; every leg at 0.05). ODE aborts on a failed assertion (exit 134) with a femur at 2e-4
+// and below, and a tibia at 2e-4 (leg 3); MuJoCo refuses to compile a model at 1e-9. Both ran
+// every case from 5e-4 up. A segment shorter than 5% is a lost leg in all but name anyway.
+inline constexpr double kMinShortenFactor = 0.05;
 
 enum class JointCondition { working, unpowered, blocked };
 
