@@ -33,9 +33,9 @@ int trial_in_child(Engine engine, const Damage& damage) {
   const std::vector<Controller> controllers = {reference_gait(), random_controller(1),
                                                random_controller(2)};
   for (const Controller& c : controllers) {
-    const RolloutOutcome outcome =
-        engine == ode ? OdeHexapod(paper_hexapod(), damage).simulate(c)
-                      : MujocoHexapod(paper_hexapod(), damage).simulate(c);
+    const RolloutOutcome outcome = engine == ode
+                                       ? OdeHexapod(paper_hexapod(), damage).simulate(c)
+                                       : MujocoHexapod(paper_hexapod(), damage).simulate(c);
     if (std::holds_alternative<Divergence>(outcome)) return 1;
   }
   return 0;
@@ -65,8 +65,8 @@ std::string run(Engine engine, const Damage& damage) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<double> factors = {1e-9, 1e-5, 1e-4, 1e-3, 0.005, 0.01, 0.02,
-                                 0.03, 0.05, 0.075, 0.1, 0.15, 0.2};
+  std::vector<double> factors = {1e-9, 1e-5, 1e-4,  1e-3, 0.005, 0.01, 0.02,
+                                 0.03, 0.05, 0.075, 0.1,  0.15,  0.2};
   std::vector<int> legs = {0, 3};
   int first = 1;
   if (argc > 1 && std::string(argv[1]) == "--all-legs") {

@@ -37,12 +37,40 @@ constexpr double kHangSeconds = 2.0;  // no input of a few KB may take this long
 constexpr std::size_t kExamples = 5;
 
 // Tokens a hostile peer would try, spliced into valid inputs.
-const std::array<std::string, 34> kTokens = {
-    "4294967297", "-1", "18446744073709551615", "18446744073709551616", "9223372036854775808",
-    "-9223372036854775809", "1e308", "1e400", "-1e400", "1e-300", "0x1p-1", "NaN", "Infinity",
-    "-0", "0.0", "1.0", "null", "true", "false", "\"\"", "[]", "{}", ",", ":", "\"", "\\",
-    "\xff", "\xc0\x80", "\xed\xa0\x80", "\"\\ud800\"", "\"\\u0000\"", "\xe2\x82",
-    std::string(200, '['), std::string(100, '{') + "\"a\":"};
+const std::array<std::string, 34> kTokens = {"4294967297",
+                                             "-1",
+                                             "18446744073709551615",
+                                             "18446744073709551616",
+                                             "9223372036854775808",
+                                             "-9223372036854775809",
+                                             "1e308",
+                                             "1e400",
+                                             "-1e400",
+                                             "1e-300",
+                                             "0x1p-1",
+                                             "NaN",
+                                             "Infinity",
+                                             "-0",
+                                             "0.0",
+                                             "1.0",
+                                             "null",
+                                             "true",
+                                             "false",
+                                             "\"\"",
+                                             "[]",
+                                             "{}",
+                                             ",",
+                                             ":",
+                                             "\"",
+                                             "\\",
+                                             "\xff",
+                                             "\xc0\x80",
+                                             "\xed\xa0\x80",
+                                             "\"\\ud800\"",
+                                             "\"\\u0000\"",
+                                             "\xe2\x82",
+                                             std::string(200, '['),
+                                             std::string(100, '{') + "\"a\":"};
 
 // The JSON library's exception text: a message for a user must name the problem instead.
 bool shows_internals(const std::string& message) {
@@ -103,8 +131,8 @@ std::vector<std::string> protocol_seeds() {
 
 // A random input, or a mutation of a random one of `seeds`, on one line.
 std::string next_input(Mutator& m, const std::vector<std::string>& seeds, std::size_t max_bytes) {
-  std::string input = m.below(5) == 0 ? m.random_bytes(max_bytes)
-                                      : m.mutate(seeds[m.below(seeds.size())]);
+  std::string input =
+      m.below(5) == 0 ? m.random_bytes(max_bytes) : m.mutate(seeds[m.below(seeds.size())]);
   for (char& c : input)
     if (c == '\n') c = ' ';
   return input;
@@ -115,9 +143,9 @@ bool decode_all(const json& message) {
   using namespace protocol;
   bool any = false;
   const std::array<std::function<void()>, 7> decoders = {
-      [&] { decode_hello(message); },         [&] { decode_trial(message); },
+      [&] { decode_hello(message); },          [&] { decode_trial(message); },
       [&] { decode_one_leg_action(message); }, [&] { decode_robot_hello(message); },
-      [&] { decode_trial_answer(message); },  [&] { decode_one_leg_answer(message); },
+      [&] { decode_trial_answer(message); },   [&] { decode_one_leg_answer(message); },
       [&] { decode_error(message); }};
   for (const auto& decode : decoders) {
     try {
@@ -167,9 +195,9 @@ class FuzzRobot final : public protocol::RobotService {
 
 // Error codes after which the server closes the connection.
 bool closes(const std::string& reply) {
-  for (const char* code : {protocol::code::line_too_long, protocol::code::unsupported_version,
-                           protocol::code::unauthorized, protocol::code::timeout,
-                           protocol::code::busy})
+  for (const char* code :
+       {protocol::code::line_too_long, protocol::code::unsupported_version,
+        protocol::code::unauthorized, protocol::code::timeout, protocol::code::busy})
     if (reply.find(fmt::format("\"code\":\"{}\"", code)) != std::string::npos) return true;
   return false;
 }
@@ -358,9 +386,13 @@ Counts fuzz_server(std::size_t inputs, std::uint64_t seed) {
 
 Counts fuzz_damage(std::size_t inputs, std::uint64_t seed) {
   Mutator m(seed);
-  const std::vector<std::string> text_seeds = {
-      "C",        "lose:1+lose:5", "shorten:0.tibia:0.5", "unpower:4.j2+block:1",
-      "block:1+block:4", "F+shorten:3.femur:0.75", "none"};
+  const std::vector<std::string> text_seeds = {"C",
+                                               "lose:1+lose:5",
+                                               "shorten:0.tibia:0.5",
+                                               "unpower:4.j2+block:1",
+                                               "block:1+block:4",
+                                               "F+shorten:3.femur:0.75",
+                                               "none"};
   const std::vector<std::string> json_seeds = {
       R"({"items":[{"type":"lose","leg":4}]})",
       R"({"items":[{"type":"shorten","leg":0,"segment":"tibia","factor":0.5}]})",
@@ -370,8 +402,8 @@ Counts fuzz_damage(std::size_t inputs, std::uint64_t seed) {
   Counts counts;
   for (std::size_t i = 0; i < inputs; ++i) {
     const bool as_json = m.below(2) == 0;
-    const std::string input = as_json ? next_input(m, json_seeds, 128)
-                                      : next_input(m, text_seeds, 48);
+    const std::string input =
+        as_json ? next_input(m, json_seeds, 128) : next_input(m, text_seeds, 48);
     judge(counts, input, [&] {
       std::string text = input;
       if (as_json) {
@@ -403,8 +435,8 @@ Counts fuzz_controller(std::size_t inputs, std::uint64_t seed) {
   Counts counts;
   for (std::size_t i = 0; i < inputs; ++i) {
     const bool as_json = m.below(3) == 0;
-    const std::string input = as_json ? next_input(m, json_seeds, 256)
-                                      : next_input(m, text_seeds, 160);
+    const std::string input =
+        as_json ? next_input(m, json_seeds, 256) : next_input(m, text_seeds, 160);
     judge(counts, input, [&] {
       const hexapod::Controller c = as_json ? app::load_controller(file.write(input).string())
                                             : hexapod::parse_controller_list(input);

@@ -32,8 +32,8 @@ struct Target {
 
 // The child's counts, written as text to `fd`.
 void report(int fd, const Counts& c) {
-  std::string text = fmt::format("{} {} {} {} {}\n", c.inputs, c.accepted, c.refused, c.hangs,
-                                 c.bad);
+  std::string text =
+      fmt::format("{} {} {} {} {}\n", c.inputs, c.accepted, c.refused, c.hangs, c.bad);
   for (const std::string& example : c.examples) text += example + "\n";
   ssize_t ignored = ::write(fd, text.data(), text.size());
   (void)ignored;
@@ -42,8 +42,7 @@ void report(int fd, const Counts& c) {
 // Reads everything the child writes, waiting at most `limit_s` in all.
 std::string drain(int fd, double limit_s, bool& timed_out) {
   std::string text;
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
   timed_out = false;
   while (true) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(

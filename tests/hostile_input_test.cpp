@@ -115,8 +115,7 @@ TEST(HostileInput, Item1InvalidUtf8GetsAnErrorReplyAndTheServerLives) {
   EXPECT_NE(replies[0]["message"].get<std::string>().find("not valid UTF-8"), std::string::npos)
       << replies[0].dump();
   // Inside a string, after the hello, too.
-  const std::vector<json> after =
-      exchange(s.address(), {kHello, "{\"type\":\"tr\xc3\x28ial\"}"});
+  const std::vector<json> after = exchange(s.address(), {kHello, "{\"type\":\"tr\xc3\x28ial\"}"});
   ASSERT_EQ(after.size(), 2u);
   EXPECT_EQ(code_of(after[1]), code::bad_request);
   expect_alive(s);
@@ -164,8 +163,7 @@ TEST(HostileInput, Item3ShortenFactorsBelowTheBoundAreRefusedNamingIt) {
   EXPECT_NE(json_message.find(bound), std::string::npos) << json_message;
   // At the bound itself, every segment is accepted, and ODE runs a trial without aborting.
   for (const char* segment : {"coxa", "femur", "tibia"}) {
-    const hexapod::Damage d =
-        hexapod::parse_damage(fmt::format("shorten:0.{}:{}", segment, bound));
+    const hexapod::Damage d = hexapod::parse_damage(fmt::format("shorten:0.{}:{}", segment, bound));
     const hexapod::RolloutOutcome outcome =
         hexapod::OdeHexapod(hexapod::paper_hexapod(), d).simulate(hexapod::reference_gait());
     EXPECT_TRUE(std::holds_alternative<hexapod::Rollout>(outcome)) << segment;
@@ -260,13 +258,12 @@ TEST(HostileInput, Item5IdleAndDrippingConnectionsTimeOutAndFreeTheirPlace) {
 TEST(HostileInput, Item8RepeatsAreComparedAsTypedRequestsNotText) {
   LiveServer s;
   const std::vector<json> replies = exchange(
-      s.address(),
-      {kHello, R"({"type":"trial","trial_id":1,"parameters":[1,0.5]})",
-       R"({"type":"trial","trial_id":1,"parameters":[1.0,0.5]})",
-       R"({"type":"trial","trial_id":1,"parameters":[1e0,0.50],"extra":{"a":[1]}})",
-       R"({"type":"trial","trial_id":1,"parameters":[1.0,0.5],"resend":true})",
-       R"({"type":"trial","trial_id":1,"parameters":[1.0,0.25]})",
-       R"({"type":"trial","trial_id":1,"parameters":[1.0,0.5],"duration":3})"});
+      s.address(), {kHello, R"({"type":"trial","trial_id":1,"parameters":[1,0.5]})",
+                    R"({"type":"trial","trial_id":1,"parameters":[1.0,0.5]})",
+                    R"({"type":"trial","trial_id":1,"parameters":[1e0,0.50],"extra":{"a":[1]}})",
+                    R"({"type":"trial","trial_id":1,"parameters":[1.0,0.5],"resend":true})",
+                    R"({"type":"trial","trial_id":1,"parameters":[1.0,0.25]})",
+                    R"({"type":"trial","trial_id":1,"parameters":[1.0,0.5],"duration":3})"});
   ASSERT_EQ(replies.size(), 7u);
   EXPECT_EQ(replies[1]["type"], "result");
   for (int i = 2; i <= 4; ++i) {
@@ -284,7 +281,8 @@ TEST(HostileInput, Item10ARestartedServerAnswersFromItsRecordFile) {
   const fs::path record = temp_path("record.jsonl");
   fs::remove(record);
   const std::string trial = R"({"type":"trial","trial_id":1,"parameters":[0.25,0.5]})";
-  const std::string resend = R"({"type":"trial","trial_id":1,"parameters":[0.25,0.5],"resend":true})";
+  const std::string resend =
+      R"({"type":"trial","trial_id":1,"parameters":[0.25,0.5],"resend":true})";
   ServerOptions options;
   options.record = record;
   {

@@ -26,8 +26,8 @@
 namespace tres::core {
 
 struct JsonLimits {
-  std::size_t max_depth = 64;           // arrays and objects inside one another
-  std::size_t max_bytes = 64u << 20;    // 64 MiB: far above any file tres reads or writes
+  std::size_t max_depth = 64;         // arrays and objects inside one another
+  std::size_t max_bytes = 64u << 20;  // 64 MiB: far above any file tres reads or writes
 };
 
 namespace json_detail {
@@ -103,8 +103,8 @@ inline void check_depth(std::string_view text, std::size_t max_depth, const std:
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > max_depth)
-        throw InputError(fmt::format("{} nests arrays and objects more than {} deep (at {})",
-                                     what, max_depth, position(text, i)));
+        throw InputError(fmt::format("{} nests arrays and objects more than {} deep (at {})", what,
+                                     max_depth, position(text, i)));
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
     }
@@ -131,8 +131,8 @@ inline std::string describe(const nlohmann::json::exception& e) {
 inline nlohmann::json parse_json(std::string_view text, const std::string& what,
                                  const JsonLimits& limits = {}) {
   if (text.size() > limits.max_bytes)
-    throw InputError(fmt::format("{} is {} bytes; at most {} are read", what, text.size(),
-                                 limits.max_bytes));
+    throw InputError(
+        fmt::format("{} is {} bytes; at most {} are read", what, text.size(), limits.max_bytes));
   json_detail::check_utf8(text, what);
   json_detail::check_depth(text, limits.max_depth, what);
   try {
@@ -153,8 +153,8 @@ inline nlohmann::json read_json_file(const std::string& path, const std::string&
   if (!file) throw InputError(system_error_text("cannot open " + what, path));
   const auto size = std::filesystem::file_size(path, error);
   if (!error && size > limits.max_bytes)
-    throw InputError(fmt::format("{} is {} bytes; at most {} are read", name, size,
-                                 limits.max_bytes));
+    throw InputError(
+        fmt::format("{} is {} bytes; at most {} are read", name, size, limits.max_bytes));
   const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   if (file.bad()) throw InputError(system_error_text("cannot read " + what, path));
   return parse_json(text, name, limits);

@@ -76,8 +76,8 @@ Controller parse_controller_list(const std::string& text) {
           fmt::format("a controller has {} parameters; more were given", kControllerParameters));
     const std::optional<double> value = core::parse_number(item);
     if (!value)
-      throw core::InputError(fmt::format(
-          "controller parameter {} is '{}', not a decimal number", count, item.substr(0, 40)));
+      throw core::InputError(fmt::format("controller parameter {} is '{}', not a decimal number",
+                                         count, item.substr(0, 40)));
     c.parameters[count++] = *value;
     if (comma == std::string::npos) break;
     start = comma + 1;

@@ -393,9 +393,9 @@ namespace {
 
 core::InputError record_error(const std::filesystem::path& path, std::size_t number,
                               const std::string& what) {
-  return core::InputError(fmt::format(
-      "record file '{}' line {}: {} (was it written by another program, or edited?)",
-      path.string(), number, what));
+  return core::InputError(
+      fmt::format("record file '{}' line {}: {} (was it written by another program, or edited?)",
+                  path.string(), number, what));
 }
 
 std::string read_text(const std::filesystem::path& path) {
@@ -449,10 +449,10 @@ void Server::open_record(const std::filesystem::path& path) {
   while (start < whole) {
     const std::size_t end = text.find('\n', start);
     ++number;
-    const json entry = core::parse_json(
-        std::string_view(text).substr(start, end - start),
-        fmt::format("record file '{}' line {}", path.string(), number),
-        {.max_depth = kMaxDepth, .max_bytes = 2 * kMaxLineBytes});
+    const json entry =
+        core::parse_json(std::string_view(text).substr(start, end - start),
+                         fmt::format("record file '{}' line {}", path.string(), number),
+                         {.max_depth = kMaxDepth, .max_bytes = 2 * kMaxLineBytes});
     start = end + 1;
     try {
       const auto [key, request] = record_entry(entry);
@@ -465,17 +465,16 @@ void Server::open_record(const std::filesystem::path& path) {
 
 void Server::keep(const Key& key, const Entry& entry) {
   if (!record_file_) return;
-  nlohmann::ordered_json line{{"session", std::get<0>(key)},
-                              {"type", std::get<1>(key)},
-                              {"id", std::get<2>(key)},
-                              {"request", core::parse_json(entry.request, "a request")},
-                              {"answer", entry.reply},
-                              {"time", core::utc_timestamp()}};
+  nlohmann::ordered_json line{
+      {"session", std::get<0>(key)}, {"type", std::get<1>(key)},
+      {"id", std::get<2>(key)},      {"request", core::parse_json(entry.request, "a request")},
+      {"answer", entry.reply},       {"time", core::utc_timestamp()}};
   try {
     record_file_->append(line.dump(-1, ' ', false, json::error_handler_t::replace));
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(fmt::format(
-        "the robot ran it, but its answer could not be recorded ({}); it is not answered", e.what()));
+        "the robot ran it, but its answer could not be recorded ({}); it is not answered",
+        e.what()));
   }
 }
 

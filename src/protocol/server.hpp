@@ -97,8 +97,7 @@ class Server {
 
   void handle(Client& client, std::uint64_t number);
   void converse(Connection& connection, std::uint64_t number);
-  Reply answer(const std::string& line, std::optional<std::string>& session,
-               std::uint64_t number);
+  Reply answer(const std::string& line, std::optional<std::string>& session, std::uint64_t number);
   Reply dispatch(const nlohmann::json& message, std::optional<std::string>& session,
                  std::uint64_t number);
   template <class Request, class Run>
