@@ -253,6 +253,32 @@ TEST(HostileInput, Item5IdleAndDrippingConnectionsTimeOutAndFreeTheirPlace) {
   EXPECT_LT(dripped, 2.0);
 }
 
+// --- 6: the request log ------------------------------------------------------------------------
+
+TEST(HostileInput, Item6NoRequestLogIsWrittenBeforeTheConnectionIsUp) {
+  const fs::path log = temp_path("requests.jsonl");
+  fs::remove(log);
+  std::uint16_t free_port = 0;
+  {
+    Listener probe("127.0.0.1", 0);  // a port nothing listens on once it is closed
+    free_port = probe.port();
+  }
+  RemoteRobotOptions options;
+  options.session = "hostile";
+  options.connect_attempts = 1;
+  options.connect_timeout = 0.5;
+  options.request_log = log;
+  EXPECT_THROW(RemoteRobot({"127.0.0.1", free_port}, options), RobotLinkError);
+  EXPECT_FALSE(fs::exists(log)) << "the log was created for a robot that never answered";
+  LiveServer s;
+  {
+    RemoteRobot robot(s.address(), options);
+    robot.trial(std::vector<double>{0.5}, 1);
+  }
+  EXPECT_TRUE(fs::exists(log));
+  fs::remove(log);
+}
+
 // --- 8: a repeat is the same typed request ---------------------------------------------------
 
 TEST(HostileInput, Item8RepeatsAreComparedAsTypedRequestsNotText) {

@@ -108,7 +108,7 @@ void add_robot_server_command(CLI::App& app) {
                a->seed);
     std::fflush(stdout);
     if (options.record && !a->quiet)
-      fmt::print(stderr, "tres robot-server: record file {}: {} answers read back\n", a->record,
+      fmt::print(stderr, "tres robot-server: record file {}: answers read back: {}\n", a->record,
                  server.recorded());
     server.serve();
   });

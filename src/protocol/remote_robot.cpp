@@ -42,13 +42,15 @@ std::optional<json> last_logged_request(const std::filesystem::path& path, bool&
 
 RemoteRobot::RemoteRobot(Address address, RemoteRobotOptions options)
     : address_(std::move(address)), options_(std::move(options)) {
-  if (options_.request_log) {
-    bool cut = false;
+  bool cut = false;
+  if (options_.request_log)
     if (auto last = last_logged_request(*options_.request_log, cut)) last_request_ = *last;
+  connect();
+  // Only once the robot answered: a robot that cannot be reached leaves no empty log behind.
+  if (options_.request_log) {
     log_ = std::make_unique<adaptation::LineAppender>(*options_.request_log, false, true);
     if (cut) log_->append("");  // ends the cut line, so the next request has a line of its own
   }
-  connect();
 }
 
 RemoteRobot::~RemoteRobot() = default;
