@@ -16,7 +16,12 @@ using nlohmann::ordered_json;
 // Typed access to the fields of one message, naming the message type and field on error.
 class Fields {
  public:
-  explicit Fields(const json& m) : m_(m), type_(m.value("type", std::string("?"))) {}
+  // json::value would throw the library's type_error for a "type" that is not a string.
+  explicit Fields(const json& m)
+      : m_(m),
+        type_(m.is_object() && m.contains("type") && m["type"].is_string()
+                  ? m["type"].get<std::string>()
+                  : "?") {}
 
   const json* find(const char* name) const {
     const auto it = m_.find(name);

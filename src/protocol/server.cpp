@@ -452,7 +452,8 @@ void Server::open_record(const std::filesystem::path& path) {
     const json entry =
         core::parse_json(std::string_view(text).substr(start, end - start),
                          fmt::format("record file '{}' line {}", path.string(), number),
-                         {.max_depth = kMaxDepth, .max_bytes = 2 * kMaxLineBytes});
+                         // A line holds a request and an answer, each a message within the protocol's limits.
+        {.max_depth = kMaxDepth + 1, .max_bytes = 3 * kMaxLineBytes});
     start = end + 1;
     try {
       const auto [key, request] = record_entry(entry);
