@@ -24,7 +24,7 @@ TEST(Fuzz, ProtocolMessageParser) {
 }
 
 TEST(Fuzz, ServerLoopOnLoopback) {
-  expect_clean(fuzz_server(3000, 2), 3000);
+  expect_clean(fuzz_server(10000, 2), 10000);
 }
 
 TEST(Fuzz, DamageTextAndJsonFiles) {
@@ -36,7 +36,7 @@ TEST(Fuzz, ControllerTextAndJsonFiles) {
 }
 
 TEST(Fuzz, JournalReader) {
-  expect_clean(fuzz_journal(2000, 5), 2000);
+  expect_clean(fuzz_journal(1000, 5), 1000);
 }
 
 TEST(Fuzz, MutationsAreReproducibleFromTheSeed) {

@@ -210,27 +210,30 @@ TEST(HostileInput, Item4NumbersAreRangeCheckedBeforeAnyCast) {
 
 TEST(HostileInput, Item5IdleAndDrippingConnectionsTimeOutAndFreeTheirPlace) {
   ServerOptions options;
-  options.max_connections = 2;
+  ASSERT_EQ(options.max_connections, 16u);
   options.hello_timeout = 0.5;
   options.idle_timeout = 1.0;
   LiveServer s(options);
-  // Silent clients fill every place: a third is busy ...
-  Connection silent = Connection::open(s.address(), 2);
+  // 16 idle connections, one of them after its hello, take every place: a client is busy ...
+  std::vector<Connection> silent;
+  for (int i = 0; i < 15; ++i) silent.push_back(Connection::open(s.address(), 2));
   Connection after_hello = Connection::open(s.address(), 2);
   after_hello.write_line(kHello);
   EXPECT_EQ(after_hello.read_line(2, 1 << 20).status, ReadResult::Status::line);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_EQ(code_of(exchange(s.address(), {kHello}).at(0)), code::busy);
-  // ... until they time out: the one without a hello first, then the idle one.
+  // ... until they time out: those without a hello first, then the idle one.
   const auto start = std::chrono::steady_clock::now();
-  ReadResult r = silent.read_line(5, 1 << 20);
-  ASSERT_EQ(r.status, ReadResult::Status::line);
-  EXPECT_EQ(code_of(core::parse_json(r.line, "reply")), code::timeout);
-  EXPECT_NE(r.line.find("no hello within 0.5 s"), std::string::npos) << r.line;
-  r = after_hello.read_line(5, 1 << 20);
+  for (Connection& c : silent) {
+    const ReadResult r = c.read_line(5, 1 << 20);
+    ASSERT_EQ(r.status, ReadResult::Status::line);
+    EXPECT_EQ(code_of(core::parse_json(r.line, "reply")), code::timeout);
+    EXPECT_NE(r.line.find("no hello within 0.5 s"), std::string::npos) << r.line;
+    EXPECT_EQ(c.read_line(5, 1 << 20).status, ReadResult::Status::closed);
+  }
+  const ReadResult r = after_hello.read_line(5, 1 << 20);
   ASSERT_EQ(r.status, ReadResult::Status::line);
   EXPECT_NE(r.line.find("no whole line within 1 s"), std::string::npos) << r.line;
-  EXPECT_EQ(silent.read_line(5, 1 << 20).status, ReadResult::Status::closed);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 3);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the server reaps them
   expect_alive(s);
@@ -314,6 +317,11 @@ TEST(HostileInput, Item10ARestartedServerAnswersFromItsRecordFile) {
   {
     LiveServer s(options);
     EXPECT_EQ(exchange(s.address(), {kHello, trial}).at(1)["performance"], 0.75);
+    // On disk by the time the answer arrives: it was appended (and synced) before sending.
+    std::ifstream file(record);
+    std::string line;
+    ASSERT_TRUE(std::getline(file, line));
+    EXPECT_EQ(core::parse_json(line, "record line")["answer"]["performance"], 0.75);
     // A second server on the same file is refused: the file is locked.
     SumRobot other;
     const std::string message = message_of([&] { Server second(other, options); });

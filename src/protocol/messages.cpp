@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -118,7 +119,10 @@ std::string line(const ordered_json& j) {
 json parse_message(const std::string& text) {
   json m;
   try {
-    m = core::parse_json(text, "the line", {.max_depth = kMaxDepth, .max_bytes = kMaxLineBytes});
+    // No size limit here: the connection's line limit (which a server may raise) bounds it.
+    m = core::parse_json(
+        text, "the line",
+        {.max_depth = kMaxDepth, .max_bytes = std::numeric_limits<std::size_t>::max()});
   } catch (const core::InputError& e) {
     throw MessageError(e.what());
   }
