@@ -322,6 +322,10 @@ TEST(HostileInput, Item10ARestartedServerAnswersFromItsRecordFile) {
     std::string line;
     ASSERT_TRUE(std::getline(file, line));
     EXPECT_EQ(core::parse_json(line, "record line")["answer"]["performance"], 0.75);
+    // A connection without a session: nobody can repeat its requests later, nothing is written.
+    exchange(s.address(), {R"({"type":"hello","protocol":1})", trial});
+    EXPECT_EQ(s.robot.runs, 2);
+    EXPECT_FALSE(std::getline(file, line)) << line;
     // A second server on the same file is refused: the file is locked.
     SumRobot other;
     const std::string message = message_of([&] { Server second(other, options); });

@@ -3,7 +3,6 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
 #include <fstream>
 #include <iterator>
@@ -147,7 +146,7 @@ void Server::handle(Client& client, std::uint64_t number) {
 // Reads lines and answers each until the client leaves, breaks the framing, or is silent past
 // its deadline: the hello's (from connecting), then the idle timeout for each whole line.
 void Server::converse(Connection& connection, std::uint64_t number) {
-  std::optional<std::string> session;
+  std::optional<Session> session;
   const Clock::time_point hello_deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(
                          std::chrono::duration<double>(std::max(options_.hello_timeout, 0.0)));
@@ -180,7 +179,7 @@ void Server::converse(Connection& connection, std::uint64_t number) {
   }
 }
 
-Server::Reply Server::answer(const std::string& line, std::optional<std::string>& session,
+Server::Reply Server::answer(const std::string& line, std::optional<Session>& session,
                              std::uint64_t number) {
   try {
     return dispatch(parse_message(line), session, number);
@@ -272,7 +271,7 @@ std::string canonical_of(const std::string& type, const json& request) {
 // A trial or a one-leg action: decoded, refused when the robot cannot do it, run at most once
 // per (session, type, id); every failure becomes the protocol's error line for that id.
 template <class Request, class Run>
-Server::Reply Server::measurement(const json& m, const std::string& session, const char* id_field,
+Server::Reply Server::measurement(const json& m, const Session& session, const char* id_field,
                                   const char* capability, const char* unsupported, Run run) {
   const std::string type = m["type"].get<std::string>();
   const std::optional<std::uint64_t> id = request_id(m, id_field);
@@ -280,14 +279,15 @@ Server::Reply Server::measurement(const json& m, const std::string& session, con
     const Request request = decode(m, static_cast<const Request*>(nullptr));
     if (!description_.can(capability)) throw ServiceError(code::unsupported, unsupported);
     const std::uint64_t number = request_number(request);
-    json reply = recorded({session, type, number}, canonical(request), request.resend, [&] {
+    const Key key{session.name, type, number};
+    json reply = recorded(key, canonical(request), request.resend, session.durable, [&] {
       auto answer = run(request);
       request_number(answer) = number;
       answer.replayed = false;
       return checked_encoding(answer);
     });
     const std::string line = line_of(reply);
-    log(fmt::format("session '{}' {} {}: {}", session, type, number, line));
+    log(fmt::format("session '{}' {} {}: {}", session.name, type, number, line));
     return {line};
   } catch (const ServiceError& e) {
     return {error_line(e.code(), e.what(), id)};
@@ -298,7 +298,7 @@ Server::Reply Server::measurement(const json& m, const std::string& session, con
   }
 }
 
-Server::Reply Server::dispatch(const json& m, std::optional<std::string>& session,
+Server::Reply Server::dispatch(const json& m, std::optional<Session>& session,
                                std::uint64_t number) {
   const std::string type = m["type"].get<std::string>();
   if (type == "hello") {
@@ -313,9 +313,10 @@ Server::Reply Server::dispatch(const json& m, std::optional<std::string>& sessio
                          hello.token ? "wrong token" : "this robot requires a token"),
               true};
     // Without a session of its own, a client's requests are recorded for its connection only.
-    session = hello.session.empty() ? fmt::format("connection-{}", number) : hello.session;
+    session = hello.session.empty() ? Session{fmt::format("connection-{}", number), false}
+                                    : Session{hello.session, true};
     log(fmt::format("connection {}: hello from '{}', session '{}'", number, hello.client,
-                    *session));
+                    session->name));
     return {encode(description_)};
   }
   if (!session) return {error_line(code::hello_first, "send a hello first")};
@@ -334,7 +335,8 @@ Server::Reply Server::dispatch(const json& m, std::optional<std::string>& sessio
 // Runs a request at most once per (session, type, id): a repeat waits for the first to finish
 // and gets its answer; a failed or refused run leaves no record (nothing was measured).
 template <class Run>
-json Server::recorded(const Key& key, const std::string& request, bool resend, Run run) {
+json Server::recorded(const Key& key, const std::string& request, bool resend, bool durable,
+                      Run run) {
   std::unique_lock lock(record_mutex_);
   while (true) {
     const auto it = record_.find(key);
@@ -364,7 +366,7 @@ json Server::recorded(const Key& key, const std::string& request, bool resend, R
     reply = run();
     ++requests_run_;
     // On disk before anyone is answered (and under the robot's lock: one append at a time).
-    keep(key, Entry{request, reply, false});
+    if (durable) keep(key, Entry{request, reply, false});
   } catch (...) {
     lock.lock();
     record_.erase(key);
@@ -445,22 +447,22 @@ void Server::open_record(const std::filesystem::path& path) {
   const std::size_t whole = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
   if (whole < text.size() && ::ftruncate(record_file_->fd(), static_cast<off_t>(whole)) != 0)
     throw core::InputError(core::system_error_text("cannot drop the cut last line of", path));
-  std::size_t start = 0, number = 0;
-  while (start < whole) {
-    const std::size_t end = text.find('\n', start);
-    ++number;
-    const json entry =
-        core::parse_json(std::string_view(text).substr(start, end - start),
-                         fmt::format("record file '{}' line {}", path.string(), number),
-                         // A line holds a request and an answer, each a message within the protocol's limits.
-        {.max_depth = kMaxDepth + 1, .max_bytes = 3 * kMaxLineBytes});
-    start = end + 1;
-    try {
-      const auto [key, request] = record_entry(entry);
-      record_[key] = Entry{request, entry["answer"], false};
-    } catch (const MessageError& e) {
-      throw record_error(path, number, e.what());
-    }
+  std::size_t number = 0;
+  for (std::size_t start = 0; start < whole; start = text.find('\n', start) + 1)
+    restore(path, ++number, std::string_view(text).substr(start, text.find('\n', start) - start));
+}
+
+// One line of the record file back into the record.
+void Server::restore(const std::filesystem::path& path, std::size_t number, std::string_view line) {
+  // A line holds a request and an answer, each a message within the protocol's limits.
+  const core::JsonLimits limits{.max_depth = kMaxDepth + 1, .max_bytes = 3 * kMaxLineBytes};
+  const json entry = core::parse_json(
+      line, fmt::format("record file '{}' line {}", path.string(), number), limits);
+  try {
+    const auto [key, request] = record_entry(entry);
+    record_[key] = Entry{request, entry["answer"], false};
+  } catch (const MessageError& e) {
+    throw record_error(path, number, e.what());
   }
 }
 

@@ -16,6 +16,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <tuple>
 
@@ -94,18 +95,26 @@ class Server {
     bool close = false;
   };
   using Key = std::tuple<std::string, std::string, std::uint64_t>;  // session, type, id
+  struct Session {
+    std::string name;
+    // false for a connection without a session of its own: no later connection can repeat
+    // its requests, so they are not written to the record file.
+    bool durable = true;
+  };
 
   void handle(Client& client, std::uint64_t number);
   void converse(Connection& connection, std::uint64_t number);
-  Reply answer(const std::string& line, std::optional<std::string>& session, std::uint64_t number);
-  Reply dispatch(const nlohmann::json& message, std::optional<std::string>& session,
+  Reply answer(const std::string& line, std::optional<Session>& session, std::uint64_t number);
+  Reply dispatch(const nlohmann::json& message, std::optional<Session>& session,
                  std::uint64_t number);
   template <class Request, class Run>
-  Reply measurement(const nlohmann::json& message, const std::string& session, const char* id_field,
+  Reply measurement(const nlohmann::json& message, const Session& session, const char* id_field,
                     const char* capability, const char* unsupported, Run run);
   template <class Run>
-  nlohmann::json recorded(const Key& key, const std::string& request, bool resend, Run run);
+  nlohmann::json recorded(const Key& key, const std::string& request, bool resend, bool durable,
+                          Run run);
   void open_record(const std::filesystem::path& path);
+  void restore(const std::filesystem::path& path, std::size_t number, std::string_view line);
   void keep(const Key& key, const Entry& entry);
   void reap(bool all);
   void log(const std::string& line);
