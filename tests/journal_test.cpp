@@ -167,7 +167,7 @@ TEST_F(JournalTest, ACorruptLineIsRefusedWithItsNumber) {
     std::string text, expected;
   };
   const std::vector<Case> cases = {
-      {line(1) + "not json\n" + line(3), "line 2: the line is not valid JSON"},
+      {line(1) + "not json\n" + line(3), "line 2: not JSON"},
       {line(1) + line(2) + "[1, 2]\n", "line 3: not a JSON object"},
       {line(1) + R"({"trial_id":2,"parameters":[0.25],"performance":0.3,"lost_reason":""})"
                  "\n",

@@ -50,8 +50,13 @@ Json parse_object(const std::string& line, const std::filesystem::path& path, st
   try {
     // A journal line nests 2 deep; the limit keeps a hostile one from overflowing the stack.
     json = core::parse_json(line, "the line", {.max_depth = 16, .max_bytes = 16u << 20});
-  } catch (const core::InputError& e) {
-    throw line_error(path, number, e.what());
+  } catch (const core::JsonError& e) {
+    const std::string syntax = "is not valid JSON: ";
+    const std::string& problem = e.problem();
+    throw line_error(path, number,
+                     problem.starts_with(syntax)
+                         ? fmt::format("not JSON ({})", problem.substr(syntax.size()))
+                         : fmt::format("not JSON (it {})", problem));
   }
   if (!json.is_object()) throw line_error(path, number, "not a JSON object");
   const auto id = json.find("trial_id");

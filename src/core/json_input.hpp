@@ -25,6 +25,18 @@
 
 namespace tres::core {
 
+// What parse_json throws: the whole message, and the problem alone (without `what`) for
+// callers that put it in a message of their own.
+class JsonError : public InputError {
+ public:
+  JsonError(const std::string& what, const std::string& problem)
+      : InputError(what + " " + problem), problem_(problem) {}
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string problem_;
+};
+
 struct JsonLimits {
   std::size_t max_depth = 64;         // arrays and objects inside one another
   std::size_t max_bytes = 64u << 20;  // 64 MiB: far above any file tres reads or writes
@@ -74,20 +86,21 @@ inline std::string position(std::string_view text, std::size_t offset) {
   return fmt::format("line {}, column {}", line, column);
 }
 
-// Throws unless `text` is valid UTF-8.
-inline void check_utf8(std::string_view text, const std::string& what) {
+// Why `text` is not valid UTF-8, or nothing.
+inline std::optional<std::string> utf8_problem(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
     const std::size_t length = utf8_sequence(text, i);
     if (length == 0)
-      throw InputError(fmt::format("{} is not valid UTF-8 (byte 0x{:02x} at {})", what,
-                                   static_cast<unsigned char>(text[i]), position(text, i)));
+      return fmt::format("is not valid UTF-8 (byte 0x{:02x} at {})",
+                         static_cast<unsigned char>(text[i]), position(text, i));
     i += length;
   }
+  return std::nullopt;
 }
 
-// Throws when arrays and objects nest deeper than `max_depth`. A scan of the text (brackets
+// Whether arrays and objects nest deeper than `max_depth`. A scan of the text (brackets
 // outside strings), not a walk of a parsed tree, so it cannot overflow the stack itself.
-inline void check_depth(std::string_view text, std::size_t max_depth, const std::string& what) {
+inline std::optional<std::string> depth_problem(std::string_view text, std::size_t max_depth) {
   std::size_t depth = 0;
   bool in_string = false, escaped = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -103,12 +116,13 @@ inline void check_depth(std::string_view text, std::size_t max_depth, const std:
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > max_depth)
-        throw InputError(fmt::format("{} nests arrays and objects more than {} deep (at {})", what,
-                                     max_depth, position(text, i)));
+        return fmt::format("nests arrays and objects more than {} deep (at {})", max_depth,
+                           position(text, i));
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
     }
   }
+  return std::nullopt;
 }
 
 // nlohmann's parse error without its "[json.exception.parse_error.101] " prefix, and
@@ -131,14 +145,15 @@ inline std::string describe(const nlohmann::json::exception& e) {
 inline nlohmann::json parse_json(std::string_view text, const std::string& what,
                                  const JsonLimits& limits = {}) {
   if (text.size() > limits.max_bytes)
-    throw InputError(
-        fmt::format("{} is {} bytes; at most {} are read", what, text.size(), limits.max_bytes));
-  json_detail::check_utf8(text, what);
-  json_detail::check_depth(text, limits.max_depth, what);
+    throw JsonError(what,
+                    fmt::format("is {} bytes; at most {} are read", text.size(), limits.max_bytes));
+  if (auto problem = json_detail::utf8_problem(text)) throw JsonError(what, *problem);
+  if (auto problem = json_detail::depth_problem(text, limits.max_depth))
+    throw JsonError(what, *problem);
   try {
     return nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{} is not valid JSON: {}", what, json_detail::describe(e)));
+    throw JsonError(what, "is not valid JSON: " + json_detail::describe(e));
   }
 }
 

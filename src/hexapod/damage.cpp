@@ -18,9 +18,14 @@ using core::InputError;
 
 constexpr std::array<const char*, kSegmentsPerLeg> kSegmentNames = {"coxa", "femur", "tibia"};
 constexpr std::array<const char*, kJointsPerLeg> kJointNames = {"j0", "j1", "j2"};
-constexpr const char* kSyntaxHelp =
-    "allowed: A..G, none, lose:LEG, shorten:LEG.coxa|femur|tibia:FACTOR (0.05 <= FACTOR < 1), "
-    "unpower:LEG[.j0|j1|j2], block:LEG[.j0|j1|j2], joined by '+'; LEG is 0..5";
+// What the text syntax allows, for messages; the bound of FACTOR from kMinShortenFactor.
+const std::string& syntax_help() {
+  static const std::string help = fmt::format(
+      "allowed: A..G, none, lose:LEG, shorten:LEG.coxa|femur|tibia:FACTOR ({} <= FACTOR < 1), "
+      "unpower:LEG[.j0|j1|j2], block:LEG[.j0|j1|j2], joined by '+'; LEG is 0..5",
+      kMinShortenFactor);
+  return help;
+}
 
 // One damage item in a neutral form, shared by the text and JSON readers.
 struct Item {
@@ -75,7 +80,7 @@ void apply(const Item& item, const std::string& label, Damage& damage) {
   } else if (item.type == "shorten") {
     refuse_if_lost();
     if (!item.index)
-      throw InputError(fmt::format("damage '{}': name the segment; {}", label, kSyntaxHelp));
+      throw InputError(fmt::format("damage '{}': name the segment; {}", label, syntax_help()));
     if (!std::isfinite(item.factor) || item.factor < kMinShortenFactor || item.factor >= 1.0)
       throw InputError(
           fmt::format("damage '{}': factor {} is not allowed; a segment is shortened by a "
@@ -102,7 +107,7 @@ void apply(const Item& item, const std::string& label, Damage& damage) {
     }
   } else {
     throw InputError(
-        fmt::format("damage '{}': unknown damage '{}'; {}", label, item.type, kSyntaxHelp));
+        fmt::format("damage '{}': unknown damage '{}'; {}", label, item.type, syntax_help()));
   }
 }
 
@@ -133,13 +138,13 @@ Item parse_item(const std::string& text) {
   const std::size_t expected = shorten ? 3 : 2;
   if (item.type != "lose" && !shorten && item.type != "unpower" && item.type != "block")
     throw InputError(
-        fmt::format("damage '{}': unknown damage '{}'; {}", text, item.type, kSyntaxHelp));
+        fmt::format("damage '{}': unknown damage '{}'; {}", text, item.type, syntax_help()));
   if (fields.size() != expected)
-    throw InputError(fmt::format("damage '{}' is malformed; {}", text, kSyntaxHelp));
+    throw InputError(fmt::format("damage '{}' is malformed; {}", text, syntax_help()));
   const std::vector<std::string> where = split(fields[1], '.');
   if (where.size() > 2 || (item.type == "lose" && where.size() != 1) ||
       (shorten && where.size() != 2))
-    throw InputError(fmt::format("damage '{}' is malformed; {}", text, kSyntaxHelp));
+    throw InputError(fmt::format("damage '{}' is malformed; {}", text, syntax_help()));
   item.leg = parse_leg(where[0], text);
   if (where.size() == 2)
     item.index = shorten ? find_name(kSegmentNames, where[1], text, "segment")
@@ -158,11 +163,11 @@ std::string label_of(const nlohmann::json& entry) {
 }
 
 Damage parse_text(const std::string& text) {
-  if (text.empty()) throw InputError(std::string("damage is empty; ") + kSyntaxHelp);
+  if (text.empty()) throw InputError("damage is empty; " + syntax_help());
   Damage damage;
   for (const std::string& part : split(text, '+')) {
     if (part.empty())
-      throw InputError(fmt::format("damage '{}' has an empty item; {}", text, kSyntaxHelp));
+      throw InputError(fmt::format("damage '{}' has an empty item; {}", text, syntax_help()));
     if (part == "none") continue;
     if (part.size() == 1 && std::isalpha(static_cast<unsigned char>(part[0]))) {
       merge_named(part[0], part, damage);
