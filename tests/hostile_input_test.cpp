@@ -395,6 +395,8 @@ TEST(HostileInput, ControllersWithATrailingCommaOrHexFloatsAreRefused) {
   EXPECT_EQ(core::parse_number("0x1p-1"), std::nullopt);
   EXPECT_EQ(core::parse_number(" 0.5 "), 0.5);
   EXPECT_EQ(core::parse_number("+0.25"), 0.25);
+  EXPECT_EQ(core::parse_number("+-0.25"), std::nullopt);
+  EXPECT_EQ(core::parse_number("0.5,"), std::nullopt);
   // The same list without them still reads.
   EXPECT_EQ(hexapod::parse_controller_list(reference), hexapod::reference_gait());
 }

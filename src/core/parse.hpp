@@ -31,8 +31,9 @@ inline std::optional<double> parse_number(const std::string& text) {
   const std::string_view digits = parse_detail::trimmed(text);
   const char* begin = digits.data();
   const char* end = digits.data() + digits.size();
-  if (begin != end && *begin == '+') ++begin;  // std::stod took a leading '+'
-  if (begin == end || *begin == '+') return std::nullopt;
+  const bool plus = begin != end && *begin == '+';  // std::stod took a leading '+'
+  if (plus) ++begin;
+  if (begin == end || *begin == '+' || (plus && *begin == '-')) return std::nullopt;
   double value = 0;
   const auto [stop, error] = std::from_chars(begin, end, value, std::chars_format::general);
   if (error != std::errc{} || stop != end) return std::nullopt;
