@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -129,10 +131,14 @@ std::vector<std::string> protocol_seeds() {
           encode(ErrorReply{code::conflict, "another request", 3})};
 }
 
-// A random input, or a mutation of a random one of `seeds`, on one line.
+// A random input, or a mutation of a random one of `seeds` (of its bytes, or of its values
+// when it is JSON), on one line.
 std::string next_input(Mutator& m, const std::vector<std::string>& seeds, std::size_t max_bytes) {
-  std::string input =
-      m.below(5) == 0 ? m.random_bytes(max_bytes) : m.mutate(seeds[m.below(seeds.size())]);
+  const std::string& seed = seeds[m.below(seeds.size())];
+  const std::uint64_t kind = m.below(5);
+  std::string input = kind == 0   ? m.random_bytes(max_bytes)
+                      : kind <= 2 ? m.mutate(seed)
+                                  : m.mutate_values(seed);
   for (char& c : input)
     if (c == '\n') c = ' ';
   return input;
@@ -266,6 +272,59 @@ class TempFile {
   fs::path path_;
 };
 
+// Values a hostile peer would put where a valid one was: well-formed JSON, so that the
+// readers' checks of types and ranges are reached, not only the parser's.
+json hostile_value(Mutator& m) {
+  switch (m.below(16)) {
+    case 0:
+      return 4294967297ULL;
+    case 1:
+      return -1;
+    case 2:
+      return 18446744073709551615ULL;
+    case 3:
+      return std::numeric_limits<std::int64_t>::min();
+    case 4:
+      return 1e308;
+    case 5:
+      return 1e-300;
+    case 6:
+      return 0.5;
+    case 7:
+      return "";
+    case 8:
+      return std::string(m.below(300), 'x');
+    case 9:
+      return json::array();
+    case 10:
+      return json::object();
+    case 11:
+      return nullptr;
+    case 12:
+      return true;
+    case 13:
+      return json::array({0.5, "a", nullptr});
+    case 14:
+      return m.below(7);  // small integers: legs, ids, versions
+    default: {
+      json deep = json::array();
+      for (std::uint64_t i = m.below(80); i > 0; --i) deep = json::array({deep});
+      return deep;
+    }
+  }
+}
+
+// A random value inside `j` (itself, or one of its members or elements, recursively).
+json& random_node(Mutator& m, json& j) {
+  json* node = &j;
+  while ((node->is_object() || node->is_array()) && !node->empty() && m.below(3) != 0) {
+    auto it = node->begin();
+    std::advance(it, static_cast<long>(m.below(node->size())));
+    node = &*it;
+  }
+  return *node;
+}
+
 }  // namespace
 
 void Counts::add_bad(const std::string& input, const std::string& why) {
@@ -275,6 +334,30 @@ void Counts::add_bad(const std::string& input, const std::string& why) {
 }
 
 Mutator::Mutator(std::uint64_t seed) : rng_(seed) {}
+
+std::string Mutator::mutate_values(const std::string& valid) {
+  json j;
+  try {
+    j = core::parse_json(valid, "a seed");
+  } catch (const core::InputError&) {
+    return mutate(valid);  // not JSON (a damage text, a controller list): bytes, then
+  }
+  const std::size_t edits = 1 + below(3);
+  for (std::size_t e = 0; e < edits; ++e) {
+    json& node = random_node(*this, j);
+    if (node.is_object() && below(2) == 0) {
+      const char* names[] = {"type", "leg", "trial_id", "protocol", "items", "factor", "x"};
+      node[names[below(std::size(names))]] = hostile_value(*this);  // a field added or replaced
+    } else if (node.is_object() && !node.empty() && below(2) == 0) {
+      auto it = node.begin();
+      std::advance(it, static_cast<long>(below(node.size())));
+      node.erase(it.key());  // a field removed
+    } else {
+      node = hostile_value(*this);
+    }
+  }
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
 
 std::string Mutator::random_bytes(std::size_t max_length) {
   std::string bytes(below(max_length + 1), '\0');
@@ -460,9 +543,14 @@ Counts fuzz_journal(std::size_t inputs, std::uint64_t seed) {
   Counts counts;
   for (std::size_t i = 0; i < inputs; ++i) {
     const bool of_actions = m.below(3) == 0;
-    // Whole files: mutations may cut or add lines, so the newline is kept here.
+    // Whole files: byte mutations may cut or add lines; value mutations edit the last line.
+    const std::string& valid = of_actions ? actions : trials;
+    const std::uint64_t kind = m.below(6);
+    const std::size_t last = valid.rfind('\n', valid.size() - 2) + 1;  // 0 for one line
     const std::string input =
-        m.below(6) == 0 ? m.random_bytes(256) : m.mutate(of_actions ? actions : trials);
+        kind == 0   ? m.random_bytes(256)
+        : kind <= 3 ? m.mutate(valid)
+                    : valid.substr(0, last) + m.mutate_values(valid.substr(last)) + "\n";
     judge(counts, input, [&] {
       const fs::path& path = file.write(input);
       if (of_actions)

@@ -41,6 +41,10 @@ class Mutator {
   // One to four structured edits of `valid`: bytes flipped, inserted or deleted, ranges
   // duplicated, hostile tokens (huge numbers, deep nesting, bad UTF-8, hex floats) spliced in.
   std::string mutate(const std::string& valid);
+  // One to three edits of the values of `valid` JSON: a value replaced by a hostile one
+  // (numbers that wrap, wrong types, deep nesting), a field added or removed. Bytes are
+  // mutated instead when `valid` is not JSON.
+  std::string mutate_values(const std::string& valid);
   std::uint64_t below(std::uint64_t n) { return rng_.below(n); }
 
  private:
