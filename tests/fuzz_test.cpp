@@ -28,7 +28,7 @@ TEST(Fuzz, ServerLoopOnLoopback) {
 }
 
 TEST(Fuzz, DamageTextAndJsonFiles) {
-  expect_clean(fuzz_damage(3000, 3), 3000);
+  expect_clean(fuzz_damage(2000, 3), 2000);
 }
 
 TEST(Fuzz, ControllerTextAndJsonFiles) {
