@@ -21,7 +21,7 @@ namespace tres::hexapod {
 // The shortest a segment may be made: 0.05, with a margin of 100 over what was measured
 // (bench/shorten_bound.cpp, three controllers per case: each segment of legs 0 and 3 at
 // factors 1e-9 to 0.2, and of every leg at 0.05, 0.06, 0.08, 0.12 and 0.3). ODE aborts on a
-// failed assertion (exit 134) with a femur at 1e-4 or 2e-4, and a tibia at 1e-9 and 2e-4 but
+// failed assertion (exit 134) with a femur at 2e-4 and below, and a tibia at 1e-9 and 2e-4 but
 // not between (leg 3): failures are erratic that close to zero. MuJoCo's model does not
 // compile at 1e-9 (an error, not a crash). Both ran every case from 5e-4 up. A segment
 // shorter than 5% is a lost leg in all but name anyway.
