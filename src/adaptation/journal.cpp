@@ -21,6 +21,7 @@
 
 #include "core/clock.hpp"
 #include "core/error.hpp"
+#include "core/json_input.hpp"
 
 namespace tres::adaptation {
 namespace {
@@ -47,9 +48,15 @@ Json parse_object(const std::string& line, const std::filesystem::path& path, st
     throw line_error(path, number, fmt::format("empty line (every line must be one {})", noun));
   Json json;
   try {
-    json = Json::parse(line);
-  } catch (const Json::exception& e) {
-    throw line_error(path, number, fmt::format("not JSON ({})", e.what()));
+    // A journal line nests 2 deep; the limit keeps a hostile one from overflowing the stack.
+    json = core::parse_json(line, "the line", {.max_depth = 16, .max_bytes = 16u << 20});
+  } catch (const core::JsonError& e) {
+    const std::string syntax = "is not valid JSON: ";
+    const std::string& problem = e.problem();
+    throw line_error(path, number,
+                     problem.starts_with(syntax)
+                         ? fmt::format("not JSON ({})", problem.substr(syntax.size()))
+                         : fmt::format("not JSON (it {})", problem));
   }
   if (!json.is_object()) throw line_error(path, number, "not a JSON object");
   const auto id = json.find("trial_id");

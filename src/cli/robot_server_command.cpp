@@ -28,6 +28,9 @@ struct RobotServerArguments {
   int port = 5555;
   std::optional<double> reset_time;  // default: the platform's
   std::size_t max_connections = protocol::ServerOptions{}.max_connections;
+  double idle_timeout = protocol::ServerOptions{}.idle_timeout;
+  double hello_timeout = protocol::ServerOptions{}.hello_timeout;
+  std::string record;
   bool quiet = false;
 };
 
@@ -63,6 +66,19 @@ void add_robot_server_command(CLI::App& app) {
   cmd->add_option("--max-connections", a->max_connections, "Clients served at once")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--idle-timeout", a->idle_timeout,
+                  "Close a connection that sends no whole line for this long [s]; clients "
+                  "reconnect")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--hello-timeout", a->hello_timeout,
+                  "Close a connection that has not said hello this long after connecting [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--record", a->record,
+                  "File keeping the record of answered trials and actions (appended, forced to "
+                  "disk before each answer, read back at start): a restarted server still "
+                  "answers repeats. Default: in memory only");
   cmd->add_flag("--quiet", a->quiet, "Do not log connections and trials to standard error");
   cmd->callback([a, token] {
     const platform::Platform& platform = platforms::find(a->platform);
@@ -87,6 +103,9 @@ void add_robot_server_command(CLI::App& app) {
     options.port = static_cast<std::uint16_t>(a->port);
     if (token->count() > 0) options.token = a->token;
     options.max_connections = a->max_connections;
+    options.idle_timeout = a->idle_timeout;
+    options.hello_timeout = a->hello_timeout;
+    if (!a->record.empty()) options.record = a->record;
     options.log = a->quiet ? nullptr : stderr;
     protocol::Server server(service, options);
     if (!loopback(a->host) && !options.token)
@@ -99,6 +118,9 @@ void add_robot_server_command(CLI::App& app) {
                protocol::Address{a->host, server.port()}.text(), platform.name(), spec.damage.text,
                a->seed);
     std::fflush(stdout);
+    if (options.record && !a->quiet)
+      fmt::print(stderr, "tres robot-server: record file {}: answers read back: {}\n", a->record,
+                 server.recorded());
     server.serve();
   });
 }

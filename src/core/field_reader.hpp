@@ -1,5 +1,6 @@
 #pragma once
 // A reader of a JSON file's fields by dotted name, whose errors name the file and the field.
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/json_input.hpp"
 
 namespace tres::core {
 
@@ -47,7 +49,9 @@ class FieldReader {
         if (std::is_unsigned_v<T> ? !node->is_number_unsigned() : !node->is_number_integer())
           throw bad(dotted,
                     std::is_unsigned_v<T> ? "not a whole number >= 0" : "not a whole number");
-        return node->get<T>();
+        const std::optional<T> value = json_integer<T>(*node);  // checked before any cast
+        if (!value) throw bad(dotted, "out of range");
+        return *value;
       } else {
         if (!node->is_number()) throw bad(dotted, "not a number");
         return node->get<T>();

@@ -1,6 +1,5 @@
 #include "harness/run_format.hpp"
 
-#include <fstream>
 #include <set>
 
 #include <fmt/format.h>
@@ -199,16 +198,8 @@ RunResult result_from_json(const ordered_json& ordered, const std::string& what)
 RunResult read_result(const fs::path& directory) {
   const fs::path file = directory / kResultFile;
   // Ordered: where a field stands says whose it is (read_algorithm_fields).
-  std::ifstream in(file);
-  if (!in) throw core::InputError(fmt::format("cannot open run result '{}'", file.string()));
-  ordered_json j;
-  try {
-    j = ordered_json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError(
-        fmt::format("run result '{}' is not valid JSON: {}", file.string(), e.what()));
-  }
-  return result_from_json(j, file.string());
+  return result_from_json(core::read_json_file<ordered_json>(file.string(), "run result"),
+                          file.string());
 }
 
 ordered_json ground_truth_json(const GroundTruthRecord& truth) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/json_input.hpp"
 #include "core/parse.hpp"
 
 namespace tres::hexapod {
@@ -17,9 +18,14 @@ using core::InputError;
 
 constexpr std::array<const char*, kSegmentsPerLeg> kSegmentNames = {"coxa", "femur", "tibia"};
 constexpr std::array<const char*, kJointsPerLeg> kJointNames = {"j0", "j1", "j2"};
-constexpr const char* kSyntaxHelp =
-    "allowed: A..G, none, lose:LEG, shorten:LEG.coxa|femur|tibia:FACTOR (0 < FACTOR < 1), "
-    "unpower:LEG[.j0|j1|j2], block:LEG[.j0|j1|j2], joined by '+'; LEG is 0..5";
+// What the text syntax allows, for messages; the bound of FACTOR from kMinShortenFactor.
+const std::string& syntax_help() {
+  static const std::string help = fmt::format(
+      "allowed: A..G, none, lose:LEG, shorten:LEG.coxa|femur|tibia:FACTOR ({} <= FACTOR < 1), "
+      "unpower:LEG[.j0|j1|j2], block:LEG[.j0|j1|j2], joined by '+'; LEG is 0..5",
+      kMinShortenFactor);
+  return help;
+}
 
 // One damage item in a neutral form, shared by the text and JSON readers.
 struct Item {
@@ -74,12 +80,13 @@ void apply(const Item& item, const std::string& label, Damage& damage) {
   } else if (item.type == "shorten") {
     refuse_if_lost();
     if (!item.index)
-      throw InputError(fmt::format("damage '{}': name the segment; {}", label, kSyntaxHelp));
-    if (!std::isfinite(item.factor) || item.factor <= 0.0 || item.factor >= 1.0)
+      throw InputError(fmt::format("damage '{}': name the segment; {}", label, syntax_help()));
+    if (!std::isfinite(item.factor) || item.factor < kMinShortenFactor || item.factor >= 1.0)
       throw InputError(
-          fmt::format("damage '{}': factor {} is not allowed; a segment is shortened "
-                      "by a factor strictly between 0 and 1 (use lose:LEG to remove a leg)",
-                      label, item.factor));
+          fmt::format("damage '{}': factor {} is not allowed; a segment is shortened by a "
+                      "factor from {} (shorter segments make the simulation fail) to less than "
+                      "1 (use lose:LEG to remove a leg)",
+                      label, item.factor, kMinShortenFactor));
     double& scale = leg.segment_scale[*item.index];
     if (scale != 1.0)
       throw InputError(fmt::format("damage '{}': that segment is shortened twice", label));
@@ -100,7 +107,7 @@ void apply(const Item& item, const std::string& label, Damage& damage) {
     }
   } else {
     throw InputError(
-        fmt::format("damage '{}': unknown damage '{}'; {}", label, item.type, kSyntaxHelp));
+        fmt::format("damage '{}': unknown damage '{}'; {}", label, item.type, syntax_help()));
   }
 }
 
@@ -131,13 +138,13 @@ Item parse_item(const std::string& text) {
   const std::size_t expected = shorten ? 3 : 2;
   if (item.type != "lose" && !shorten && item.type != "unpower" && item.type != "block")
     throw InputError(
-        fmt::format("damage '{}': unknown damage '{}'; {}", text, item.type, kSyntaxHelp));
+        fmt::format("damage '{}': unknown damage '{}'; {}", text, item.type, syntax_help()));
   if (fields.size() != expected)
-    throw InputError(fmt::format("damage '{}' is malformed; {}", text, kSyntaxHelp));
+    throw InputError(fmt::format("damage '{}' is malformed; {}", text, syntax_help()));
   const std::vector<std::string> where = split(fields[1], '.');
   if (where.size() > 2 || (item.type == "lose" && where.size() != 1) ||
       (shorten && where.size() != 2))
-    throw InputError(fmt::format("damage '{}' is malformed; {}", text, kSyntaxHelp));
+    throw InputError(fmt::format("damage '{}' is malformed; {}", text, syntax_help()));
   item.leg = parse_leg(where[0], text);
   if (where.size() == 2)
     item.index = shorten ? find_name(kSegmentNames, where[1], text, "segment")
@@ -148,12 +155,19 @@ Item parse_item(const std::string& text) {
 
 void merge_named(char name, const std::string& label, Damage& damage);
 
+// A JSON damage item as messages show it: short, and encodable whatever it holds.
+std::string label_of(const nlohmann::json& entry) {
+  std::string text = entry.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (text.size() > 200) text = text.substr(0, 200) + "...";
+  return text;
+}
+
 Damage parse_text(const std::string& text) {
-  if (text.empty()) throw InputError(std::string("damage is empty; ") + kSyntaxHelp);
+  if (text.empty()) throw InputError("damage is empty; " + syntax_help());
   Damage damage;
   for (const std::string& part : split(text, '+')) {
     if (part.empty())
-      throw InputError(fmt::format("damage '{}' has an empty item; {}", text, kSyntaxHelp));
+      throw InputError(fmt::format("damage '{}' has an empty item; {}", text, syntax_help()));
     if (part == "none") continue;
     if (part.size() == 1 && std::isalpha(static_cast<unsigned char>(part[0]))) {
       merge_named(part[0], part, damage);
@@ -236,15 +250,19 @@ Damage damage_from_json(const nlohmann::json& json) {
         "{\"items\": [{\"type\": \"lose\", \"leg\": 1}]}");
   Damage damage;
   for (const nlohmann::json& entry : json["items"]) {
-    const std::string label = entry.dump();
+    const std::string label = label_of(entry);
     if (!entry.is_object() || !entry.contains("type") || !entry["type"].is_string() ||
         !entry.contains("leg") || !entry["leg"].is_number_integer())
       throw InputError(
           fmt::format("damage item {} needs a string \"type\" and an integer \"leg\"", label));
     Item item;
     item.type = entry["type"].get<std::string>();
-    item.leg = entry["leg"].get<int>();
-    check_leg(item.leg, label);
+    // Checked before any cast: 4294967297 cast to int would be leg 1.
+    const std::optional<int> leg = core::json_integer<int>(entry["leg"]);
+    if (!leg || *leg < 0 || *leg >= kLegs)
+      throw InputError(fmt::format("damage item {}: leg {} does not exist; legs are 0..5", label,
+                                   entry["leg"].dump()));
+    item.leg = *leg;
     if (item.type == "shorten") {
       if (!entry.contains("segment") || !entry["segment"].is_string() ||
           !entry.contains("factor") || !entry["factor"].is_number())
