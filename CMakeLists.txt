@@ -48,12 +48,14 @@ add_subdirectory(src/platforms)
 add_subdirectory(src/harness)
 add_subdirectory(src/experiments)
 add_subdirectory(src/report)
+# The hexapod's own commands (eval, model, render, validate, self-modeling), over the harness.
+add_subdirectory(src/hexapod/tools)
 add_subdirectory(src/cli)
 
 # What tests and benchmarks link against.
 set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adaptation
   tres_resilience tres_baselines tres_self_modeling tres_protocol tres_hexapod tres_render
-  tres_hexapod_platform tres_platforms tres_harness tres_experiments tres_report tres_cli)
+  tres_hexapod_platform tres_platforms tres_harness tres_experiments tres_report tres_hexapod_tools tres_cli)
 
 enable_testing()
 add_subdirectory(tests)

@@ -28,16 +28,11 @@ ALLOWED = {
     "experiments": ["core", "stats", "regression", "adaptation", "baselines", "resilience",
                     "platform", "platforms", "harness"],
     "report": ["core", "stats", "platform", "platforms", "harness"],
+    # The hexapod's own commands, over the harness like the generic ones.
+    "hexapod/tools": ["core", "stats", "adaptation", "self_modeling", "platform", "hexapod",
+                      "render", "hexapod/platform", "harness"],
     "cli": ["core", "stats", "adaptation", "protocol", "platform", "platforms", "harness",
-            "experiments", "report"],
-}
-
-# Commands that are still the hexapod's own tools, not yet behind the platform interface
-# (issue "One program for any robot"): each may include the hexapod's rooms, and no other
-# file of the command line may.
-HEXAPOD_COMMANDS = {
-    f"cli/{name}_command.cpp": ["hexapod", "hexapod/platform", "render"]
-    for name in ("eval", "model", "render", "self_modeling", "validate")
+            "experiments", "report", "hexapod/tools"],
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.MULTILINE)
@@ -68,8 +63,7 @@ def main() -> int:
             if "/" not in included:
                 continue  # a generated header next to the file
             target = room_of(included)
-            allowed = ALLOWED[room] + HEXAPOD_COMMANDS.get(relative, [])
-            if target != room and target not in allowed and target in ALLOWED:
+            if target != room and target not in ALLOWED[room] and target in ALLOWED:
                 problems.append(f"{relative}: includes {included}: '{room}' may not depend on "
                                 f"'{target}'")
     for problem in problems:

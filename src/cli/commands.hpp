@@ -6,15 +6,10 @@ namespace tres::cli {
 
 void add_adapt_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);
-void add_eval_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
-void add_model_command(CLI::App& app);
-void add_self_modeling_command(CLI::App& app);
 void add_robot_server_command(CLI::App& app);
-void add_render_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_predefined_command(CLI::App& app);
 void add_summarize_command(CLI::App& app);
-void add_validate_command(CLI::App& app);
 
 }  // namespace tres::cli

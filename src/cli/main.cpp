@@ -6,22 +6,19 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "hexapod/tools/commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"tres: T-Resilience, fast damage recovery for legged robots (Koos et al. 2013)"};
   app.require_subcommand(1);
   tres::cli::add_adapt_command(app);
   tres::cli::add_campaign_command(app);
-  tres::cli::add_eval_command(app);
   tres::cli::add_experiment_command(app);
-  tres::cli::add_model_command(app);
-  tres::cli::add_self_modeling_command(app);
   tres::cli::add_robot_server_command(app);
-  tres::cli::add_render_command(app);
   tres::cli::add_report_command(app);
   tres::cli::add_predefined_command(app);
   tres::cli::add_summarize_command(app);
-  tres::cli::add_validate_command(app);
+  tres::hexapod::tools::add_commands(app);  // the hexapod's own: eval, model, render, ...
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/thread_cap.hpp"
 #include "harness/adapt.hpp"
@@ -17,8 +16,9 @@
 #include "hexapod/platform/bindings.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/platform/self_modeling.hpp"
+#include "hexapod/tools/commands.hpp"
 
-namespace tres::cli {
+namespace tres::hexapod::tools {
 
 namespace {
 
@@ -114,4 +114,4 @@ void add_self_modeling_command(CLI::App& app) {
   cmd->callback([o] { run_command(*o); });
 }
 
-}  // namespace tres::cli
+}  // namespace tres::hexapod::tools

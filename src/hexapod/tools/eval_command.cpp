@@ -9,15 +9,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "harness/adapt.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/platform/controller_source.hpp"
 #include "hexapod/platform/rollout_json.hpp"
 #include "hexapod/simulated_robot.hpp"
+#include "hexapod/tools/commands.hpp"
 
-namespace tres::cli {
+namespace tres::hexapod::tools {
 
 namespace {
 
@@ -189,4 +189,4 @@ void add_eval_command(CLI::App& app) {
   cmd->callback([options] { run_eval(*options); });
 }
 
-}  // namespace tres::cli
+}  // namespace tres::hexapod::tools

@@ -8,15 +8,15 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
-#include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "core/thread_cap.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/ode_robot.hpp"
+#include "hexapod/tools/commands.hpp"
 #include "stats/descriptive.hpp"
 
-namespace tres::cli {
+namespace tres::hexapod::tools {
 
 namespace {
 
@@ -207,4 +207,4 @@ void add_validate_command(CLI::App& app) {
   gap->callback(with_threads(validate_reality_gap));
 }
 
-}  // namespace tres::cli
+}  // namespace tres::hexapod::tools

@@ -3,10 +3,10 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
 #include "hexapod/mujoco_self_model.hpp"
+#include "hexapod/tools/commands.hpp"
 
-namespace tres::cli {
+namespace tres::hexapod::tools {
 
 void add_model_command(CLI::App& app) {
   auto damage = std::make_shared<std::string>("none");
@@ -28,4 +28,4 @@ void add_model_command(CLI::App& app) {
   });
 }
 
-}  // namespace tres::cli
+}  // namespace tres::hexapod::tools

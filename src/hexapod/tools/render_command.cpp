@@ -5,14 +5,14 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/platform/controller_source.hpp"
 #include "hexapod/platform/render_trial.hpp"
+#include "hexapod/tools/commands.hpp"
 #include "render/ffmpeg.hpp"
 
-namespace tres::cli {
+namespace tres::hexapod::tools {
 
 namespace {
 
@@ -86,4 +86,4 @@ void add_render_command(CLI::App& app) {
   cmd->callback([o] { run_render(*o); });
 }
 
-}  // namespace tres::cli
+}  // namespace tres::hexapod::tools
