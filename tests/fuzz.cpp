@@ -19,11 +19,11 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/journal.hpp"
-#include "hexapod/platform/controller_source.hpp"
 #include "core/error.hpp"
 #include "core/json_input.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/damage.hpp"
+#include "hexapod/platform/controller_source.hpp"
 #include "protocol/connection.hpp"
 #include "protocol/messages.hpp"
 #include "protocol/server.hpp"

@@ -16,13 +16,13 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/journal.hpp"
-#include "hexapod/platform/controller_source.hpp"
 #include "core/error.hpp"
 #include "core/json_input.hpp"
 #include "core/parse.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/ode_robot.hpp"
+#include "hexapod/platform/controller_source.hpp"
 #include "protocol/connection.hpp"
 #include "protocol/messages.hpp"
 #include "protocol/remote_robot.hpp"
