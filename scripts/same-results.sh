@@ -34,12 +34,15 @@ for damage in $damages; do
   done
 done
 
-# result.json without the fields that depend on timing (src/app's kTimingFields).
+# result.json without the fields that depend on timing (harness::kTimingFields), and without
+# self-modeling's model_simulations: two threads that miss the prediction cache for the same
+# model at once both simulate it, so that count varies from run to run of the same binary
+# (measured: 19114, 19114 and 19095 for one run's three repetitions); its results do not.
 for dir in "$work"/runs/*/; do
   python3 - "$dir/result.json" >"$out/results/$(basename "$dir").json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
-for field in ("compute_time_s", "wall_time_s", "finished"):
+for field in ("compute_time_s", "wall_time_s", "finished", "model_simulations"):
     r.pop(field, None)
 print(json.dumps(r, indent=1, sort_keys=True))
 PY
