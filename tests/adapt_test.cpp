@@ -22,6 +22,7 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "harness/adapt_algorithms.hpp"
 #include "hexapod/platform/bindings.hpp"
 #include "resilience/t_resilience.hpp"
 
@@ -339,6 +340,56 @@ TEST_F(AdaptTest, ResumeAfterACrashGivesTheUninterruptedResult) {
             read_text(uninterrupted.directory / "transfers.jsonl"));
   EXPECT_EQ(read_text(dir / "pareto.json"), read_text(uninterrupted.directory / "pareto.json"));
   EXPECT_EQ(generations_without_time(dir), generations_without_time(uninterrupted.directory));
+}
+
+// Issue "Hostile input", item 7: a journal with one trial more than the run plans is refused,
+// and the run's derived files are left byte for byte (they were rewritten before the refusal).
+TEST_F(AdaptTest, AJournalWithOneTrialTooManyIsRefusedAndTheDirectoryIsLeftAsItWas) {
+  const fs::path dir = stopped_run("stopped", 2);
+  const std::vector<std::string> journal = lines(dir / "trials.jsonl");
+  ASSERT_EQ(journal.size(), 2u);
+  // The journal of a longer run of the same seed: every trial, and one more.
+  const AdaptOutcome longer = run_adapt(tiny("longer"), quiet());
+  std::vector<std::string> entries = lines(longer.directory / "trials.jsonl");
+  nlohmann::json extra = nlohmann::json::parse(entries.back());
+  extra["trial_id"] = entries.size() + 1;
+  entries.push_back(extra.dump());
+  {
+    std::ofstream out(dir / "trials.jsonl", std::ios::trunc);
+    for (const std::string& line : entries) out << line << "\n";
+  }
+  const std::string generations = read_text(dir / "generations.csv");
+  const std::string transfers = read_text(dir / "transfers.jsonl");
+  const std::string trials = read_text(dir / "trials.jsonl");
+  try {
+    run_adapt(resume(dir), quiet());
+    ADD_FAILURE() << "a journal of " << entries.size() << " trials was resumed";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("belongs to another run"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_text(dir / "generations.csv"), generations);
+  EXPECT_EQ(read_text(dir / "transfers.jsonl"), transfers);
+  EXPECT_EQ(read_text(dir / "trials.jsonl"), trials);
+  EXPECT_FALSE(fs::exists(dir / "result.json"));
+}
+
+// Issue "Hostile input", items 4 and 9: "--seed -1" does not wrap to 2^64 - 1, and the header
+// says when the options resized the preset.
+TEST_F(AdaptTest, ANegativeSeedIsRefusedAndAResizedPresetIsSaid) {
+  CLI::App app;
+  cli::add_adapt_command(app);
+  EXPECT_THROW(
+      app.parse(fmt::format("adapt --damage C --seed -1 --out {}", (root_ / "s").string())),
+      CLI::ValidationError);
+  EXPECT_FALSE(fs::exists(root_ / "s"));
+
+  const AdaptConfig config = new_run_config(tiny("header"));
+  EXPECT_NE(find_algorithm(config.algorithm).header(config).find("preset paper resized"),
+            std::string::npos);
+  AdaptOptions plain;
+  plain.damage = "C";
+  const AdaptConfig paper = new_run_config(plain);
+  EXPECT_EQ(find_algorithm(paper.algorithm).header(paper).find("resized"), std::string::npos);
 }
 
 TEST_F(AdaptTest, AForeignOrCorruptRunDirectoryIsRefusedAndLeftAsItWas) {

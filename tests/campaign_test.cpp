@@ -177,5 +177,27 @@ TEST_F(CampaignTest, TinyCampaignOfEveryAlgorithmGivesACompleteReport) {
   report::expect_every_table_and_figure(r, root_);
 }
 
+// Issue "Hostile input", item 9: an unrelated directory is not taken for a campaign, and a bad
+// override is refused before any run starts.
+TEST_F(CampaignTest, RefusesANonEmptyUnrelatedDirectoryAndBadOverridesBeforeRunning) {
+  fs::create_directories(root_);
+  std::ofstream(root_ / "notes.txt") << "mine";
+  const Cluster cluster;
+  EXPECT_THROW(run_campaign(tiny(), cluster, nullptr), core::InputError);
+  EXPECT_FALSE(fs::exists(root_ / "campaign.json"));
+  EXPECT_FALSE(fs::exists(root_ / "runs"));
+
+  CampaignOptions o = tiny();
+  o.out = (root_ / "fresh").string();
+  o.overrides.set("--population", 2);
+  try {
+    plan_campaign(o);
+    ADD_FAILURE() << "a population of 2 was planned";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--population must be at least 4"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace tres::experiments

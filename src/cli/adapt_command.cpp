@@ -68,7 +68,8 @@ void add_adapt_command(CLI::App& app) {
                       "shorten:LEG.SEGMENT:F, unpower:LEG[.jJ], block:LEG[.jJ], joined by '+', "
                       "or FILE.json");
   auto* seed =
-      cmd->add_option("--seed", a->seed, "Seed of the run (algorithm and sensor noise) [1]");
+      cmd->add_option("--seed", a->seed, "Seed of the run (algorithm and sensor noise) [1]")
+          ->check(CLI::NonNegativeNumber);
   add_algorithm_options(*cmd, a);
   auto* threads = cmd->add_option("--threads", a->threads,
                                   "Worker threads (0: all cores; the result is the same)");

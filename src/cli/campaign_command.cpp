@@ -38,6 +38,7 @@ void add_campaign_command(CLI::App& app) {
   cmd->add_option("--preset", o->preset, "paper | quick (as for tres adapt)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Campaign seed: every run's seed is derived from it")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   for (const harness::AlgorithmFlag& f : harness::algorithm_flags()) {
     if (!f.option.campaign) continue;

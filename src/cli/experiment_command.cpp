@@ -22,7 +22,7 @@ void add_experiment_command(CLI::App& app) {
   auto threads = std::make_shared<long long>(0);
   e->add_option("--runs", o->runs, "Runs per algorithm [40]");
   e->add_option("--evaluations", o->evaluations, "Evaluations per run [100000]");
-  e->add_option("--seed", o->seed, "Seed of the experiment [1]");
+  e->add_option("--seed", o->seed, "Seed of the experiment [1]")->check(CLI::NonNegativeNumber);
   e->add_option("--out", o->out, "Directory (runs/ holds one file per finished run)")->required();
   e->add_option("--threads", *threads, "Worker threads (0: all cores; same result)");
   e->callback([=] {

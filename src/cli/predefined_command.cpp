@@ -32,7 +32,8 @@ void add_predefined_command(CLI::App& app) {
   auto a = std::make_shared<Arguments>();
   learn->add_option("--out", a->out, "The file to write (JSON)")->required();
   learn->add_option("--count", a->options.count, "Controllers to learn (one run each) [10]");
-  learn->add_option("--seed", a->options.seed, "Seed: run i uses derive_seed(seed, i) [1]");
+  learn->add_option("--seed", a->options.seed, "Seed: run i uses derive_seed(seed, i) [1]")
+      ->check(CLI::NonNegativeNumber);
   learn->add_option(
       "--preset", a->options.preset,
       fmt::format("T-Resilience preset of each learning run: {} [paper]", kPresetNames));

@@ -52,6 +52,7 @@ void add_robot_server_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed,
                   "The run seed whose sensor noise to use: with the same seed as tres adapt, "
                   "the readings are the built-in robot's")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--host", a->host, "Address to listen on (loopback unless told otherwise)")
       ->capture_default_str();

@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <numeric>
+#include <set>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for_each.h>
@@ -118,6 +119,34 @@ std::uint64_t run_seed(std::uint64_t campaign_seed, const std::string& case_name
 
 }  // namespace
 
+// A new run's options, but for its directory.
+harness::AdaptOptions new_run_options(const CampaignOptions& o, const CampaignRun& run) {
+  harness::AdaptOptions a;
+  a.platform = o.platform;
+  a.damage = run.case_name;
+  a.seed = run.seed;
+  a.algorithm = run.algorithm;
+  a.budget = run.budget;
+  // The preset and the overrides go to the algorithms that own them (a preset sizes their
+  // computing, never their robot budget).
+  for (const harness::AlgorithmOption& option : harness::find_algorithm(run.algorithm).options)
+    if (std::string(option.flag) == "--preset")
+      a.set(option.flag, o.preset);
+    else if (const auto given = o.overrides.algorithm_options.find(option.flag);
+             given != o.overrides.algorithm_options.end())
+      a.set(option.flag, given->second);
+  return a;
+}
+
+// A bad override is refused before any run starts (rather than failing every run of it):
+// each run's options must pass its algorithm's checks.
+void check_overrides(const CampaignOptions& o, const std::vector<CampaignRun>& runs) {
+  std::set<std::string> checked;
+  for (const CampaignRun& run : runs)
+    if (checked.insert(run.algorithm).second)
+      harness::check_algorithm_options(new_run_options(o, run), run.algorithm);
+}
+
 // Whether the case's design runs `algorithm` (every algorithm when it names none).
 bool runs_on(const platform::NamedCase& c, const std::string& algorithm) {
   return c.campaign_algorithms.empty() ||
@@ -159,6 +188,7 @@ std::vector<CampaignRun> plan_campaign(const CampaignOptions& o) {
         "--cases {} with --algorithms {}: the campaign's design runs none of these algorithms on "
         "these cases",
         cases_text(o), o.algorithms));
+  check_overrides(o, runs);
   return runs;
 }
 
@@ -195,12 +225,19 @@ void prepare_directory(const fs::path& dir, const ordered_json& plan, const Clus
   std::string refusal;
   if (cluster.is_root()) {
     std::error_code error;
-    fs::create_directories(dir / "runs", error);
-    if (!error) fs::create_directories(dir / "logs", error);
-    if (error)
-      refusal = fmt::format("--out '{}': cannot create it ({})", dir.string(), error.message());
-    else if (!fs::exists(file))
-      write_atomically(file, plan.dump(2) + "\n");
+    if (!fs::exists(file) && fs::exists(dir) && !harness::empty_directory(dir)) {
+      refusal = fmt::format(
+          "--out '{}' is not empty and holds no campaign ({} is missing): give a new or empty "
+          "directory, or the directory of the campaign to continue",
+          dir.string(), kCampaignFile);
+    } else {
+      fs::create_directories(dir / "runs", error);
+      if (!error) fs::create_directories(dir / "logs", error);
+      if (error)
+        refusal = fmt::format("--out '{}': cannot create it ({})", dir.string(), error.message());
+      else if (!fs::exists(file))
+        write_atomically(file, plan.dump(2) + "\n");
+    }
   }
   cluster.barrier();
   if (!refusal.empty()) throw core::InputError(refusal);
@@ -215,6 +252,7 @@ void prepare_directory(const fs::path& dir, const ordered_json& plan, const Clus
         file.string()));
 }
 
+// The run's options in DIR/runs/NAME: continue it when it was started, else start it.
 harness::AdaptOptions adapt_options(const CampaignOptions& o, const CampaignRun& run,
                                     const fs::path& dir) {
   harness::AdaptOptions a;
@@ -222,19 +260,7 @@ harness::AdaptOptions adapt_options(const CampaignOptions& o, const CampaignRun&
     a.resume = dir.string();
     return a;
   }
-  a.platform = o.platform;
-  a.damage = run.case_name;
-  a.seed = run.seed;
-  a.algorithm = run.algorithm;
-  a.budget = run.budget;
-  // The preset and the overrides go to the algorithms that own them (a preset sizes their
-  // computing, never their robot budget).
-  for (const harness::AlgorithmOption& option : harness::find_algorithm(run.algorithm).options)
-    if (std::string(option.flag) == "--preset")
-      a.set(option.flag, o.preset);
-    else if (const auto given = o.overrides.algorithm_options.find(option.flag);
-             given != o.overrides.algorithm_options.end())
-      a.set(option.flag, given->second);
+  a = new_run_options(o, run);
   a.out = dir.string();
   return a;
 }

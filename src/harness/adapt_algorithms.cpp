@@ -104,11 +104,15 @@ void read_t_resilience(const core::FieldReader& r, AdaptConfig& c) {
 
 std::string t_resilience_header(const AdaptConfig& config) {
   const std::size_t planned = resilience::planned_trials(config.params);
+  const resilience::Params preset = preset_params(config.preset);
+  const bool resized = preset.population != config.params.population ||
+                       preset.generations != config.params.generations ||
+                       preset.transfer_every != config.params.transfer_every;
   return fmt::format(
-      ", preset {}\n  population {}, {} generations, a robot trial every {} generations: {} "
+      ", preset {}{}\n  population {}, {} generations, a robot trial every {} generations: {} "
       "trials ({} + the final choice)",
-      config.preset, config.params.population, config.params.generations,
-      config.params.transfer_every, planned, planned - 1);
+      config.preset, resized ? " resized by the options below" : "", config.params.population,
+      config.params.generations, config.params.transfer_every, planned, planned - 1);
 }
 
 class Harness final : public resilience::Observer {
@@ -251,7 +255,9 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
     throw;
   }
   harness.finish_line();
-  harness.commit();
+  // A journal holding more trials than the run made belongs to another run: the harness
+  // refuses it, and the directory must stay byte for byte as it was.
+  if (run.robot.replayed() >= run.robot.opened_with()) harness.commit();
 
   AlgorithmOutcome outcome;
   outcome.best = result.best;

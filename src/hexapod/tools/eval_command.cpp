@@ -182,6 +182,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option(
          "--seed", options->seed,
          "The run seed whose sensor noise to use (as tres adapt --seed: the same readings)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->add_flag("--table", options->table,

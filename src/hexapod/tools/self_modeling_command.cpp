@@ -101,7 +101,7 @@ void add_self_modeling_command(CLI::App& app) {
       "progress and the result");
   cmd->add_option("--damage", o->damage, "The robot's damage, as for tres eval")->required();
   cmd->add_option("--budget", o->budget, "tests (25 actions, default) or time (11)");
-  cmd->add_option("--seed", o->seed, "Seed of the run [1]");
+  cmd->add_option("--seed", o->seed, "Seed of the run [1]")->check(CLI::NonNegativeNumber);
   cmd->add_option("--actions", o->actions, "Robot actions (overrides the budget)");
   cmd->add_option("--generations", o->generations, "Model generations per action [80]");
   cmd->add_option("--population", o->population, "Candidate models [36]");

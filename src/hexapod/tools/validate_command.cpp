@@ -169,7 +169,9 @@ void add_validate_command(CLI::App& app) {
     sub->add_option("--controllers", o->controllers, "Number of random controllers")
         ->check(CLI::Range(2, 100000))
         ->capture_default_str();
-    sub->add_option("--seed", o->seed, "Seed of the random controllers")->capture_default_str();
+    sub->add_option("--seed", o->seed, "Seed of the random controllers")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")
         ->check(CLI::NonNegativeNumber);
     sub->add_option("--armature", o->armature, "Self-model servo armature [kg.m^2]")
