@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "platforms/platforms.hpp"
 #include "stats/rank_tests.hpp"
 
 namespace tres::report {
@@ -189,7 +190,8 @@ std::vector<PredefinedPanel> predefined_panels(const Campaign& campaign, const A
 SignedRankSummary signed_rank_summary(const Analysis& a) {
   SignedRankSummary summary;
   for (const std::string& group : a.groups) {
-    if (group == "A" || group == "none") continue;  // undamaged
+    const platform::NamedCase* named = platforms::find_case(group);
+    if (group == "none" || (named && named->damage.text == "none")) continue;  // undamaged
     const auto cell = a.comparisons.cells.find({group, a.comparisons.columns.size() - 1});
     if (cell == a.comparisons.cells.end()) continue;
     summary.differences.emplace_back(group, cell->second.difference());
