@@ -57,7 +57,7 @@ class FieldReader {
         return node->get<T>();
       }
     } catch (const nlohmann::json::exception& e) {
-      throw bad(dotted, e.what());
+      throw bad(dotted, "unreadable: " + json_detail::describe(e));
     }
   }
 
