@@ -148,7 +148,7 @@ RunRobot make_robot(const platform::Platform& platform, const RobotChoice& choic
     run.truth = choice.spec;
     run.actions = built_in.actions;
     run.robot = std::move(built_in.robot);
-    run.description = "the built-in simulated robot";
+    run.description = fmt::format("the built-in {}", platform.simulated_robot_name());
     return run;
   }
   std::unique_ptr<protocol::RemoteRobot> remote = connect(platform, choice, dir, link);

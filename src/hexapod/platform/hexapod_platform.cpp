@@ -13,7 +13,6 @@
 #include "hexapod/one_leg_action.hpp"
 #include "hexapod/platform/bindings.hpp"
 #include "hexapod/platform/render_trial.hpp"
-#include "hexapod/platform/rollout_json.hpp"
 #include "hexapod/platform/self_modeling.hpp"
 #include "hexapod/simulated_robot.hpp"
 
