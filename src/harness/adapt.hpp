@@ -84,8 +84,8 @@ struct AdaptOptions {
   bool render = false;  // afterwards, draw the result next to the reference gait (render.*)
 
   void set(const std::string& flag, OptionValue value) { algorithm_options[flag] = value; }
-  // An algorithm option's value, empty when not given; std::logic_error when it was given with
-  // the other type (a flag is declared with one type).
+  // An algorithm option's value, empty when not given; std::bad_variant_access when it was given
+  // with the other type (a programming error: a flag is declared with one type).
   std::optional<long long> integer(const std::string& flag) const;
   std::optional<std::string> text(const std::string& flag) const;
 };
