@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -26,42 +27,68 @@ class FieldReader {
 
   template <class T>
   T get(const std::string& dotted) const {
+    const nlohmann::json* node = locate(dotted);
+    if (!node) throw bad(dotted, "missing");
+    return convert<T>(*node, dotted);
+  }
+
+  // The field, or nothing when it is missing or null (files of earlier versions lack some).
+  template <class T>
+  std::optional<T> find(const std::string& dotted) const {
+    const nlohmann::json* node = locate(dotted);
+    if (!node || node->is_null()) return std::nullopt;
+    return convert<T>(*node, dotted);
+  }
+
+ private:
+  const nlohmann::json* locate(const std::string& dotted) const {
     const nlohmann::json* node = &root_;
     std::size_t start = 0;
     while (true) {
       const std::size_t dot = dotted.find('.', start);
       const std::string key = dotted.substr(start, dot - start);
-      if (!node->is_object() || !node->contains(key)) throw bad(dotted, "missing");
+      if (!node->is_object() || !node->contains(key)) return nullptr;
       node = &(*node)[key];
-      if (dot == std::string::npos) break;
+      if (dot == std::string::npos) return node;
       start = dot + 1;
     }
+  }
+
+  template <class T>
+  T convert(const nlohmann::json& node, const std::string& dotted) const {
     try {
       if constexpr (std::is_same_v<T, nlohmann::json>) {
-        return *node;
+        return node;
+      } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+        if (!node.is_array()) throw bad(dotted, "not a list of numbers");
+        std::vector<double> values;
+        for (const nlohmann::json& value : node) {
+          if (!value.is_number()) throw bad(dotted, "not a list of numbers");
+          values.push_back(value.get<double>());
+        }
+        return values;
       } else if constexpr (std::is_same_v<T, std::string>) {
-        if (!node->is_string()) throw bad(dotted, "not a string");
-        return node->get<std::string>();
+        if (!node.is_string()) throw bad(dotted, "not a string");
+        return node.get<std::string>();
       } else if constexpr (std::is_same_v<T, bool>) {
-        if (!node->is_boolean()) throw bad(dotted, "not true or false");
-        return node->get<bool>();
+        if (!node.is_boolean()) throw bad(dotted, "not true or false");
+        return node.get<bool>();
       } else if constexpr (std::is_integral_v<T>) {
-        if (std::is_unsigned_v<T> ? !node->is_number_unsigned() : !node->is_number_integer())
+        if (std::is_unsigned_v<T> ? !node.is_number_unsigned() : !node.is_number_integer())
           throw bad(dotted,
                     std::is_unsigned_v<T> ? "not a whole number >= 0" : "not a whole number");
-        const std::optional<T> value = json_integer<T>(*node);  // checked before any cast
+        const std::optional<T> value = json_integer<T>(node);  // checked before any cast
         if (!value) throw bad(dotted, "out of range");
         return *value;
       } else {
-        if (!node->is_number()) throw bad(dotted, "not a number");
-        return node->get<T>();
+        if (!node.is_number()) throw bad(dotted, "not a number");
+        return node.get<T>();
       }
     } catch (const nlohmann::json::exception& e) {
       throw bad(dotted, "unreadable: " + json_detail::describe(e));
     }
   }
 
- private:
   InputError bad(const std::string& field, const std::string& why) const {
     return InputError(fmt::format("{}: field '{}{}' is {}", what_, prefix_, field, why));
   }

@@ -127,8 +127,8 @@ class Harness final : public resilience::Observer {
         generations_(dir / kGenerationsFile, std::string(kGenerationsHeader)),
         transfers_(dir / kTransfersFile, std::nullopt),
         start_(std::chrono::steady_clock::now()) {
-    // Nothing to confirm in an empty journal: regenerate at once.
-    if (journal.opened_with() == 0) commit();
+    // An empty journal has nothing to confirm: regenerate at once.
+    commit();
   }
 
   void on_generation(const resilience::GenerationReport& r) override {
@@ -165,8 +165,8 @@ class Harness final : public resilience::Observer {
     line["discrepancy"] = optional_json(t.discrepancy);
     line["final_choice"] = t.final_choice;
     transfers_.add(line.dump());
-    // The journal has now confirmed every trial it held: this is the run it belongs to.
-    if (t.trial_id >= journal_.opened_with()) commit();
+    // Once the journal has confirmed every trial it held, this is the run it belongs to.
+    commit();
     if (!out_) return;
     const bool replayed = t.trial_id <= journal_.opened_with();
     std::string text =
@@ -199,7 +199,11 @@ class Harness final : public resilience::Observer {
     drawn_ = false;
   }
 
+  // Replaces the derived files once the journal has confirmed every trial it held: a journal
+  // holding more trials than the run makes belongs to another run, which the harness refuses
+  // with the directory left byte for byte as it was.
   void commit() {
+    if (journal_.replayed() < journal_.opened_with()) return;
     generations_.commit();
     transfers_.commit();
   }
@@ -255,9 +259,7 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
     throw;
   }
   harness.finish_line();
-  // A journal holding more trials than the run made belongs to another run: the harness
-  // refuses it, and the directory must stay byte for byte as it was.
-  if (run.robot.replayed() >= run.robot.opened_with()) harness.commit();
+  harness.commit();
 
   AlgorithmOutcome outcome;
   outcome.best = result.best;

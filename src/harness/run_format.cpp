@@ -17,14 +17,6 @@ using nlohmann::ordered_json;
 
 namespace {
 
-// A number, or nothing for null or an absent field.
-std::optional<double> optional_number(const core::FieldReader& r, const json& object,
-                                      const std::string& field) {
-  if (!object.is_object() || !object.contains(field) || object.at(field).is_null())
-    return std::nullopt;
-  return r.get<double>(field);
-}
-
 ordered_json final_choice_json(const FinalChoice& c) {
   return {{"trial_id", c.trial_id},
           {"controller", c.controller},
@@ -48,27 +40,25 @@ ordered_json candidate_json(const Candidate& c) {
 FinalChoice final_choice_from(const json& j, const std::string& what) {
   const core::FieldReader r(j, what, "final_choice.");
   FinalChoice c;
-  c.trial_id = j.contains("trial_id") ? r.get<std::uint64_t>("trial_id") : 0;
-  if (j.contains("controller"))
-    c.controller = r.get<json>("controller").get<adaptation::Parameters>();
-  c.self_performance = j.contains("self_performance") ? r.get<double>("self_performance") : 0;
-  c.predicted_discrepancy = optional_number(r, j, "predicted_discrepancy");
-  c.measured_displacement = optional_number(r, j, "measured_displacement");
+  c.trial_id = r.find<std::uint64_t>("trial_id").value_or(0);
+  c.controller = r.find<adaptation::Parameters>("controller").value_or(adaptation::Parameters{});
+  c.self_performance = r.find<double>("self_performance").value_or(0);
+  c.predicted_discrepancy = r.find<double>("predicted_discrepancy");
+  c.measured_displacement = r.find<double>("measured_displacement");
   return c;
 }
 
 Candidate candidate_from(const json& j, const std::string& what) {
   const core::FieldReader r(j, what, "candidates[].");
   Candidate c;
-  c.trial_id = j.contains("trial_id") ? r.get<std::uint64_t>("trial_id") : 0;
-  if (j.contains("controller"))
-    c.controller = r.get<json>("controller").get<adaptation::Parameters>();
-  c.measured_displacement = optional_number(r, j, "measured_displacement");
-  if (j.contains("lost_reason")) c.lost_reason = r.get<std::string>("lost_reason");
+  c.trial_id = r.find<std::uint64_t>("trial_id").value_or(0);
+  c.controller = r.find<adaptation::Parameters>("controller").value_or(adaptation::Parameters{});
+  c.measured_displacement = r.find<double>("measured_displacement");
+  c.lost_reason = r.find<std::string>("lost_reason").value_or("");
   c.scored = j.contains("true_displacement");
-  c.true_displacement = optional_number(r, j, "true_displacement");
+  c.true_displacement = r.find<double>("true_displacement");
   c.scored_where_learned = j.contains("learned_true_displacement");
-  c.learned_true_displacement = optional_number(r, j, "learned_true_displacement");
+  c.learned_true_displacement = r.find<double>("learned_true_displacement");
   return c;
 }
 
@@ -83,7 +73,7 @@ TrueTrialRecord true_trial_from(const json& side, const std::string& what) {
   TrueTrialRecord record;
   if (!side.is_object()) return record;
   const core::FieldReader r(side, what);
-  record.true_displacement = optional_number(r, side, "true_displacement");
+  record.true_displacement = r.find<double>("true_displacement");
   if (side.contains("trajectory") && side.at("trajectory").is_array()) {
     record.trajectory.emplace();
     for (const json& pose : side.at("trajectory")) {
@@ -169,17 +159,16 @@ RunResult result_from_json(const ordered_json& ordered, const std::string& what)
   result.algorithm = r.get<std::string>("algorithm");
   result.damage = r.get<std::string>("damage");
   result.seed = r.get<std::uint64_t>("seed");
-  if (j.contains("budget") && !j.at("budget").is_null())
-    result.budget = r.get<std::string>("budget");
+  result.budget = r.find<std::string>("budget");
   result.trials = r.get<std::size_t>("trials");
-  if (j.contains("planned_trials")) result.planned_trials = r.get<std::size_t>("planned_trials");
+  result.planned_trials = r.find<std::size_t>("planned_trials").value_or(0);
   result.robot_time_s = r.get<double>("robot_time_s");
-  if (j.contains("controller"))
-    result.controller = r.get<json>("controller").get<adaptation::Parameters>();
-  if (j.contains("best_trial")) result.best_trial = r.get<std::uint64_t>("best_trial");
-  result.measured_displacement = optional_number(r, j, "measured_displacement");
-  result.true_displacement = optional_number(r, j, "true_displacement");
-  result.reference_true_displacement = optional_number(r, j, "reference_true_displacement");
+  result.controller =
+      r.find<adaptation::Parameters>("controller").value_or(adaptation::Parameters{});
+  result.best_trial = r.find<std::uint64_t>("best_trial").value_or(0);
+  result.measured_displacement = r.find<double>("measured_displacement");
+  result.true_displacement = r.find<double>("true_displacement");
+  result.reference_true_displacement = r.find<double>("reference_true_displacement");
   if (j.contains("final_choice"))
     result.final_choice = final_choice_from(j.at("final_choice"), what);
   if (j.contains("candidates")) {
@@ -188,10 +177,10 @@ RunResult result_from_json(const ordered_json& ordered, const std::string& what)
     result.candidates.emplace();
     for (const json& c : j.at("candidates")) result.candidates->push_back(candidate_from(c, what));
   }
-  if (j.contains("tres_version")) result.tres_version = r.get<std::string>("tres_version");
+  result.tres_version = r.find<std::string>("tres_version").value_or("");
   result.compute_time_s = r.get<double>("compute_time_s");
-  if (j.contains("wall_time_s")) result.wall_time_s = r.get<double>("wall_time_s");
-  if (j.contains("finished")) result.finished = r.get<std::string>("finished");
+  result.wall_time_s = r.find<double>("wall_time_s").value_or(0);
+  result.finished = r.find<std::string>("finished").value_or("");
   return result;
 }
 
@@ -238,10 +227,9 @@ std::vector<ParetoPoint> read_pareto(const fs::path& directory) {
   for (const json& point : list) {
     const core::FieldReader r(point, file.string(), "[].");
     ParetoPoint p;
-    if (point.contains("controller"))
-      p.controller = r.get<json>("controller").get<adaptation::Parameters>();
+    p.controller = r.find<adaptation::Parameters>("controller").value_or(adaptation::Parameters{});
     p.self_performance = r.get<double>("self_performance");
-    p.predicted_discrepancy = optional_number(r, point, "predicted_discrepancy");
+    p.predicted_discrepancy = r.find<double>("predicted_discrepancy");
     front.push_back(std::move(p));
   }
   return front;
@@ -255,10 +243,9 @@ RunLabels read_labels(const fs::path& directory) {
   const core::FieldReader r(config, file.string());
   RunLabels labels;
   // Runs written before platforms (format 1) are the hexapod's.
-  labels.platform = config.contains("platform") ? r.get<std::string>("platform")
-                                                : std::string(platforms::kDefaultPlatform);
-  if (config.contains("damage_given")) labels.damage_given = r.get<std::string>("damage_given");
-  if (config.contains("preset")) labels.preset = r.get<std::string>("preset");
+  labels.platform = r.find<std::string>("platform").value_or(platforms::kDefaultPlatform);
+  labels.damage_given = r.find<std::string>("damage_given").value_or("");
+  labels.preset = r.find<std::string>("preset").value_or("");
   if (config.contains("params")) labels.params = config.at("params");
   return labels;
 }
