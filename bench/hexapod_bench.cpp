@@ -1,4 +1,6 @@
-// Cost of one 3 s trial in each engine (ms per trial is the "Time" column).
+// Cost of one 3 s trial in each engine (ms per trial is the "Time" column), and of the
+// settings the defaults replaced, measured in the same run for a ratio that the machine's load
+// does not distort much (run with --benchmark_enable_random_interleaving=true and repetitions).
 #include <benchmark/benchmark.h>
 
 #include "hexapod/mujoco_self_model.hpp"
@@ -14,15 +16,31 @@ void trial(benchmark::State& state, const Engine& engine) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The self-model and the robot every result was measured with before issue 18 (6 ms step,
+// armature 0.003; a 1 ms ODE step): the baselines of the ratios in docs/self-model.md.
+constexpr MujocoSettings kSelfModelBeforeIssue18{
+    .timestep = 0.006, .servo_velocity_gain = 0.5, .armature = 0.003};
+constexpr double kRobotStepBeforeIssue18 = 0.001;
+
 void BM_SelfModelTrial(benchmark::State& state) {
   trial(state, MujocoHexapod(paper_hexapod()));
+}
+void BM_SelfModelTrialBefore(benchmark::State& state) {
+  trial(state, MujocoHexapod(paper_hexapod(), {}, kSelfModelBeforeIssue18));
 }
 void BM_RobotTrial(benchmark::State& state) {
   trial(state, OdeHexapod(paper_hexapod(), {}));
 }
+void BM_RobotTrialBefore(benchmark::State& state) {
+  OdeSettings before;
+  before.timestep = kRobotStepBeforeIssue18;
+  trial(state, OdeHexapod(paper_hexapod(), {}, before));
+}
 
 BENCHMARK(BM_SelfModelTrial)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfModelTrialBefore)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotTrial)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RobotTrialBefore)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tres::hexapod

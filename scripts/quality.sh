@@ -2,12 +2,14 @@
 # T-Resilience against the reference gait on the paper's damage cases B-F, several seeds,
 # then a summary table (ground truth, medians). Interrupted runs are resumed, finished ones
 # kept, so the script can be run again until it completes.
-#   usage: scripts/quality.sh [PRESET] [SEEDS] [OUT]
+#   usage: scripts/quality.sh [PRESET] [SEEDS] [OUT] [TRES ADAPT OPTIONS...]
 #   e.g.   scripts/quality.sh paper "1 2 3 4 5" runs/quality-paper
+#          scripts/quality.sh quick "1 2 3 4 5" runs/quality-quick-overlap --overlap on
 set -euo pipefail
 preset=${1:-paper}
 seeds=${2:-"1 2 3 4 5"}
 out=${3:-runs/quality-$preset}
+shift $(($# < 3 ? $# : 3))
 tres=${TRES:-build/tres}
 mkdir -p "$out"
 for seed in $seeds; do
@@ -17,7 +19,7 @@ for seed in $seeds; do
     if [ -f "$dir/config.json" ]; then
       "$tres" adapt --resume "$dir"
     else
-      "$tres" adapt --damage "$case" --seed "$seed" --preset "$preset" --out "$dir"
+      "$tres" adapt --damage "$case" --seed "$seed" --preset "$preset" --out "$dir" "$@"
     fi
   done
 done

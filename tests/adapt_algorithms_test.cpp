@@ -180,7 +180,7 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
     EXPECT_EQ(line_count(dir / "trials.jsonl"), c.trials);
     EXPECT_EQ(outcome.recorded, c.trials);
     EXPECT_DOUBLE_EQ(result["robot_time_s"].get<double>(), c.trials * 13.0);
-    EXPECT_NEAR(result["reference_true_displacement"].get<double>(), 0.119, 0.005);  // Table 2
+    EXPECT_NEAR(result["reference_true_displacement"].get<double>(), 0.112, 0.005);  // Table 2
     // The result is the best measured trial, as journaled.
     const std::size_t best = result["best_trial"];
     std::istringstream journal(read_text(dir / "trials.jsonl"));

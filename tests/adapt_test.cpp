@@ -264,7 +264,7 @@ TEST_F(AdaptTest, TrialBudgetIsExactAndEveryFileIsWritten) {
     EXPECT_TRUE(result.contains(field)) << field;
   EXPECT_EQ(result["controller"].size(), 24u);
   EXPECT_DOUBLE_EQ(result["robot_time_s"].get<double>(), kTinyTrials * 13.0);
-  EXPECT_NEAR(result["reference_true_displacement"].get<double>(), 0.119, 0.005);  // Table 2
+  EXPECT_NEAR(result["reference_true_displacement"].get<double>(), 0.112, 0.005);  // Table 2
 
   // The result is the best measured trial, as journaled.
   const std::size_t best = result["best_trial"];
@@ -340,6 +340,32 @@ TEST_F(AdaptTest, ResumeAfterACrashGivesTheUninterruptedResult) {
             read_text(uninterrupted.directory / "transfers.jsonl"));
   EXPECT_EQ(read_text(dir / "pareto.json"), read_text(uninterrupted.directory / "pareto.json"));
   EXPECT_EQ(generations_without_time(dir), generations_without_time(uninterrupted.directory));
+}
+
+// Overlapping trials (--overlap on): a run stopped by a crash resumes to the result of one that
+// was not, and config.json says the run overlapped.
+TEST_F(AdaptTest, AnOverlappingRunResumesToTheUninterruptedResult) {
+  auto overlapping = [&](const std::string& name) {
+    AdaptOptions o = tiny(name);
+    o.set("--overlap", std::string("on"));
+    return o;
+  };
+  const AdaptOutcome uninterrupted = run_adapt(overlapping("uninterrupted"), quiet());
+  std::size_t calls = 0;
+  EXPECT_THROW(run_adapt(overlapping("stopped"), crash_after(2, &calls)), std::runtime_error);
+  const fs::path dir = root_ / "stopped";
+  ASSERT_EQ(lines(dir / "trials.jsonl").size(), 2u);
+  calls = 0;
+  const AdaptOutcome resumed = run_adapt(resume(dir), crash_after(100, &calls));
+  EXPECT_EQ(calls, kTinyTrials - 2);
+  EXPECT_EQ(without_timing(resumed.result), without_timing(uninterrupted.result));
+  EXPECT_EQ(journal_without_time(dir), journal_without_time(uninterrupted.directory));
+  EXPECT_EQ(read_text(dir / "transfers.jsonl"),
+            read_text(uninterrupted.directory / "transfers.jsonl"));
+  EXPECT_EQ(read_json(dir / "config.json")["params"]["overlap"], true);
+  AdaptOptions bad = tiny("bad");
+  bad.set("--overlap", std::string("yes"));
+  EXPECT_THROW(run_adapt(bad, quiet()), core::InputError);
 }
 
 // Issue "Hostile input", item 7: a journal with one trial more than the run plans is refused,

@@ -478,6 +478,25 @@ TEST(RobotProtocolServer, TooManyConnectionsAreTurnedAwayWithBusy) {
   expect_fault(link_error([&] { RemoteRobot second(s.address(), o); }), Fault::unreachable, "busy");
 }
 
+// tres robot-server --realtime: an answer is held back until factor x its robot time has passed,
+// and is otherwise the inner robot's.
+TEST(RobotProtocolPacing, AnAnswerIsHeldBackForItsRobotTime) {
+  CountingRobot robot;  // its trials take 1 s of robot time
+  PacedService paced(robot, 0.2);
+  TrialRequest request;
+  request.trial_id = 1;
+  request.parameters = {0.1, 0.2, 0.3};
+  const auto start = std::chrono::steady_clock::now();
+  const TrialAnswer answer = paced.run_trial(request);
+  const double held =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(held, 0.2);
+  EXPECT_DOUBLE_EQ(*answer.measurement.performance, 0.6);
+  EXPECT_EQ(paced.describe().robot, "counting robot");
+  EXPECT_THROW(PacedService(robot, -1), std::invalid_argument);
+  EXPECT_THROW(PacedService(robot, std::nan("")), std::invalid_argument);
+}
+
 TEST(RobotProtocolAddress, ParsesAndRefuses) {
   EXPECT_EQ(parse_address("tcp://127.0.0.1:5555").port, 5555);
   EXPECT_EQ(parse_address("tcp://[::1]:80").host, "::1");

@@ -49,16 +49,17 @@ TEST(PoseRecording, IsOffByDefaultAndChangesNothingWhenOn) {
     EXPECT_EQ(plain.trajectory[k].yaw, recorded.trajectory[k].yaw);
   }
   EXPECT_EQ(plain.contacts, recorded.contacts);
-  for (std::size_t k = 0; k < recorded.poses.size(); ++k)  // nearest 1 ms step to k / 30 s
-    EXPECT_NEAR(recorded.poses[k].time, k / 30.0, 0.0005 + 1e-12);
+  const double half_step = OdeSettings{}.timestep / 2;
+  for (std::size_t k = 0; k < recorded.poses.size(); ++k)  // nearest step to k / 30 s
+    EXPECT_NEAR(recorded.poses[k].time, k / 30.0, half_step + 1e-12);
 }
 
 TEST(PoseRecording, FramesFallOnTheNearestStepOfEachEngine) {
-  const MujocoHexapod self_model(paper_hexapod());  // 6 ms steps
+  const MujocoHexapod self_model(paper_hexapod());
   const Rollout r = rollout(self_model.simulate(random_controller(3), recording(50)));
   ASSERT_EQ(r.poses.size(), 151u);
   for (std::size_t k = 0; k < r.poses.size(); ++k)
-    EXPECT_NEAR(r.poses[k].time, k / 50.0, 0.003 + 1e-12);
+    EXPECT_NEAR(r.poses[k].time, k / 50.0, MujocoSettings{}.timestep / 2 + 1e-12);
   EXPECT_DOUBLE_EQ(r.poses.back().time, 3.0);
   EXPECT_THROW(self_model.simulate(reference_gait(), recording(0)), core::InputError);
 }
@@ -102,7 +103,7 @@ TEST(PoseReplay, RobotReplayMatchesTheRecordedTrajectoryAndContacts) {
 
 TEST(PoseReplay, SelfModelReplayMatchesTheRecordedTrajectoryAndContacts) {
   const MujocoHexapod self_model(paper_hexapod());
-  // 6 ms steps: frames at 30 ms fall exactly on control steps.
+  // Frames at 30 ms fall exactly on control steps, whatever the step.
   const Rollout r = rollout(self_model.simulate(reference_gait(), recording(1 / kControlPeriod)));
   expect_replay_matches(self_model, r);
 }

@@ -2,7 +2,9 @@
 // parameter helps, but on the "damaged" robot parameter 0 hurts. Only by learning the
 // discrepancy can the algorithm find the controllers that work on the robot. Values are of
 // the hexapod's scale (tenths of metres), for which libsvm's default parameters are made.
+#include <chrono>
 #include <numeric>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -104,6 +106,74 @@ TEST(TResilience, LostTrialsAddNoDataAndStillEndWithAChoice) {
     EXPECT_FALSE(t.predicted_discrepancy.has_value());  // nothing was ever learned
   }
   EXPECT_EQ(result.best, result.transfers.back().parameters);
+}
+
+// Overlapping trials: the robot runs while evolution goes on, each measurement learned at the
+// next transfer. However slowly the robot answers, the run is the same, trial for trial.
+class SlowToyRobot final : public ToyRobot {
+ public:
+  explicit SlowToyRobot(std::chrono::milliseconds delay) : delay_(delay) {}
+  adaptation::Measurement trial(std::span<const double> p, std::uint64_t id) override {
+    std::this_thread::sleep_for(delay_ * (id % 3));  // uneven, as a real robot's trials are
+    return ToyRobot::trial(p, id);
+  }
+
+ private:
+  std::chrono::milliseconds delay_;
+};
+
+// The first generation whose population was scored with a learned discrepancy.
+class FirstPrediction final : public Observer {
+ public:
+  std::optional<std::size_t> generation;
+  void on_generation(const GenerationReport& r) override {
+    if (!generation && r.best_predicted_discrepancy) generation = r.generation;
+  }
+};
+
+Result run_overlapping(ToyRobot& robot, Observer* observer = nullptr) {
+  Params params = small();
+  params.overlap = true;
+  ToySelfModel self_model;
+  regression::LinearNuSvr svr;
+  return run(params, self_model, robot, svr, 3, observer);
+}
+
+TEST(TResilience, OverlappingTrialsGiveTheSameRunWhateverTheRobotsSpeed) {
+  SlowToyRobot fast(std::chrono::milliseconds(0)), slow(std::chrono::milliseconds(20));
+  const Result a = run_overlapping(fast), b = run_overlapping(slow);
+  ASSERT_EQ(a.transfers.size(), planned_trials(small()));
+  ASSERT_EQ(b.transfers.size(), a.transfers.size());
+  for (std::size_t i = 0; i < a.transfers.size(); ++i) {
+    EXPECT_EQ(a.transfers[i].parameters, b.transfers[i].parameters) << "trial " << i + 1;
+    EXPECT_EQ(a.transfers[i].predicted_discrepancy, b.transfers[i].predicted_discrepancy);
+  }
+  EXPECT_EQ(a.best, b.best);
+  for (std::size_t i = 0; i < slow.ids.size(); ++i) EXPECT_EQ(slow.ids[i], i + 1);
+}
+
+TEST(TResilience, AnOverlappingTrialIsLearnedAtTheNextTransfer) {
+  ToyRobot robot;
+  FirstPrediction first;
+  const Result overlapping = run_overlapping(robot, &first);
+  for (const Transfer& t : overlapping.transfers) {
+    if (t.final_choice)
+      EXPECT_EQ(t.learned_at, t.generation);  // nothing follows it: waited for at once
+    else
+      EXPECT_EQ(t.learned_at, t.generation + small().transfer_every);
+  }
+  // Trial 1 (generation 0) is learned at the second transfer: evolution goes on without it.
+  EXPECT_EQ(first.generation, small().transfer_every + 1);
+  ToyRobot plain_robot;
+  FirstPrediction plain_first;
+  ToySelfModel self_model;
+  regression::LinearNuSvr svr;
+  const Result plain = run(small(), self_model, plain_robot, svr, 3, &plain_first);
+  for (const Transfer& t : plain.transfers) EXPECT_EQ(t.learned_at, t.generation);
+  EXPECT_EQ(plain_first.generation, 1u);
+  // It still learns what does not transfer (the toy's bar of LearnsToAvoidWhatDoesNotTransfer).
+  ASSERT_TRUE(overlapping.best_measured.has_value());
+  EXPECT_GT(*overlapping.best_measured, 0.35);
 }
 
 TEST(TResilience, TheCacheAnswersClones) {

@@ -1,10 +1,12 @@
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <thread>
 #include <variant>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 #include "core/rng.hpp"
 #include "hexapod/mujoco_self_model.hpp"
@@ -50,18 +52,33 @@ TEST(SelfModel, SameControllerSameBitsInAnyThread) {
   for (const Rollout& r : from_threads) EXPECT_TRUE(same_bits(first, r));
 }
 
+// The criterion the default step was chosen by (docs/self-model.md): among 200 random
+// controllers that stay upright with both steps, the displacement correlates at least 0.99
+// with a 0.5 ms step. A trial that tips over is chaotic, which one step may see and another
+// not, so those are left out, as `tres validate timestep` does.
 TEST(SelfModel, AnswerDoesNotDependOnTheTimeStep) {
   const MujocoHexapod chosen(paper_hexapod());
   MujocoSettings fine;
   fine.timestep = 0.0005;
   const MujocoHexapod reference(paper_hexapod(), {}, fine);
-  std::vector<double> a, b;
-  for (int i = 0; i < 30; ++i) {
+  constexpr int kControllers = 200;
+  std::vector<std::optional<double>> a(kControllers), b(kControllers);
+  tbb::parallel_for(0, kControllers, [&](int i) {
     const Controller c = random_controller(core::derive_seed(1, i));
-    a.push_back(rollout(chosen.simulate(c)).x_displacement);
-    b.push_back(rollout(reference.simulate(c)).x_displacement);
-  }
-  EXPECT_GE(stats::pearson(a, b), 0.99);
+    const RolloutOutcome coarse_outcome = chosen.simulate(c), exact_outcome = reference.simulate(c);
+    const Rollout& coarse = rollout(coarse_outcome);
+    const Rollout& exact = rollout(exact_outcome);
+    if (!coarse.fell()) a[i] = coarse.x_displacement;
+    if (!exact.fell()) b[i] = exact.x_displacement;
+  });
+  std::vector<double> upright_a, upright_b;
+  for (int i = 0; i < kControllers; ++i)
+    if (a[i] && b[i]) {
+      upright_a.push_back(*a[i]);
+      upright_b.push_back(*b[i]);
+    }
+  EXPECT_GE(upright_a.size(), 190u);
+  EXPECT_GE(stats::pearson(upright_a, upright_b), 0.99);
 }
 
 // An engine whose body state turns to NaN after a while: the trial runner must say so.

@@ -31,6 +31,7 @@ struct RobotServerArguments {
   double idle_timeout = protocol::ServerOptions{}.idle_timeout;
   double hello_timeout = protocol::ServerOptions{}.hello_timeout;
   std::string record;
+  std::optional<double> realtime;  // hold each answer back for this many times its robot time
   bool quiet = false;
 };
 
@@ -80,6 +81,11 @@ void add_robot_server_command(CLI::App& app) {
                   "File keeping the record of answered trials and actions (appended, forced to "
                   "disk before each answer, read back at start): a restarted server still "
                   "answers repeats. Default: in memory only");
+  cmd->add_option_function<double>(
+         "--realtime", [a](const double& factor) { a->realtime = factor; },
+         "Hold each answer back until F times its robot time (reset included) has passed, as a "
+         "robot would take: 1 is real time. Default: answer as soon as simulated")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", a->quiet, "Do not log connections and trials to standard error");
   cmd->callback([a, token] {
     const platform::Platform& platform = platforms::find(a->platform);
@@ -97,7 +103,11 @@ void add_robot_server_command(CLI::App& app) {
       spec.settings.reset_time = *a->reset_time;
     }
     spec.sensor_seed = sensor_seed_for(a->seed);
-    SimulatedRobotService service(platform, spec, a->seed);
+    SimulatedRobotService simulated(platform, spec, a->seed);
+    std::optional<protocol::PacedService> paced;
+    if (a->realtime) paced.emplace(simulated, *a->realtime);
+    protocol::RobotService& service =
+        paced ? static_cast<protocol::RobotService&>(*paced) : simulated;
 
     protocol::ServerOptions options;
     options.host = a->host;
@@ -115,9 +125,9 @@ void add_robot_server_command(CLI::App& app) {
                  "reach this address can run trials\n",
                  a->host);
     // The first line of standard output says where to connect (tests read it for --port 0).
-    fmt::print("listening on {}  (simulated {}, damage {}, seed {})\n",
+    fmt::print("listening on {}  (simulated {}, damage {}, seed {}{})\n",
                protocol::Address{a->host, server.port()}.text(), platform.name(), spec.damage.text,
-               a->seed);
+               a->seed, a->realtime ? fmt::format(", {}x real time", *a->realtime) : "");
     std::fflush(stdout);
     if (options.record && !a->quiet)
       fmt::print(stderr, "tres robot-server: record file {}: answers read back: {}\n", a->record,

@@ -34,6 +34,15 @@ std::size_t size_option(const AdaptOptions& o, const char* flag, std::size_t pre
   return value ? static_cast<std::size_t>(*value) : preset;
 }
 
+// An on/off switch given with `flag`, or `preset`.
+bool on_off_option(const AdaptOptions& o, const char* flag, bool preset) {
+  const std::optional<std::string> value = o.text(flag);
+  if (!value) return preset;
+  if (*value == "on") return true;
+  if (*value == "off") return false;
+  throw core::InputError(fmt::format("{} '{}' is not allowed: use on or off", flag, *value));
+}
+
 ordered_json no_fields(const AdaptConfig&) {
   return ordered_json::object();
 }
@@ -48,6 +57,7 @@ void configure_t_resilience(const AdaptOptions& o, AdaptConfig& config) {
   config.params.population = size_option(o, "--population", config.params.population);
   config.params.generations = size_option(o, "--generations", config.params.generations);
   config.params.transfer_every = size_option(o, "--transfer-every", config.params.transfer_every);
+  config.params.overlap = on_off_option(o, "--overlap", config.params.overlap);
   if (config.params.transfer_every > config.params.generations)
     throw core::InputError(fmt::format(
         "--transfer-every ({}) must not exceed --generations ({}): there would be no transfer "
@@ -68,7 +78,8 @@ ordered_json t_resilience_head(const AdaptConfig& c) {
                  {"transfer_every", c.params.transfer_every},
                  {"levels", c.params.levels},
                  {"mutation_probability", c.params.mutation_probability},
-                 {"transferable_threshold", c.params.transferable_threshold}};
+                 {"transferable_threshold", c.params.transferable_threshold},
+                 {"overlap", c.params.overlap}};
   return j;
 }
 
@@ -93,6 +104,8 @@ void read_t_resilience(const core::FieldReader& r, AdaptConfig& c) {
   c.params.levels = r.get<int>("params.levels");
   c.params.mutation_probability = r.get<double>("params.mutation_probability");
   c.params.transferable_threshold = r.get<double>("params.transferable_threshold");
+  // Runs made before overlapping trials existed did not overlap.
+  c.params.overlap = r.find<bool>("params.overlap").value_or(false);
   resilience::validate(c.params);
   c.self_model = platform_of(c).read_self_model_settings(r.get<json>("self_model"), r.what());
   c.regression.nu = r.get<double>("regression.nu");
@@ -110,9 +123,10 @@ std::string t_resilience_header(const AdaptConfig& config) {
                        preset.transfer_every != config.params.transfer_every;
   return fmt::format(
       ", preset {}{}\n  population {}, {} generations, a robot trial every {} generations: {} "
-      "trials ({} + the final choice)",
+      "trials ({} + the final choice){}",
       config.preset, resized ? " resized by the options below" : "", config.params.population,
-      config.params.generations, config.params.transfer_every, planned, planned - 1);
+      config.params.generations, config.params.transfer_every, planned, planned - 1,
+      config.params.overlap ? ", each learned at the next transfer (overlapping)" : "");
 }
 
 class Harness final : public resilience::Observer {
@@ -157,6 +171,7 @@ class Harness final : public resilience::Observer {
     ordered_json line;
     line["trial_id"] = t.trial_id;
     line["generation"] = t.generation;
+    line["learned_at"] = t.learned_at;
     line["controller"] = t.parameters;
     line["self_performance"] = t.self_performance;
     line["predicted_discrepancy"] = optional_json(t.predicted_discrepancy);
@@ -271,6 +286,7 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
   outcome.settings["population"] = config.params.population;
   outcome.settings["generations"] = config.params.generations;
   outcome.settings["transfer_every"] = config.params.transfer_every;
+  outcome.settings["overlap"] = config.params.overlap;
   const resilience::Transfer& best = result.transfers.at(result.best_trial - 1);
   const resilience::Transfer& final_transfer = result.transfers.back();
   outcome.about_best["self_performance"] = best.self_performance;
@@ -671,14 +687,19 @@ const std::vector<Algorithm>& algorithms() {
        .read_config = read_t_resilience,
        .header = t_resilience_header,
        .run = run_t_resilience,
-       .options = {kPresetOption,
-                   {"--population", "population size (at least 4; overrides the preset)", false, 4,
-                    true},
-                   {"--generations", "generations (overrides the preset)", false, 1, true},
-                   {"--transfer-every",
-                    "a robot trial every this many generations, 1..generations (overrides the "
-                    "preset)",
-                    false, 1, true}}},
+       .options =
+           {kPresetOption,
+            {"--population", "population size (at least 4; overrides the preset)", false, 4, true},
+            {"--generations", "generations (overrides the preset)", false, 1, true},
+            {"--transfer-every",
+             "a robot trial every this many generations, 1..generations (overrides the "
+             "preset)",
+             false, 1, true},
+            {"--overlap",
+             "on: the robot runs each trial while evolution goes on, its measurement learned "
+             "at the next transfer (the result still depends on the seed alone); off: "
+             "evolution waits for each trial, as in the paper [off]",
+             true, 1, true}}},
       {.name = "local-search",
        .title = "stochastic local search",
        .configure = configure_local_search,

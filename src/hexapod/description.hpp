@@ -32,10 +32,9 @@ struct LegMount {
 
 // MX-28-like servo as the authors modelled it: a velocity loop run every physics step.
 struct ServoSpec {
-  double position_gain = 16.0;  // v = gain * (target - q)   [1/s]
-  double max_speed = 6.28;      // |v| bound                  [rad/s]
-  double max_torque = 1.5;      // |torque| bound             [N.m]
-  double armature = 0.003;      // rotor inertia x gear ratio^2, on each servo joint [kg.m^2]
+  double position_gain = 16.0;                // v = gain * (target - q)   [1/s]
+  double max_speed = 6.28;                    // |v| bound                  [rad/s]
+  double max_torque = 1.5;                    // |torque| bound             [N.m]
   double joint_limit = std::numbers::pi / 2;  // |q| bound   [rad]
 };
 

@@ -59,7 +59,7 @@ fmt::dynamic_format_arg_store<fmt::format_context> mjcf_arguments(const BodyPlan
   args.push_back(fmt::arg("mu", plan.ground_friction));
   args.push_back(fmt::arg("lo", -servo.joint_limit));
   args.push_back(fmt::arg("hi", servo.joint_limit));
-  args.push_back(fmt::arg("armature", servo.armature));
+  args.push_back(fmt::arg("armature", settings.armature));
   args.push_back(fmt::arg("z", plan.standing_height + 0.001));
   args.push_back(fmt::arg("bx", plan.body.size_x / 2));
   args.push_back(fmt::arg("by", plan.body.size_y / 2));

@@ -19,14 +19,19 @@ struct mjModel_;
 
 namespace tres::hexapod {
 
+// The self-model's physics, chosen by measurement (docs/self-model.md, `tres validate
+// timestep` and `tres validate reality-gap`): among random controllers that stay upright,
+// 10 ms with armature 0.005 agrees 0.990 with a 0.5 ms step and 0.906 with the robot, as
+// closely as the 6 ms and 0.003 every result was measured with before (0.998, 0.898), for
+// 0.6 of the cost.
 struct MujocoSettings {
-  // Chosen by measurement (docs/self-model.md, `tres validate timestep`): at 6 ms the
-  // displacement of random controllers that stay upright correlates 0.998 with a 0.5 ms
-  // step, as at 5 ms, for 17% less work; at 10 ms it drops to 0.984.
-  double timestep = 0.006;
+  double timestep = 0.010;
   // Servo velocity loop: torque = gain (v_target - qdot), bounded by the servo's torque.
   // Explicit in time, so gain * timestep / armature must stay well below 2.
   double servo_velocity_gain = 0.5;  // [N.m.s/rad]
+  // Rotor inertia x gear ratio^2 on each servo joint [kg.m^2]: not known for the paper's
+  // servos, so a self-model choice (the robot, ODE, has none); it keeps the loop stable.
+  double armature = 0.005;
 };
 
 // Scratch memory of one mjData, in numbers: MuJoCo's automatic size is 1.4 million (11 MB,

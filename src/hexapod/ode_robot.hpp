@@ -10,7 +10,9 @@
 namespace tres::hexapod {
 
 struct OdeSettings {
-  double timestep = 0.001;      // dWorldStep step [s]; must divide 30 ms
+  // dWorldStep step [s], dividing 30 ms: 2 ms agrees with a 0.5 ms step as well as 1 ms does
+  // (docs/self-model.md), for two thirds of the cost.
+  double timestep = 0.002;
   double contact_slip = 0.001;  // force-dependent slip (dContactSlip1/2) [m/s/N]
   double contact_erp = 0.2;     // contact softness (dContactSoftERP)
   double contact_cfm = 1e-4;    // contact softness (dContactSoftCFM)

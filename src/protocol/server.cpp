@@ -4,8 +4,11 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -48,6 +51,34 @@ std::optional<std::uint64_t> request_id(const json& m, const char* field) {
 
 OneLegAnswer RobotService::one_leg_action(const OneLegAction&) {
   throw ServiceError(code::unsupported, "this robot does not do one-leg actions");
+}
+
+PacedService::PacedService(RobotService& inner, double factor) : inner_(&inner), factor_(factor) {
+  if (!std::isfinite(factor) || factor < 0)
+    throw std::invalid_argument(fmt::format("pace factor {} is not a number >= 0", factor));
+}
+
+namespace {
+// Sleeps until `factor` x `robot_time` seconds after `start`.
+void hold_until(std::chrono::steady_clock::time_point start, double factor, double robot_time) {
+  std::this_thread::sleep_until(start +
+                                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(factor * robot_time)));
+}
+}  // namespace
+
+TrialAnswer PacedService::run_trial(const TrialRequest& request) {
+  const auto start = std::chrono::steady_clock::now();
+  TrialAnswer answer = inner_->run_trial(request);
+  hold_until(start, factor_, answer.measurement.duration);
+  return answer;
+}
+
+OneLegAnswer PacedService::one_leg_action(const OneLegAction& action) {
+  const auto start = std::chrono::steady_clock::now();
+  OneLegAnswer answer = inner_->one_leg_action(action);
+  hold_until(start, factor_, answer.duration);
+  return answer;
 }
 
 Server::Server(RobotService& service, ServerOptions options)

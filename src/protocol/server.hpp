@@ -42,6 +42,22 @@ class RobotService {
   virtual OneLegAnswer one_leg_action(const OneLegAction& action);
 };
 
+// A robot that takes real time, for measuring what overlapping computation buys: each answer of
+// `inner` is held back until `factor` times its robot time (reset included) has passed since
+// the request arrived. Factor 1: a robot as slow as the one it simulates.
+class PacedService final : public RobotService {
+ public:
+  // std::invalid_argument unless factor is finite and >= 0.
+  PacedService(RobotService& inner, double factor);
+  RobotHello describe() const override { return inner_->describe(); }
+  TrialAnswer run_trial(const TrialRequest& request) override;
+  OneLegAnswer one_leg_action(const OneLegAction& action) override;
+
+ private:
+  RobotService* inner_;
+  double factor_;
+};
+
 struct ServerOptions {
   std::string host = "127.0.0.1";    // loopback unless told otherwise
   std::uint16_t port = 0;            // 0: a free port (see Server::port)

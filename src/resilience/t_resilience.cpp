@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <future>
 #include <memory>
 #include <set>
 #include <string>
@@ -69,11 +70,15 @@ class TResilience {
     optimizer_.initialize([this](core::Rng& rng) { return variation_.random(rng); });
     keep_only_population_in_cache();
     for (std::size_t generation = 0; generation < params_.generations; ++generation) {
-      if (generation % params_.transfer_every == 0) transfer(random_valid_individual(), false);
+      if (generation % params_.transfer_every == 0) {
+        if (pending_) complete_transfer();
+        start_transfer(random_valid_individual(), false);
+      }
       optimizer_.step();
       keep_only_population_in_cache();
       report_generation();
     }
+    if (pending_) complete_transfer();
     return finish();
   }
 
@@ -132,19 +137,37 @@ class TResilience {
     return population[valid[pick_.below(valid.size())]];
   }
 
-  void transfer(const optimizer::Individual<DiscreteGenome>& individual, bool final_choice) {
-    const adaptation::Prediction prediction = *predict(individual.genome);
-    Transfer t;
+  // Starts a trial of `individual`: on another thread when overlapping (but never the final
+  // choice, which nothing follows), otherwise completed at once.
+  void start_transfer(const optimizer::Individual<DiscreteGenome>& individual, bool final_choice) {
+    Pending p;
+    p.prediction = *predict(individual.genome);
+    Transfer& t = p.transfer;
     t.trial_id = transfers_.size() + 1;
     t.generation = optimizer_.generation();
     t.parameters = variation_.to_unit_interval(individual.genome);
-    t.self_performance = prediction.performance;
-    t.predicted_discrepancy = predicted_discrepancy(prediction);
+    t.self_performance = p.prediction.performance;
+    t.predicted_discrepancy = predicted_discrepancy(p.prediction);
     t.final_choice = final_choice;
-    t.measurement = robot_.trial(t.parameters, t.trial_id);
+    const bool in_background = params_.overlap && !final_choice;
+    p.measurement = std::async(in_background ? std::launch::async : std::launch::deferred,
+                               [this, parameters = t.parameters, id = t.trial_id] {
+                                 return robot_.trial(parameters, id);
+                               });
+    pending_ = std::move(p);
+    if (!in_background) complete_transfer();
+  }
+
+  // Waits for the started trial's measurement and learns from it.
+  void complete_transfer() {
+    Pending p = std::move(*pending_);
+    pending_.reset();
+    Transfer& t = p.transfer;
+    t.measurement = p.measurement.get();
+    t.learned_at = optimizer_.generation();
     if (t.measurement.performance) {
-      t.discrepancy = std::abs(prediction.performance - *t.measurement.performance);
-      if (!final_choice) learn(prediction.descriptor, *t.discrepancy);
+      t.discrepancy = std::abs(t.self_performance - *t.measurement.performance);
+      if (!t.final_choice) learn(p.prediction.descriptor, *t.discrepancy);
     }
     transfers_.push_back(t);
     if (observer_) observer_->on_transfer(t);
@@ -229,7 +252,7 @@ class TResilience {
            regression_.fitted() ? std::optional(-individual.objectives[kNegatedDiscrepancy])
                                 : std::nullopt});
     }
-    transfer(optimizer_.population()[final_choice(front)], true);
+    start_transfer(optimizer_.population()[final_choice(front)], true);
     result.transfers = transfers_;
     for (const Transfer& t : transfers_) {
       result.robot_time += t.measurement.duration;
@@ -262,6 +285,13 @@ class TResilience {
   std::vector<std::vector<double>> rows_;
   std::vector<double> targets_;
   std::vector<Transfer> transfers_;
+  // The trial started and not yet learned from (at most one: the robot runs one at a time).
+  struct Pending {
+    Transfer transfer;
+    adaptation::Prediction prediction;
+    std::future<adaptation::Measurement> measurement;
+  };
+  std::optional<Pending> pending_;
 };
 
 }  // namespace

@@ -6,6 +6,11 @@
 // population. At the end, the best transferable non-dominated solution is tried last; the
 // result is the tried controller with the best measured performance.
 //
+// With `overlap`, a trial runs while the optimizer goes on evolving: its measurement is learned
+// at the next transfer (transfer_every generations later), waiting there only if the robot has
+// not answered yet. What is learned when is fixed in advance, so the result is a function of
+// the seed alone, however fast the robot is.
+//
 // Generic: it knows a SelfModel, a Robot and a Regressor, nothing of what they model.
 #include <cstddef>
 #include <cstdint>
@@ -25,6 +30,7 @@ struct Params {
   int levels = 5;                       // each parameter in {0, 1/(levels-1), ..., 1}
   double mutation_probability = 0.10;   // per parameter and offspring: one level up or down
   double transferable_threshold = 0.1;  // largest predicted discrepancy of the final choice
+  bool overlap = false;                 // evolve while the robot runs (see above)
 };
 
 // Transfers during the run: one at generation 0, then every transfer_every generations
@@ -35,7 +41,8 @@ void validate(const Params& params);
 
 struct Transfer {
   std::uint64_t trial_id = 0;  // 1-based, in order
-  std::size_t generation = 0;  // generations completed when the trial was made
+  std::size_t generation = 0;  // generations completed when the trial was started
+  std::size_t learned_at = 0;  // generations completed when its measurement was learned
   adaptation::Parameters parameters;
   double self_performance = 0;                  // F_self
   std::optional<double> predicted_discrepancy;  // before this trial; empty before any data
@@ -77,7 +84,8 @@ struct Result {
 };
 
 // `regression` is refitted after every trial that gave a measurement. The seed fixes the
-// run whatever the number of threads.
+// run whatever the number of threads. With `overlap`, `robot` is called from another thread
+// than the caller's, one trial at a time; the observer is always called from the caller's.
 Result run(const Params& params, const adaptation::SelfModel& self_model, adaptation::Robot& robot,
            regression::Regressor& regression, std::uint64_t seed, Observer* observer = nullptr);
 

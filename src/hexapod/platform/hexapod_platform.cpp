@@ -1,6 +1,7 @@
 #include "hexapod/platform/hexapod_platform.hpp"
 
 #include <map>
+#include <optional>
 #include <variant>
 
 #include <fmt/format.h>
@@ -28,6 +29,8 @@ template <class Spec>
 struct NumberField {
   const char* name;
   double Spec::*field;
+  // The value of runs made before the field was recorded; none: the field must be there.
+  std::optional<double> before_recorded = std::nullopt;
 };
 constexpr NumberField<SensorSpec> kSensorFields[] = {
     {"noise_sd", &SensorSpec::noise_sd},
@@ -39,7 +42,8 @@ constexpr NumberField<OdeSettings> kPhysicsFields[] = {
     {"world_erp", &OdeSettings::world_erp},     {"world_cfm", &OdeSettings::world_cfm}};
 constexpr NumberField<MujocoSettings> kSelfModelFields[] = {
     {"timestep", &MujocoSettings::timestep},
-    {"servo_velocity_gain", &MujocoSettings::servo_velocity_gain}};
+    {"servo_velocity_gain", &MujocoSettings::servo_velocity_gain},
+    {"armature", &MujocoSettings::armature, 0.003}};
 
 template <class Spec, std::size_t N>
 ordered_json numbers_json(const Spec& spec, const NumberField<Spec> (&fields)[N]) {
@@ -52,7 +56,9 @@ template <class Spec, std::size_t N>
 Spec read_numbers(const core::FieldReader& r, const std::string& object,
                   const NumberField<Spec> (&fields)[N]) {
   Spec spec;
-  for (const auto& f : fields) spec.*f.field = r.get<double>(object + f.name);
+  for (const auto& f : fields)
+    spec.*f.field = f.before_recorded ? r.find<double>(object + f.name).value_or(*f.before_recorded)
+                                      : r.get<double>(object + f.name);
   return spec;
 }
 

@@ -30,8 +30,6 @@ struct ValidateOptions {
   std::vector<double> steps{0.010, 0.005, 0.0025, 0.001};
   std::string engine = "mujoco";  // validate timestep: mujoco (the self-model) | ode (the robot)
   hexapod::MujocoSettings model;
-  // The self-model's servo armature; the robot (ODE) has none whatever this is.
-  double armature = paper_hexapod().servo.armature;
   std::vector<double> gap_steps{hexapod::MujocoSettings{}.timestep};
   std::vector<double> gap_gains{hexapod::MujocoSettings{}.servo_velocity_gain};
 };
@@ -85,13 +83,6 @@ Agreement agreement(const Sample& a, const Sample& b) {
   return result;
 }
 
-// The self-model's robot: the paper's, with the armature `o.armature`.
-RobotDescription self_model_robot(const ValidateOptions& o) {
-  RobotDescription robot = paper_hexapod();
-  robot.servo.armature = o.armature;
-  return robot;
-}
-
 // The engine `o.engine` names, at `step`.
 template <class Run>
 auto with_engine(const ValidateOptions& o, double step, Run run) {
@@ -102,11 +93,11 @@ auto with_engine(const ValidateOptions& o, double step, Run run) {
   }
   MujocoSettings s = o.model;
   s.timestep = step;
-  return run(MujocoHexapod(self_model_robot(o), {}, s));
+  return run(MujocoHexapod(paper_hexapod(), {}, s));
 }
 
 void validate_timestep(const ValidateOptions& o) {
-  if (o.engine == "ode" && (o.armature != ValidateOptions{}.armature ||
+  if (o.engine == "ode" && (o.model.armature != MujocoSettings{}.armature ||
                             o.model.servo_velocity_gain != MujocoSettings{}.servo_velocity_gain))
     throw core::InputError(
         "--armature and --servo-gain set the self-model's servo (MuJoCo); the robot's (--engine "
@@ -122,7 +113,7 @@ void validate_timestep(const ValidateOptions& o) {
   fmt::print("{} time step against a {} ms reference, {} random controllers\n",
              o.engine == "ode" ? "robot (ODE)"
                                : fmt::format("self-model (MuJoCo, servo gain {}, armature {})",
-                                             o.model.servo_velocity_gain, o.armature),
+                                             o.model.servo_velocity_gain, o.model.armature),
              o.reference_step * 1000, o.controllers);
   fmt::print("{:>9} {:>11} {:>16} {:>14} {:>13} {:>13}\n", "step (ms)", "correlation",
              "upright in both", "mean |diff| m", "fell in one", "ms/trial wall");
@@ -142,7 +133,7 @@ void validate_reality_gap(const ValidateOptions& o) {
   fmt::print(
       "reality gap: self-model (MuJoCo, armature {}) against the undamaged robot (ODE, ground "
       "truth), {} random controllers; robot {:.1f} ms/trial wall, mean displacement {:+.4f} m\n",
-      o.armature, o.controllers, 1000 * robot_seconds / o.controllers,
+      o.model.armature, o.controllers, 1000 * robot_seconds / o.controllers,
       stats::mean(robot.displacement));
   fmt::print("{:>9} {:>6} {:>11} {:>16} {:>14} {:>13} {:>13}\n", "step (ms)", "gain", "correlation",
              "upright in both", "mean |diff| m", "fell in one", "ms/trial wall");
@@ -152,7 +143,7 @@ void validate_reality_gap(const ValidateOptions& o) {
       s.timestep = step;
       s.servo_velocity_gain = gain;
       double seconds = 0;
-      const Sample self = displacements(MujocoHexapod(self_model_robot(o), {}, s), o, &seconds);
+      const Sample self = displacements(MujocoHexapod(paper_hexapod(), {}, s), o, &seconds);
       const Agreement a = agreement(self, robot);
       fmt::print("{:>9} {:>6} {:>11.4f} {:>16.4f} {:>14.4f} {:>13} {:>13.2f}\n", step * 1000, gain,
                  a.all, a.upright, a.mean_abs_diff, a.fell_in_one, 1000 * seconds / o.controllers);
@@ -174,7 +165,7 @@ void add_validate_command(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")
         ->check(CLI::NonNegativeNumber);
-    sub->add_option("--armature", o->armature, "Self-model servo armature [kg.m^2]")
+    sub->add_option("--armature", o->model.armature, "Self-model servo armature [kg.m^2]")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
   };
