@@ -29,15 +29,11 @@ start() {
   echo "$name started" >>"$done_list"
 }
 
-# A campaign, resumed when its directory already holds one.
+# A campaign (continued when its directory already holds it), then its report.
 campaign() {
   local dir=$1
   shift
-  if [ -f "$dir/campaign.json" ]; then
-    "$tres" campaign --resume "$dir"
-  else
-    "$tres" campaign "$@" --out "$dir"
-  fi
+  "$tres" campaign "$@" --out "$dir"
   "$tres" report "$dir" --out "$dir/report.md" >/dev/null
 }
 
