@@ -625,7 +625,7 @@ AlgorithmOutcome run_self_modeling(RunContext& run) {
   outcome.trials = r.action_trials + r.gait_trials;
   outcome.robot_time = r.robot_time;
   outcome.about_best["self_performance"] = r.self_performance;
-  outcome.details["model"] = r.model;
+  outcome.details[kChosenModelField] = r.model;
   outcome.details["model_error"] = r.model_error;
   ordered_json done = ordered_json::array();
   for (const self_modeling::ActionRecord& a : r.actions)

@@ -71,6 +71,8 @@ struct RunResult {
   double compute_time_s = 0, wall_time_s = 0;
   std::string finished;  // UTC time stamp
 };
+// The field of RunResult::details where self-modeling records its chosen model's genome.
+inline constexpr const char* kChosenModelField = "model";
 nlohmann::ordered_json result_json(const RunResult& result);
 // core::InputError naming `what` (the file) and the field.
 RunResult result_from_json(const nlohmann::ordered_json& json, const std::string& what);
