@@ -43,6 +43,8 @@ add_subdirectory(src/platform)
 add_subdirectory(src/hexapod)
 add_subdirectory(src/render)
 add_subdirectory(src/hexapod/platform)
+# Any legged robot described by a file next to its MJCF model, as a platform.
+add_subdirectory(src/mjcf_robot)
 add_subdirectory(src/platforms)
 # The program: the harness, the experiments and the report over it, the command line on top.
 add_subdirectory(src/harness)
@@ -55,7 +57,7 @@ add_subdirectory(src/cli)
 # What tests and benchmarks link against.
 set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adaptation
   tres_resilience tres_baselines tres_self_modeling tres_protocol tres_hexapod tres_render
-  tres_hexapod_platform tres_platforms tres_harness tres_experiments tres_report tres_hexapod_tools tres_cli)
+  tres_hexapod_platform tres_mjcf_robot tres_platforms tres_harness tres_experiments tres_report tres_hexapod_tools tres_cli)
 
 enable_testing()
 add_subdirectory(tests)

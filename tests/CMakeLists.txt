@@ -7,6 +7,8 @@ target_link_libraries(tres_fuzzing PUBLIC ${TRES_LIBRARIES})
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tres_tests ${test_sources})
 target_link_libraries(tres_tests PRIVATE ${TRES_LIBRARIES} tres_fuzzing GTest::gtest_main TBB::tbb)
+# Where the shipped robot descriptions are (tests/mjcf_robot_test.cpp).
+target_compile_definitions(tres_tests PRIVATE TRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tres_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # build/tres_fuzz: 10^5 protocol inputs and 10^4 of the others, with counts (fuzz_main.cpp).

@@ -24,7 +24,9 @@ ALLOWED = {
     "hexapod/platform": ["core", "adaptation", "self_modeling", "platform", "hexapod", "render"],
     "harness": ["core", "stats", "optimizer", "regression", "adaptation", "resilience",
                 "baselines", "self_modeling", "protocol", "platform", "platforms"],
-    "platforms": ["core", "platform", "hexapod/platform"],
+    # A robot described by a file (JSON next to its MJCF): a platform of its own.
+    "mjcf_robot": ["core", "adaptation", "self_modeling", "platform", "render"],
+    "platforms": ["core", "platform", "hexapod/platform", "mjcf_robot"],
     "experiments": ["core", "stats", "regression", "adaptation", "baselines", "resilience",
                     "platform", "platforms", "harness"],
     "report": ["core", "stats", "platform", "platforms", "harness"],

@@ -82,7 +82,8 @@ void add_robot_server_command(CLI::App& app) {
                   "answers repeats. Default: in memory only");
   cmd->add_flag("--quiet", a->quiet, "Do not log connections and trials to standard error");
   cmd->callback([a, token] {
-    const platform::Platform& platform = platforms::find(a->platform);
+    const platforms::Choice choice = platforms::choose(a->platform);
+    const platform::Platform& platform = *choice;
     platform::RobotSpec spec;
     try {
       spec.damage = platform.parse_damage(a->damage);

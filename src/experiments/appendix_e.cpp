@@ -267,7 +267,8 @@ void run_appendix_e(const AppendixEOptions& o, std::FILE* progress) {
     std::fflush(progress);
   }
 
-  const platform::Platform& platform = platforms::find(o.platform);
+  const platforms::Choice choice = platforms::choose(o.platform);
+  const platform::Platform& platform = *choice;
   const std::unique_ptr<adaptation::SelfModel> self_model =
       platform.self_model(platform.self_model_settings());
   const adaptation::SelfModel& model = *self_model;

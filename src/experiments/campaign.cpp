@@ -37,7 +37,7 @@ constexpr const char* kBudgets[] = {"tests", "time"};
 // The cases as given, or the platform's whole range when not given ("A-G" for the hexapod).
 std::string cases_text(const CampaignOptions& o) {
   if (o.cases) return *o.cases;
-  const std::vector<platform::NamedCase> named = platforms::find(o.platform).named_cases();
+  const std::vector<platform::NamedCase> named = platforms::choose(o.platform)->named_cases();
   return named.size() == 1 ? named.front().name
                            : fmt::format("{}-{}", named.front().name, named.back().name);
 }
@@ -158,7 +158,7 @@ std::vector<CampaignRun> plan_campaign(const CampaignOptions& o) {
   if (o.replicates < 1)
     throw core::InputError(fmt::format("--replicates must be at least 1 (got {})", o.replicates));
   harness::preset_params(o.preset);  // refuses a name that is not a preset
-  const std::vector<platform::NamedCase> named = platforms::find(o.platform).named_cases();
+  const std::vector<platform::NamedCase> named = platforms::choose(o.platform)->named_cases();
   if (named.empty())
     throw core::InputError(fmt::format(
         "the {} platform names no damage cases: a campaign runs on named cases", o.platform));

@@ -100,7 +100,7 @@ std::uint64_t sensor_seed_for(std::uint64_t run_seed) {
 }
 
 const platform::Platform& platform_of(const AdaptConfig& config) {
-  return platforms::find(config.platform);
+  return *config.platform;
 }
 
 platform::RobotSpec robot_spec(const AdaptConfig& config) {
@@ -109,8 +109,8 @@ platform::RobotSpec robot_spec(const AdaptConfig& config) {
 
 AdaptConfig new_run_config(const AdaptOptions& o) {
   AdaptConfig config;
-  config.platform = o.platform.value_or(platforms::kDefaultPlatform);
-  const platform::Platform& platform = platforms::find(config.platform);
+  config.platform = platforms::choose(o.platform.value_or(platforms::kDefaultPlatform));
+  const platform::Platform& platform = *config.platform;
   config.robot = platform.robot_settings();
   config.algorithm = o.algorithm.value_or(kAlgorithm);
   const Algorithm& algorithm = find_algorithm(config.algorithm);
@@ -154,7 +154,10 @@ ordered_json config_json(const AdaptConfig& c) {
   const Algorithm& algorithm = find_algorithm(c.algorithm);
   ordered_json j;
   j["format"] = kRunFormat;
-  j["platform"] = c.platform;
+  j["platform"] = c.platform->name();
+  if (c.platform.file)
+    j["platform_file"] = {{"path", c.platform.file->path},
+                          {"fingerprint", c.platform.file->fingerprint}};
   j["algorithm"] = c.algorithm;
   j["tres_version"] = kVersion;
   j["damage"] = c.damage.text;
@@ -199,9 +202,18 @@ AdaptConfig config_from_json(const json& j, const std::string& what) {
         fmt::format("{} has format {}; this tres ({}) reads run directories of formats 1 to {}",
                     what, format, kVersion, kRunFormat));
   // Format 1 was written before platforms, by the hexapod's program.
-  c.platform =
-      format == 1 ? std::string(platforms::kDefaultPlatform) : r.get<std::string>("platform");
-  const platform::Platform& platform = platforms::find(c.platform);
+  std::optional<platforms::DescriptionFile> file;
+  if (j.contains("platform_file"))
+    file = platforms::DescriptionFile{r.get<std::string>("platform_file.path"),
+                                      r.get<std::string>("platform_file.fingerprint")};
+  try {
+    c.platform = platforms::reopen(
+        format == 1 ? std::string(platforms::kDefaultPlatform) : r.get<std::string>("platform"),
+        file);
+  } catch (const core::InputError& e) {
+    throw core::InputError(fmt::format("{}: {}", what, e.what()));
+  }
+  const platform::Platform& platform = *c.platform;
   c.damage_given = r.get<std::string>("damage_given");
   try {
     c.damage = platform.damage_from_json(r.get<json>("damage_json"));
@@ -539,7 +551,8 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
   }
   if (o.render && !platform_of(config).renderer())
     throw core::InputError(
-        fmt::format("--render: the {} platform draws no trials; run without it", config.platform));
+        fmt::format("--render: the {} platform draws no trials; run without it",
+                    config.platform->name()));
   AdaptOutcome outcome = execute(dir, config, resuming, {o.robot_token, o.robot_timeout}, hooks);
   if (o.render) render_result(outcome, config, hooks.progress);
   return outcome;

@@ -24,6 +24,7 @@
 #include "harness/robots.hpp"
 #include "harness/run_format.hpp"
 #include "platform/platform.hpp"
+#include "platforms/platforms.hpp"
 #include "regression/linear_nu_svr.hpp"
 #include "resilience/t_resilience.hpp"
 #include "self_modeling/self_modeling.hpp"
@@ -92,7 +93,7 @@ struct AdaptOptions {
 
 // Everything that fixes a run's outcome; config.json holds it.
 struct AdaptConfig {
-  std::string platform;  // the platform's name (platforms::find)
+  platforms::Choice platform;  // the platform (config.json: its name, and its description file)
   std::string algorithm = kAlgorithm;
   std::string budget = kDefaultBudget;
   std::string damage_given;  // as the user wrote it

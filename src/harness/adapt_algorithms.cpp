@@ -548,8 +548,8 @@ void configure_self_modeling(const AdaptOptions& o, AdaptConfig& config) {
   if (!platform_of(config).one_leg_actions())
     throw core::InputError(fmt::format(
         "--algorithm self-modeling needs one-leg actions and candidate models, which the {} "
-        "platform does not have",
-        config.platform));
+        "platform does not have (a robot description gives neither)",
+        config.platform->name()));
   config.self_modeling = self_modeling::paper_params(budget_of(config));
   if (config.preset == "quick") shrink_for_quick(config.self_modeling);
   self_modeling::validate(config.self_modeling);

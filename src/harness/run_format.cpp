@@ -244,6 +244,7 @@ RunLabels read_labels(const fs::path& directory) {
   RunLabels labels;
   // Runs written before platforms (format 1) are the hexapod's.
   labels.platform = r.find<std::string>("platform").value_or(platforms::kDefaultPlatform);
+  labels.platform_file = r.find<std::string>("platform_file.path");
   labels.damage_given = r.find<std::string>("damage_given").value_or("");
   labels.preset = r.find<std::string>("preset").value_or("");
   if (config.contains("params")) labels.params = config.at("params");

@@ -107,6 +107,7 @@ std::vector<ParetoPoint> read_pareto(const std::filesystem::path& directory);
 // algorithm's parameters.
 struct RunLabels {
   std::string platform;  // "hexapod" for format 1
+  std::optional<std::string> platform_file;  // the robot description of a file platform
   std::string damage_given;
   std::string preset;  // empty when not said
   std::optional<nlohmann::json> params;

@@ -1,13 +1,58 @@
 #include "platforms/platforms.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
+#include "mjcf_robot/file_platform.hpp"
+#include "robots_directory.hpp"
 
 namespace tres::platforms {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool is_path(const std::string& text) {
+  return text.find('/') != std::string::npos || text.ends_with(".json");
+}
+
+fs::path shipped(const std::string& name) {
+  return fs::path(kRobotsDirectory) / name / (name + ".json");
+}
+
+std::vector<std::string> shipped_names() {
+  std::vector<std::string> names;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(kRobotsDirectory, error))
+    if (fs::is_regular_file(shipped(entry.path().filename().string())))
+      names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Choice from_file(const fs::path& path) {
+  std::shared_ptr<const mjcf_robot::FilePlatform> p = mjcf_robot::load_platform(path);
+  const std::string name = p->name();
+  for (const platform::Platform* built_in : all())
+    if (built_in->name() == name)
+      throw core::InputError(fmt::format(
+          "robot description '{}': field 'name' is '{}', the name of a built-in platform; give "
+          "it another",
+          path.string(), name));
+  DescriptionFile file{p->robot().file.string(), p->robot().fingerprint};
+  return {std::move(p), std::move(file)};
+}
+
+// A built-in platform, owned by the program.
+std::shared_ptr<const platform::Platform> unowned(const platform::Platform& p) {
+  return {std::shared_ptr<const platform::Platform>{}, &p};
+}
+
+}  // namespace
 
 const std::vector<const platform::Platform*>& all() {
   static const std::vector<const platform::Platform*> list = {&hexapod::hexapod_platform()};
@@ -33,10 +78,34 @@ const platform::Platform& find(const std::string& name) {
       fmt::format("--platform '{}' is not a platform: use one of {}", name, names()));
 }
 
+Choice choose(const std::string& name_or_path) {
+  if (is_path(name_or_path)) return from_file(name_or_path);
+  for (const platform::Platform* p : all())
+    if (p->name() == name_or_path) return {unowned(*p), std::nullopt};
+  if (fs::is_regular_file(shipped(name_or_path))) return from_file(shipped(name_or_path));
+  return {unowned(find(name_or_path)), std::nullopt};  // refused, with the names
+}
+
+Choice reopen(const std::string& name, const std::optional<DescriptionFile>& file) {
+  if (!file) return {unowned(find(name)), std::nullopt};
+  if (!fs::is_regular_file(file->path))
+    throw core::InputError(fmt::format(
+        "the run's robot description '{}' is gone; put it back to resume the run", file->path));
+  Choice choice = from_file(file->path);
+  if (choice->name() != name || choice.file->fingerprint != file->fingerprint)
+    throw core::InputError(fmt::format(
+        "the run's robot description '{}' (or its model) changed since the run began "
+        "(fingerprint {} then, {} now): a resumed run must see the same robot; put the files "
+        "back as they were, or start a new run",
+        file->path, file->fingerprint, choice.file->fingerprint));
+  return choice;
+}
+
 std::string names() {
   std::string text;
   for (const platform::Platform* p : all()) text += (text.empty() ? "" : " | ") + p->name();
-  return text;
+  for (const std::string& name : shipped_names()) text += " | " + name;
+  return text + " | FILE.json (a robot description)";
 }
 
 }  // namespace tres::platforms

@@ -83,11 +83,11 @@ RunRecord read_run(const fs::path& directory) {
     for (const harness::Candidate& c : *result.candidates)
       run.candidates.push_back({c.controller, c.measured_displacement, c.true_displacement,
                                 c.learned_true_displacement});
-  const platform::Platform* platform = &platforms::find(platforms::kDefaultPlatform);
+  platforms::Choice platform = platforms::choose(platforms::kDefaultPlatform);
   std::string damage_given;
   if (fs::exists(directory / kConfigFile)) {
     const harness::RunLabels labels = harness::read_labels(directory);
-    platform = &platforms::find(labels.platform);
+    platform = platforms::choose(labels.platform_file.value_or(labels.platform));
     damage_given = labels.damage_given;
     run.preset = labels.preset;
     if (labels.params) {

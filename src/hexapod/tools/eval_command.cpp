@@ -11,10 +11,12 @@
 
 #include "core/error.hpp"
 #include "harness/adapt.hpp"
+#include "harness/platform_tools.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/platform/controller_source.hpp"
 #include "hexapod/platform/rollout_json.hpp"
 #include "hexapod/simulated_robot.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/tools/commands.hpp"
 
 namespace tres::hexapod::tools {
@@ -30,6 +32,7 @@ struct EvalOptions {
   std::uint64_t seed = 1;
   bool json = false;
   bool table = false;
+  std::string platform = kPlatformName;
 };
 
 std::string degrees(double radians) {
@@ -151,6 +154,9 @@ void print_table(const EvalOptions& o) {
 }
 
 void run_eval(const EvalOptions& o) {
+  if (o.platform != kPlatformName)
+    return harness::eval_on_platform(
+        {o.platform, o.controller, o.damage, o.on, o.seed, o.json, o.table});
   if (o.table) return print_table(o);
   const Controller controller = load_controller(o.controller);
   const Damage damage = parse_damage(o.damage);
@@ -187,6 +193,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->add_flag("--table", options->table,
                 "Reference gait on the robot in cases A-G, ground truth and estimate (Table 2)");
+  cmd->add_option("--platform", options->platform,
+                  "Another platform (a robot description: FILE.json or a shipped name such as "
+                  "quadruped), run through the platform interface; --damage then takes its names")
+      ->capture_default_str();
   cmd->callback([options] { run_eval(*options); });
 }
 

@@ -13,6 +13,8 @@
 #include "core/thread_cap.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/ode_robot.hpp"
+#include "harness/platform_tools.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/tools/commands.hpp"
 #include "stats/descriptive.hpp"
 
@@ -34,6 +36,7 @@ struct ValidateOptions {
   double armature = paper_hexapod().servo.armature;
   std::vector<double> gap_steps{hexapod::MujocoSettings{}.timestep};
   std::vector<double> gap_gains{hexapod::MujocoSettings{}.servo_velocity_gain};
+  std::string platform = kPlatformName;  // reality-gap: another platform's, generically
 };
 
 struct Sample {
@@ -206,7 +209,15 @@ void add_validate_command(CLI::App& app) {
   gap->add_option("--gains", o->gap_gains, "Self-model servo gains, comma-separated")
       ->delimiter(',')
       ->capture_default_str();
-  gap->callback(with_threads(validate_reality_gap));
+  gap->add_option("--platform", o->platform,
+                  "Another platform (a robot description: FILE.json or a shipped name): its "
+                  "self-model against its simulated robot, through the platform interface; "
+                  "--steps, --gains and --armature are the hexapod's")
+      ->capture_default_str();
+  gap->callback([o, hexapod = with_threads(validate_reality_gap)] {
+    if (o->platform == kPlatformName) return hexapod();
+    harness::reality_gap_on_platform({o->platform, o->controllers, o->seed, o->threads});
+  });
 }
 
 }  // namespace tres::hexapod::tools

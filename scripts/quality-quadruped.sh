@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The quadruped (robots/quadruped): T-Resilience (quick and paper presets) against the
+# reference gait and local search on three of its damage cases, several seeds, ground truth;
+# then a summary table. Interrupted runs are resumed, finished ones kept, so the script can be
+# run again until it completes (issue 19, "What it must show").
+#   usage: scripts/quality-quadruped.sh [SEEDS] [OUT] [CASES]
+#   e.g.   scripts/quality-quadruped.sh "1 2 3 4 5" runs/quality-quadruped
+set -euo pipefail
+seeds=${1:-"1 2 3 4 5"}
+out=${2:-runs/quality-quadruped}
+cases=${3:-"lost-leg short-shin unpowered-knee"}
+tres=${TRES:-build/tres}
+mkdir -p "$out"
+run() {  # DIR, then the options of a new run
+  local dir=$1
+  shift
+  [ -f "$dir/result.json" ] && return
+  if [ -f "$dir/config.json" ]; then
+    "$tres" adapt --resume "$dir"
+  else
+    "$tres" adapt --platform quadruped --out "$dir" "$@"
+  fi
+}
+for seed in $seeds; do
+  for case in $cases; do
+    run "$out/$case-quick-$seed" --damage "$case" --seed "$seed" --preset quick
+    run "$out/$case-paper-$seed" --damage "$case" --seed "$seed" --preset paper
+    run "$out/$case-local-search-$seed" --damage "$case" --seed "$seed" --algorithm local-search
+  done
+done
+# The reference gait is deterministic on the robot: one run per case is enough.
+for case in $cases; do
+  run "$out/$case-reference" --damage "$case" --seed 1 --algorithm reference
+done
+"$tres" summarize "$out"/*/

@@ -1,0 +1,43 @@
+#pragma once
+// tres eval and tres validate reality-gap for any platform, through the platform interface
+// (the hexapod keeps its own, richer ones in src/hexapod/tools, which call these for
+// --platform other than the hexapod).
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "adaptation/robot.hpp"
+#include "platform/platform.hpp"
+
+namespace tres::harness {
+
+// A controller as the command line gives it: reference, random:SEED, FILE.json ([N numbers]
+// or {"controller": [...]}) or "c0,...,cN-1"; core::InputError saying what is allowed.
+adaptation::Parameters platform_controller(const platform::Platform& platform,
+                                           const std::string& text);
+// `parameter_count` values, each one of `levels` evenly spaced in [0, 1], drawn from `seed`.
+adaptation::Parameters random_parameters(std::size_t parameter_count, int levels,
+                                         std::uint64_t seed);
+
+struct PlatformEvalOptions {
+  std::string platform;  // as --platform
+  std::string controller = "reference";
+  std::string damage = "none";
+  std::string on = "self-model";  // or "robot"
+  std::uint64_t seed = 1;         // the run seed whose sensor noise to use
+  bool json = false;
+  bool table = false;  // the reference controller in every named case, self-model and robot
+};
+void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out = stdout);
+
+struct RealityGapOptions {
+  std::string platform;
+  int controllers = 100;
+  std::uint64_t seed = 1;
+  int threads = 0;
+};
+// The self-model against the undamaged simulated robot (ground truth) on random controllers:
+// the correlation of their displacements, over all trials and over those upright in both.
+void reality_gap_on_platform(const RealityGapOptions& o, std::FILE* out = stdout);
+
+}  // namespace tres::harness

@@ -1,0 +1,337 @@
+#include "mjcf_robot/file_platform.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/field_reader.hpp"
+#include "core/rng.hpp"
+#include "mjcf_robot/damage.hpp"
+#include "mjcf_robot/physics.hpp"
+
+namespace tres::mjcf_robot {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+// The fields of the robot's settings, by the names config.json and the server's hello give.
+template <class Spec>
+struct NumberField {
+  const char* name;
+  double Spec::*field;
+};
+constexpr NumberField<SensorSpec> kSensorFields[] = {
+    {"noise_sd", &SensorSpec::noise_sd},
+    {"relative_noise_sd", &SensorSpec::relative_noise_sd},
+    {"lost_tilt", &SensorSpec::lost_tilt}};
+constexpr NumberField<RobotPhysics> kPhysicsFields[] = {
+    {"timestep", &RobotPhysics::timestep},
+    {"servo_velocity_gain", &RobotPhysics::servo_velocity_gain},
+    {"friction_scale", &RobotPhysics::friction_scale},
+    {"mass_spread", &RobotPhysics::mass_spread}};
+
+template <class Spec, std::size_t N>
+ordered_json numbers_json(const Spec& spec, const NumberField<Spec> (&fields)[N]) {
+  ordered_json j = ordered_json::object();
+  for (const auto& f : fields) j[f.name] = spec.*f.field;
+  return j;
+}
+
+template <class Spec, std::size_t N>
+Spec read_numbers(const core::FieldReader& r, const std::string& object,
+                  const NumberField<Spec> (&fields)[N]) {
+  Spec spec;
+  for (const auto& f : fields) spec.*f.field = r.get<double>(object + f.name);
+  return spec;
+}
+
+ordered_json physics_json(const RobotPhysics& p) {
+  ordered_json j = numbers_json(p, kPhysicsFields);
+  j["mass_seed"] = p.mass_seed;
+  return j;
+}
+
+RobotPhysics read_physics(const core::FieldReader& r, const std::string& object) {
+  RobotPhysics p = read_numbers(r, object, kPhysicsFields);
+  p.mass_seed = r.get<std::uint64_t>(object + "mass_seed");
+  return p;
+}
+
+// The robot's settings in this room's types.
+struct RobotParts {
+  Damage damage;
+  std::uint64_t sensor_seed = 0;
+  double reset_time = 0;
+  SensorSpec sensors;
+  RobotPhysics physics;
+};
+
+// The on-board reading of a trial: a noisy estimate, or lost when the body tilted past the
+// threshold or touched the floor (as the hexapod's robot, src/hexapod/simulated_robot.hpp).
+adaptation::Measurement read_sensors(const Outcome& outcome, const SensorSpec& sensors,
+                                     double duration, std::uint64_t noise_seed) {
+  adaptation::Measurement m;
+  m.duration = duration;
+  if (const auto* failure = std::get_if<Divergence>(&outcome)) {
+    m.lost_reason =
+        fmt::format("simulation diverged at t = {:.2f} s: {}", failure->time, failure->reason);
+    return m;
+  }
+  const Trial& r = std::get<Trial>(outcome);
+  if (r.body_touched_ground) {
+    m.lost_reason = "tracking lost: the body touched the floor";
+    return m;
+  }
+  if (r.max_tilt > sensors.lost_tilt) {
+    m.lost_reason = fmt::format("tracking lost: the body tilted {:.0f} degrees",
+                                r.max_tilt * 180 / std::numbers::pi);
+    return m;
+  }
+  core::Rng rng(noise_seed);
+  const double relative = rng.normal(0.0, sensors.relative_noise_sd);
+  const double absolute = rng.normal(0.0, sensors.noise_sd);
+  m.performance = r.displacement * (1.0 + relative) + absolute;
+  return m;
+}
+
+std::vector<double> descriptor_of(const Trial& trial) {
+  std::vector<double> d;
+  for (const auto& foot : trial.contacts)
+    for (std::uint8_t touches : foot) d.push_back(touches ? 1.0 : 0.0);
+  return d;
+}
+
+class FileSelfModel final : public adaptation::SelfModel {
+ public:
+  FileSelfModel(const Description& robot, Machine machine)
+      : robot_(&robot), machine_(std::move(machine)) {}
+  std::size_t parameter_count() const override { return robot_->parameter_count(); }
+  std::optional<adaptation::Prediction> predict(std::span<const double> parameters) const override {
+    const Outcome outcome = run_trial(machine_, *robot_, parameters);
+    const auto* trial = std::get_if<Trial>(&outcome);
+    if (!trial) return std::nullopt;  // diverged: no performance, not a performance of 0
+    return adaptation::Prediction{trial->displacement, descriptor_of(*trial)};
+  }
+
+ private:
+  const Description* robot_;
+  Machine machine_;
+};
+
+// The simulated robot: the damaged model with the reality gap, read by its sensors; what
+// really happened is not kept (harnesses score trials on a robot of their own, true_trial).
+class FileRobot final : public adaptation::Robot {
+ public:
+  FileRobot(const Description& robot, const RobotParts& parts, Machine machine)
+      : robot_(&robot), parts_(parts), machine_(std::move(machine)) {}
+  adaptation::Measurement trial(std::span<const double> parameters,
+                                std::uint64_t trial_id) override {
+    check(parameters);
+    return read_sensors(run_trial(machine_, *robot_, parameters), parts_.sensors,
+                        robot_->trial.duration + parts_.reset_time,
+                        core::derive_seed(parts_.sensor_seed, trial_id));
+  }
+  void check(std::span<const double> parameters) const {
+    if (parameters.size() != robot_->parameter_count())
+      throw core::InputError(fmt::format("a {} controller has {} parameters, not {}",
+                                         robot_->name, robot_->parameter_count(),
+                                         parameters.size()));
+  }
+
+ private:
+  const Description* robot_;
+  RobotParts parts_;
+  Machine machine_;
+};
+
+class Platform final : public FilePlatform {
+ public:
+  explicit Platform(Description robot)
+      : robot_(std::move(robot)),
+        model_(load_model(robot_.model)),
+        targets_(damage_targets(robot_, *model_)) {
+    for (const NamedDamage& c : robot_.damage_cases) {
+      try {
+        cases_.push_back({c.name, c.title, parse_damage(c.damage), kCaseAlgorithms});
+      } catch (const core::InputError& e) {
+        throw core::InputError(fmt::format("robot description '{}': damage case '{}': {}",
+                                           robot_.file.string(), c.name, e.what()));
+      }
+    }
+  }
+
+  const Description& robot() const override { return robot_; }
+  std::string name() const override { return robot_.name; }
+  std::string description() const override {
+    return fmt::format("{} (described in {})", robot_.title, robot_.file.filename().string());
+  }
+
+  std::size_t parameter_count() const override { return robot_.parameter_count(); }
+  int levels() const override { return robot_.controller.levels; }
+  adaptation::Parameters reference_controller() const override {
+    return robot_.reference_controller;
+  }
+  void check_controller(std::span<const double> parameters) const override {
+    if (parameters.size() != parameter_count())
+      throw core::InputError(fmt::format("a {} controller has {} parameters, not {}", name(),
+                                         parameter_count(), parameters.size()));
+    for (std::size_t i = 0; i < parameters.size(); ++i)
+      if (!std::isfinite(parameters[i]) || parameters[i] < 0 || parameters[i] > 1)
+        throw core::InputError(fmt::format(
+            "controller parameter {} is {}; every parameter must be a number in [0, 1]", i,
+            parameters[i]));
+  }
+  std::string controller_text(std::span<const double> parameters) const override {
+    check_controller(parameters);
+    return fmt::format("{}", fmt::join(parameters, ","));
+  }
+  double trial_duration() const override { return robot_.trial.duration; }
+
+  platform::Damage parse_damage(const std::string& text) const override {
+    return platform_damage(mjcf_robot::parse_damage(text, robot_, targets_));
+  }
+  platform::Damage damage_from_json(const json& j) const override {
+    return platform_damage(mjcf_robot::damage_from_json(j, targets_));
+  }
+  std::vector<platform::NamedCase> named_cases() const override { return cases_; }
+
+  ordered_json self_model_settings() const override {
+    return {{"engine", "mujoco"},
+            {"timestep", model_timestep(*model_)},
+            {"servo_velocity_gain", robot_.servo.velocity_gain}};
+  }
+  ordered_json read_self_model_settings(const json& j, const std::string& what) const override {
+    const core::FieldReader r(j, what, "self_model.");
+    return {{"engine", "mujoco"},
+            {"timestep", r.get<double>("timestep")},
+            {"servo_velocity_gain", r.get<double>("servo_velocity_gain")}};
+  }
+  std::unique_ptr<adaptation::SelfModel> self_model(
+      const json& settings, const std::optional<platform::Damage>& damage) const override {
+    const core::FieldReader r(settings, "the self-model's settings");
+    const double timestep = r.get<double>("timestep"), gain = r.get<double>("servo_velocity_gain");
+    if (!damage)
+      return std::make_unique<FileSelfModel>(robot_,
+                                             self_model_machine(robot_, *model_, timestep, gain));
+    RobotPhysics exact{timestep, gain, 1.0, 0.0, 0};
+    return std::make_unique<FileSelfModel>(
+        robot_, damaged_machine(robot_, *model_, of(*damage), exact));
+  }
+  std::string descriptor_text() const override {
+    return fmt::format("foot contacts, {} x {}", robot_.feet.size(), robot_.control_steps());
+  }
+
+  platform::RobotSettings robot_settings() const override {
+    return {robot_.trial.reset_time,
+            {{"sensors", numbers_json(robot_.trial.sensors, kSensorFields)},
+             {"physics", physics_json(robot_physics(robot_.reality_gap))}}};
+  }
+  ordered_json robot_settings_json(const platform::RobotSettings& s) const override {
+    ordered_json j = {{"engine", "mujoco"}, {"reset_time", s.reset_time}};
+    j.update(s.fields);
+    return j;
+  }
+  platform::RobotSettings read_robot_settings(const json& j,
+                                              const std::string& what) const override {
+    const core::FieldReader r(j, what, "robot.");
+    return {r.get<double>("reset_time"),
+            {{"sensors", numbers_json(read_numbers(r, "sensors.", kSensorFields), kSensorFields)},
+             {"physics", physics_json(read_physics(r, "physics."))}}};
+  }
+  platform::SimulatedRobot simulated_robot(const platform::RobotSpec& spec) const override {
+    const RobotParts parts = parts_of(spec);
+    platform::SimulatedRobot simulated;
+    simulated.robot = std::make_unique<FileRobot>(
+        robot_, parts, damaged_machine(robot_, *model_, parts.damage, parts.physics));
+    return simulated;
+  }
+  platform::TrueTrial true_trial(const platform::RobotSpec& spec,
+                                 std::span<const double> parameters,
+                                 std::uint64_t trial_id) const override {
+    check_controller(parameters);
+    const RobotParts parts = parts_of(spec);
+    const Machine machine = damaged_machine(robot_, *model_, parts.damage, parts.physics);
+    const Outcome outcome = run_trial(machine, robot_, parameters);
+    platform::TrueTrial truth;
+    truth.estimate = read_sensors(outcome, parts.sensors, 0,
+                                  core::derive_seed(parts.sensor_seed, trial_id))
+                         .performance;
+    if (const auto* trial = std::get_if<Trial>(&outcome)) {
+      truth.displacement = trial->displacement;
+      for (const Pose& p : trial->trajectory) truth.trajectory.push_back({p.x, p.y, p.yaw});
+    }
+    return truth;
+  }
+  ordered_json spec_json(const platform::RobotSpec& spec) const override {
+    ordered_json sensors = spec.settings.fields.at("sensors");
+    sensors["reset_time"] = spec.settings.reset_time;
+    return {{"engine", "mujoco"},
+            {"platform", name()},
+            {"fingerprint", robot_.fingerprint},
+            {"damage", spec.damage.text},
+            {"damage_json", spec.damage.json},
+            {"sensor_seed", spec.sensor_seed},
+            {"sensors", sensors},
+            {"physics", spec.settings.fields.at("physics")}};
+  }
+  platform::RobotSpec spec_from_json(const json& j) const override {
+    const std::string what = "the robot's 'simulation'";
+    if (!j.is_object()) throw core::InputError(what + " is not an object");
+    const core::FieldReader r(j, what);
+    if (r.get<std::string>("platform") != name() ||
+        r.get<std::string>("fingerprint") != robot_.fingerprint)
+      throw core::InputError(fmt::format(
+          "{} is of another robot or another version of its description (platform '{}', "
+          "fingerprint {}; this one is '{}', {})",
+          what, r.get<std::string>("platform"), r.get<std::string>("fingerprint"), name(),
+          robot_.fingerprint));
+    platform::RobotSpec spec;
+    spec.damage = damage_from_json(r.get<json>("damage_json"));
+    spec.sensor_seed = r.get<std::uint64_t>("sensor_seed");
+    spec.settings.reset_time = r.get<double>("sensors.reset_time");
+    spec.settings.fields = {
+        {"sensors", numbers_json(read_numbers(r, "sensors.", kSensorFields), kSensorFields)},
+        {"physics", physics_json(read_physics(r, "physics."))}};
+    return spec;
+  }
+  std::string simulated_robot_name() const override {
+    return fmt::format("tres simulated {} (MuJoCo, reality gap of its description)", name());
+  }
+
+ private:
+  // The algorithms a campaign runs on a described robot's cases: all but self-modeling, which
+  // needs one-leg actions a description does not give.
+  inline static const std::vector<std::string> kCaseAlgorithms = {
+      "t-resilience", "local-search", "policy-gradient", "reference"};
+
+  static platform::Damage platform_damage(const Damage& damage) {
+    return {to_string(damage), to_json(damage)};
+  }
+  Damage of(const platform::Damage& damage) const {
+    return mjcf_robot::damage_from_json(json(damage.json), targets_);
+  }
+  RobotParts parts_of(const platform::RobotSpec& spec) const {
+    const json fields = spec.settings.fields;
+    const core::FieldReader r(fields, "the robot's settings");
+    RobotParts parts{of(spec.damage), spec.sensor_seed, spec.settings.reset_time,
+                     read_numbers(r, "sensors.", kSensorFields), read_physics(r, "physics.")};
+    return parts;
+  }
+
+  Description robot_;
+  ModelPtr model_;
+  DamageTargets targets_;
+  std::vector<platform::NamedCase> cases_;
+};
+
+}  // namespace
+
+std::shared_ptr<const FilePlatform> load_platform(const std::filesystem::path& path) {
+  return std::make_shared<const Platform>(read_description(path));
+}
+
+}  // namespace tres::mjcf_robot

@@ -1,0 +1,466 @@
+#include "mjcf_robot/physics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+
+namespace tres::mjcf_robot {
+namespace {
+
+using core::InputError;
+
+// MuJoCo prints its warnings on stdout, where they would spoil JSON output; the ones that
+// matter are read back from mjData::warning (failure() below).
+void silence_mujoco_warnings() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = [](const char*) {}; });
+}
+
+std::vector<std::string> names_of(const mjModel& m, mjtObj type, int count) {
+  std::vector<std::string> names;
+  for (int i = 0; i < count; ++i)
+    if (const char* name = mj_id2name(&m, type, i)) names.emplace_back(name);
+  return names;
+}
+
+std::string listed(const std::vector<std::string>& names) {
+  return names.empty() ? "(none named)" : fmt::format("{}", fmt::join(names, ", "));
+}
+
+int find_id(const mjModel& m, mjtObj type, const std::string& name, const std::string& field,
+            const char* kind, int count) {
+  const int id = mj_name2id(&m, type, name.c_str());
+  if (id < 0)
+    throw InputError(fmt::format("field '{}': the model has no {} '{}'; its {}s are: {}", field,
+                                 kind, name, kind, listed(names_of(m, type, count))));
+  return id;
+}
+
+bool in_subtree(const mjModel& m, int body, int root) {
+  for (; body > 0; body = m.body_parentid[body])
+    if (body == root) return true;
+  return false;
+}
+
+// The actuator that moves `joint` (transmission: the joint), or -1.
+int actuator_of(const mjModel& m, int joint) {
+  for (int a = 0; a < m.nu; ++a)
+    if (m.actuator_trntype[a] == mjTRN_JOINT && m.actuator_trnid[2 * a] == joint) return a;
+  return -1;
+}
+
+void check_servo(const Description& robot, const mjModel& m, const ServoJoint& j,
+                 const std::string& field) {
+  if (j.actuator < 0)
+    throw InputError(fmt::format(
+        "{}: field '{}': joint '{}' has no servo: the model has no actuator on it (add "
+        "<motor joint=\"{}\"/> for the velocity servo, <position joint=\"{}\"/> for "
+        "\"actuators\")",
+        robot.file.string(), field, j.name, j.name, j.name));
+  const bool motor =
+      m.actuator_gaintype[j.actuator] == mjGAIN_FIXED && m.actuator_biastype[j.actuator] == mjBIAS_NONE;
+  if (robot.servo.kind == ServoKind::velocity && !motor)
+    throw InputError(fmt::format(
+        "{}: field '{}': joint '{}' has an actuator that is not a <motor>; the velocity servo "
+        "needs a motor (torque = ctrl x gear), or set servo.type to \"actuators\"",
+        robot.file.string(), field, j.name));
+  if (robot.servo.kind == ServoKind::actuators && motor)
+    throw InputError(fmt::format(
+        "{}: field '{}': joint '{}' has a <motor>, which takes torque, not a target angle; "
+        "\"actuators\" needs position actuators, or set servo.type to \"velocity\"",
+        robot.file.string(), field, j.name));
+}
+
+// Each body of `root`'s subtree in turn.
+template <class F>
+void for_subtree(const mjModel& m, int root, F f) {
+  for (int b = 1; b < m.nbody; ++b)
+    if (in_subtree(m, b, root)) f(b);
+}
+
+void lose(mjModel& m, int root, std::vector<JointCondition>& conditions, const Layout& layout) {
+  for_subtree(m, root, [&](int b) {
+    m.body_mass[b] = 0;
+    for (int k = 0; k < 3; ++k) m.body_inertia[3 * b + k] = 0;
+    for (int g = m.body_geomadr[b]; g >= 0 && g < m.body_geomadr[b] + m.body_geomnum[b]; ++g) {
+      m.geom_contype[g] = m.geom_conaffinity[g] = 0;
+      m.geom_rgba[4 * g + 3] = 0;
+      for (int p = 0; p < m.npair; ++p)  // explicit pairs ignore contype: never within margin
+        if (m.pair_geom1[p] == g || m.pair_geom2[p] == g) m.pair_margin[p] = -mjMAXVAL;
+    }
+    for (int j = m.body_jntadr[b]; j >= 0 && j < m.body_jntadr[b] + m.body_jntnum[b]; ++j) {
+      // Massless, a joint's only inertia is its armature: keep it positive.
+      m.dof_armature[m.jnt_dofadr[j]] = std::max(m.dof_armature[m.jnt_dofadr[j]], 1e-3);
+      for (std::size_t i = 0; i < layout.joints.size(); ++i)
+        if (m.jnt_qposadr[j] == layout.joints[i].qpos) conditions[i] = JointCondition::lost;
+    }
+  });
+}
+
+// A capsule or cylinder keeps the end nearer its body's origin (the joint) and loses the rest;
+// the body's mass, centre of mass and inertia follow as a cylinder's of the same radius.
+void shorten(mjModel& m, int g, double factor) {
+  const int b = m.geom_bodyid[g];
+  mjtNum axis[3], z[3] = {0, 0, 1};
+  mju_rotVecQuat(axis, z, m.geom_quat + 4 * g);
+  mjtNum* c = m.geom_pos + 3 * g;
+  const double h = m.geom_size[3 * g + 1], r = m.geom_size[3 * g];
+  const double toward = mju_dot3(c, axis) >= 0 ? 1 : -1;  // from the near end to the far one
+  mjtNum near_end[3];
+  for (int k = 0; k < 3; ++k) near_end[k] = c[k] - toward * h * axis[k];
+  for (int k = 0; k < 3; ++k) c[k] = near_end[k] + toward * factor * h * axis[k];
+  m.geom_size[3 * g + 1] = factor * h;
+  m.geom_rbound[g] -= (1 - factor) * h;
+  const double mass = m.body_mass[b];
+  const double axial = factor, across = factor * (3 * r * r + 4 * factor * factor * h * h) /
+                                        (3 * r * r + 4 * h * h);
+  m.body_mass[b] = factor * mass;
+  for (int k = 0; k < 3; ++k) m.body_ipos[3 * b + k] = c[k];
+  mjtNum e[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    mjtNum principal[3];
+    e[k] = 1;
+    mju_rotVecQuat(principal, e, m.body_iquat + 4 * b);
+    e[k] = 0;
+    m.body_inertia[3 * b + k] *= std::abs(mju_dot3(principal, axis)) > 0.99 ? axial : across;
+  }
+}
+
+void apply_physics(mjModel& m, const RobotPhysics& p) {
+  m.opt.timestep = p.timestep;
+  for (int g = 0; g < m.ngeom; ++g) m.geom_friction[3 * g] *= p.friction_scale;
+  for (int k = 0; k < m.npair; ++k) {
+    m.pair_friction[5 * k] *= p.friction_scale;
+    m.pair_friction[5 * k + 1] *= p.friction_scale;
+  }
+  core::Rng rng(p.mass_seed);
+  for (int b = 1; b < m.nbody; ++b) {
+    const double f = rng.uniform(1 - p.mass_spread, 1 + p.mass_spread);
+    m.body_mass[b] *= f;
+    for (int k = 0; k < 3; ++k) m.body_inertia[3 * b + k] *= f;
+  }
+}
+
+// Constants MuJoCo derives from masses (subtree masses, inverse weights) after an edit.
+void refresh_constants(mjModel& m) {
+  mjData* d = mj_makeData(&m);
+  if (!d) throw std::runtime_error("MuJoCo: cannot allocate simulation data");
+  mj_setConst(&m, d);
+  mj_deleteData(d);
+}
+
+ModelPtr copy_of(const mjModel& model) {
+  ModelPtr copy(mj_copyModel(nullptr, &model));
+  if (!copy) throw std::runtime_error("MuJoCo: cannot copy the model");
+  return copy;
+}
+
+struct BodyState {
+  double p[3];
+  double up_z, speed;
+};
+
+// One trial's simulation state and its readings (the hexapod's MujocoPhysics, generalized).
+class Simulation {
+ public:
+  Simulation(const Machine& machine) : m_(machine.model.get()), d_(mj_makeData(m_)), machine_(machine) {
+    if (!d_) throw std::runtime_error("MuJoCo: cannot allocate simulation data");
+    foot_contact_.assign(machine.layout.feet.size(), 0);
+    mj_forward(m_, d_);
+  }
+  ~Simulation() { mj_deleteData(d_); }
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  double angle(const ServoJoint& j) const { return d_->qpos[j.qpos]; }
+  void torque(const ServoJoint& j, double velocity, double max_torque) {
+    const double t = machine_.velocity_gain * (velocity - d_->qvel[j.dof]);
+    d_->ctrl[j.actuator] = std::clamp(t, -max_torque, max_torque) / j.gear;
+  }
+  void target(const ServoJoint& j, double angle) { d_->ctrl[j.actuator] = angle; }
+  void idle(const ServoJoint& j) { d_->ctrl[j.actuator] = 0; }
+  void step() {
+    mj_step(m_, d_);
+    const Layout& l = machine_.layout;
+    std::fill(foot_contact_.begin(), foot_contact_.end(), 0);
+    body_contact_ = false;
+    for (int c = 0; c < d_->ncon; ++c) {
+      const mjContact& contact = d_->contact[c];
+      if (contact.geom1 != l.floor_geom && contact.geom2 != l.floor_geom) continue;
+      const int other = contact.geom1 == l.floor_geom ? contact.geom2 : contact.geom1;
+      if (m_->geom_bodyid[other] == l.root_body) body_contact_ = true;
+      for (std::size_t f = 0; f < l.feet.size(); ++f)
+        if (other == l.feet[f]) foot_contact_[f] = 1;
+    }
+  }
+  BodyState body() const {
+    const int b = machine_.layout.root_body;
+    const mjtNum* p = d_->xpos + 3 * b;
+    const mjtNum* v = d_->qvel + machine_.layout.root_dof;  // free joint: linear velocity first
+    return {{p[0], p[1], p[2]}, d_->xmat[9 * b + 8], std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])};
+  }
+  // The body's forward axis's heading in the (forward, left) frame of the world.
+  double yaw(const Description& robot) const {
+    const mjtNum* r = d_->xmat + 9 * machine_.layout.root_body;  // column k: the body's axis k
+    const int a = robot.forward_axis;
+    const double s = robot.forward_sign;
+    const double fx = s * r[a], fy = s * r[3 + a];  // the body's forward axis in the world
+    return a == 0 ? std::atan2(s * fy, s * fx) : std::atan2(-s * fx, s * fy);
+  }
+  const std::vector<std::uint8_t>& feet() const { return foot_contact_; }
+  bool body_touches_floor() const { return body_contact_; }
+  double timestep() const { return m_->opt.timestep; }
+  const char* failure() const {
+    if (d_->warning[mjWARN_BADQACC].number) return "MuJoCo: unstable acceleration";
+    if (d_->warning[mjWARN_BADQPOS].number) return "MuJoCo: bad position";
+    if (d_->warning[mjWARN_BADQVEL].number) return "MuJoCo: bad velocity";
+    return nullptr;
+  }
+
+ private:
+  const mjModel* m_;
+  mjData* d_;
+  const Machine& machine_;
+  std::vector<std::uint8_t> foot_contact_;
+  bool body_contact_ = false;
+};
+
+double gamma(double t, double period, double amplitude, double phase) {
+  return amplitude * std::tanh(4.0 * std::sin(2.0 * std::numbers::pi * (t / period + phase)));
+}
+
+}  // namespace
+
+void ModelDeleter::operator()(mjModel_* model) const {
+  mj_deleteModel(model);
+}
+
+ModelPtr load_model(const std::filesystem::path& mjcf) {
+  silence_mujoco_warnings();
+  char error[1000] = "";
+  ModelPtr model(mj_loadXML(mjcf.string().c_str(), nullptr, error, sizeof error));
+  if (!model)
+    throw InputError(fmt::format("MuJoCo refused the model '{}': {}", mjcf.string(), error));
+  return model;
+}
+
+double model_timestep(const mjModel_& model) {
+  return model.opt.timestep;
+}
+
+int physics_steps_per_control_step(double timestep, double control_step, const std::string& what) {
+  const double steps = control_step / timestep;
+  if (!(timestep > 0) || std::abs(steps - std::round(steps)) > 1e-9)
+    throw InputError(fmt::format(
+        "{}: time step {} s is not allowed: it must be positive and divide the {} s control step",
+        what, timestep, control_step));
+  return static_cast<int>(std::lround(steps));
+}
+
+Layout Layout::of(const Description& robot, const mjModel_& model) {
+  const mjModel& m = model;
+  const std::string file = robot.file.string();
+  auto in_file = [&](auto&& f) {
+    try {
+      return f();
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("robot description '{}': {}", file, e.what()));
+    }
+  };
+  Layout l;
+  l.root_body = in_file([&] { return find_id(m, mjOBJ_BODY, robot.root_body, "root_body", "body", m.nbody); });
+  const int free = m.body_jntadr[l.root_body];
+  if (m.body_jntnum[l.root_body] < 1 || m.jnt_type[free] != mjJNT_FREE)
+    throw InputError(fmt::format(
+        "robot description '{}': field 'root_body': body '{}' has no free joint; the root body "
+        "must be the one with <freejoint/> (the robot moves freely on the floor)",
+        file, robot.root_body));
+  l.root_qpos = m.jnt_qposadr[free];
+  l.root_dof = m.jnt_dofadr[free];
+  l.floor_geom = in_file([&] { return find_id(m, mjOBJ_GEOM, robot.floor_geom, "floor_geom", "geom", m.ngeom); });
+  for (std::size_t f = 0; f < robot.feet.size(); ++f) {
+    const std::string field = fmt::format("feet[{}]", f);
+    const int g = in_file([&] { return find_id(m, mjOBJ_GEOM, robot.feet[f], field, "geom", m.ngeom); });
+    if (!in_subtree(m, m.geom_bodyid[g], l.root_body))
+      throw InputError(fmt::format("robot description '{}': field '{}': geom '{}' is not on the robot",
+                                   file, field, robot.feet[f]));
+    l.feet.push_back(g);
+  }
+  for (std::size_t o = 0; o < robot.controller.oscillators.size(); ++o) {
+    std::vector<std::pair<std::size_t, double>> drives;
+    const Oscillator& osc = robot.controller.oscillators[o];
+    for (std::size_t k = 0; k < osc.drives.size(); ++k) {
+      const Drive& d = osc.drives[k];
+      const std::string field = fmt::format("controller.oscillators[{}].drives[{}].joint", o, k);
+      const int j = in_file([&] { return find_id(m, mjOBJ_JOINT, d.joint, field, "joint", m.njnt); });
+      if (m.jnt_type[j] != mjJNT_HINGE && m.jnt_type[j] != mjJNT_SLIDE)
+        throw InputError(fmt::format("robot description '{}': field '{}': joint '{}' is not a hinge or slide joint",
+                                     file, field, d.joint));
+      const auto found = std::find_if(l.joints.begin(), l.joints.end(),
+                                      [&](const ServoJoint& s) { return s.name == d.joint; });
+      std::size_t index = found - l.joints.begin();
+      if (found == l.joints.end()) {
+        ServoJoint s{d.joint, m.jnt_qposadr[j], m.jnt_dofadr[j], actuator_of(m, j), 1};
+        check_servo(robot, m, s, field);
+        s.gear = m.actuator_gear[6 * s.actuator];
+        l.joints.push_back(s);
+      }
+      drives.push_back({index, d.sign * d.scale});
+    }
+    l.drives.push_back(std::move(drives));
+  }
+  return l;
+}
+
+DamageTargets damage_targets(const Description& robot, const mjModel_& model) {
+  const mjModel& m = model;
+  const Layout l = Layout::of(robot, model);
+  DamageTargets t;
+  for (int b = 1; b < m.nbody; ++b)
+    if (b != l.root_body && in_subtree(m, b, l.root_body))
+      if (const char* name = mj_id2name(&m, mjOBJ_BODY, b)) t.bodies.emplace_back(name);
+  for (int g = 0; g < m.ngeom; ++g) {
+    const int b = m.geom_bodyid[g];
+    const bool rod = m.geom_type[g] == mjGEOM_CAPSULE || m.geom_type[g] == mjGEOM_CYLINDER;
+    if (rod && b != l.root_body && in_subtree(m, b, l.root_body) && m.body_geomnum[b] == 1)
+      if (const char* name = mj_id2name(&m, mjOBJ_GEOM, g)) t.geoms.emplace_back(name);
+  }
+  for (const ServoJoint& j : l.joints) t.joints.push_back(j.name);
+  return t;
+}
+
+Machine self_model_machine(const Description& robot, const mjModel_& model, double timestep,
+                           double velocity_gain) {
+  physics_steps_per_control_step(timestep, robot.controller.control_step, "the self-model");
+  Machine machine{copy_of(model), Layout::of(robot, model), {}, velocity_gain};
+  machine.model->opt.timestep = timestep;
+  machine.conditions.assign(machine.layout.joints.size(), JointCondition::working);
+  return machine;
+}
+
+RobotPhysics robot_physics(const RealityGap& gap) {
+  return {gap.timestep, gap.servo_velocity_gain, gap.friction_scale, gap.mass_spread,
+          gap.mass_seed};
+}
+
+Machine damaged_machine(const Description& robot, const mjModel_& model, const Damage& damage,
+                        const RobotPhysics& physics) {
+  physics_steps_per_control_step(physics.timestep, robot.controller.control_step,
+                                 "the robot's physics");
+  Machine machine{copy_of(model), Layout::of(robot, model), {}, physics.servo_velocity_gain};
+  machine.conditions.assign(machine.layout.joints.size(), JointCondition::working);
+  mjModel& m = *machine.model;
+  for (const DamageItem& item : damage.items) {
+    if (item.type == DamageType::lose) {
+      lose(m, mj_name2id(&m, mjOBJ_BODY, item.name.c_str()), machine.conditions, machine.layout);
+    } else if (item.type == DamageType::shorten) {
+      shorten(m, mj_name2id(&m, mjOBJ_GEOM, item.name.c_str()), item.factor);
+    } else {
+      const auto j = std::find_if(machine.layout.joints.begin(), machine.layout.joints.end(),
+                                  [&](const ServoJoint& s) { return s.name == item.name; });
+      JointCondition& c = machine.conditions[j - machine.layout.joints.begin()];
+      if (c != JointCondition::lost)
+        c = item.type == DamageType::unpower ? JointCondition::unpowered : JointCondition::blocked;
+      if (item.type == DamageType::unpower && robot.servo.kind == ServoKind::actuators)
+        for (int k = 0; k < 3; ++k)  // a position actuator with no gain gives no force
+          m.actuator_gainprm[mjNGAIN * j->actuator + k] = m.actuator_biasprm[mjNBIAS * j->actuator + k] = 0;
+    }
+  }
+  apply_physics(m, physics);
+  refresh_constants(m);
+  return machine;
+}
+
+std::vector<double> joint_targets(const Description& robot, const Layout& layout,
+                                  std::span<const double> parameters, double t) {
+  std::vector<double> targets(layout.joints.size(), 0.0);
+  for (std::size_t o = 0; o < layout.drives.size(); ++o) {
+    const double g = gamma(t, robot.controller.period, parameters[2 * o], parameters[2 * o + 1]);
+    for (const auto& [joint, gain] : layout.drives[o]) targets[joint] += gain * g;
+  }
+  return targets;
+}
+
+Outcome run_trial(const Machine& machine, const Description& robot,
+                  std::span<const double> parameters) {
+  Simulation sim(machine);
+  const Layout& l = machine.layout;
+  const ServoSpec& servo = robot.servo;
+  const double control_step = robot.controller.control_step;
+  const int substeps = physics_steps_per_control_step(sim.timestep(), control_step, "the trial");
+  std::vector<double> hold(l.joints.size(), 0.0);
+
+  auto drive_all = [&](const std::vector<double>& targets, bool trial_started) {
+    for (std::size_t i = 0; i < l.joints.size(); ++i) {
+      const ServoJoint& j = l.joints[i];
+      const JointCondition c = trial_started ? machine.conditions[i]
+                               : machine.conditions[i] == JointCondition::lost ? JointCondition::lost
+                                                                               : JointCondition::working;
+      if (c == JointCondition::lost) {
+        sim.idle(j);
+      } else if (servo.kind == ServoKind::actuators) {
+        if (c == JointCondition::working) sim.target(j, targets[i]);
+        else sim.target(j, c == JointCondition::blocked ? hold[i] : 0.0);
+      } else if (c == JointCondition::working) {
+        const double q = sim.angle(j);
+        sim.torque(j, std::clamp(servo.position_gain * (targets[i] - q), -servo.max_speed, servo.max_speed),
+                   servo.max_torque);
+      } else if (c == JointCondition::unpowered) {
+        sim.torque(j, 0.0, 0.0);
+      } else {
+        const double q = sim.angle(j);
+        sim.torque(j, std::clamp(servo.position_gain * (hold[i] - q), -servo.max_speed, servo.max_speed),
+                   servo.blocked_torque);
+      }
+    }
+  };
+  auto diverged = [&]() -> const char* {
+    if (const char* alarm = sim.failure()) return alarm;
+    const BodyState b = sim.body();
+    if (!std::isfinite(b.p[0] + b.p[1] + b.p[2] + b.up_z + b.speed)) return "non-finite body state";
+    if (std::abs(b.p[0]) > 50 || std::abs(b.p[1]) > 50 || b.p[2] > 10 || b.p[2] < -1 || b.speed > 30)
+      return "body thrown off";
+    return nullptr;
+  };
+
+  const std::vector<double> initial = joint_targets(robot, l, parameters, 0.0);
+  const int settle_steps = static_cast<int>(std::lround(robot.trial.settle_time / sim.timestep()));
+  for (int s = 0; s < settle_steps; ++s) {
+    drive_all(initial, false);
+    sim.step();
+  }
+  if (const char* why = diverged()) return Divergence{0.0, fmt::format("while settling: {}", why)};
+
+  Trial r;
+  const BodyState start = sim.body();
+  for (std::size_t i = 0; i < l.joints.size(); ++i) hold[i] = sim.angle(l.joints[i]);
+  const int steps = robot.control_steps();
+  r.contacts.assign(l.feet.size(), std::vector<std::uint8_t>(steps, 0));
+  const int a = robot.forward_axis, side = 1 - a;
+  const double s = robot.forward_sign, side_sign = a == 0 ? s : -s;  // left = up x forward
+  for (int step = 0; step < steps; ++step) {
+    const std::vector<double> targets = joint_targets(robot, l, parameters, step * control_step);
+    for (int k = 0; k < substeps; ++k) {
+      drive_all(targets, true);
+      sim.step();
+      r.max_tilt = std::max(r.max_tilt, std::acos(std::clamp(sim.body().up_z, -1.0, 1.0)));
+      r.body_touched_ground = r.body_touched_ground || sim.body_touches_floor();
+    }
+    if (const char* why = diverged()) return Divergence{(step + 1) * control_step, why};
+    const BodyState b = sim.body();
+    r.trajectory.push_back({s * (b.p[a] - start.p[a]), side_sign * (b.p[side] - start.p[side]), sim.yaw(robot)});
+    for (std::size_t f = 0; f < l.feet.size(); ++f) r.contacts[f][step] = sim.feet()[f];
+  }
+  r.displacement = r.trajectory.back().x;
+  r.tipped_over = r.max_tilt > std::numbers::pi / 3;
+  return r;
+}
+
+}  // namespace tres::mjcf_robot

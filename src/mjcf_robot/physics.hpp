@@ -1,0 +1,109 @@
+#pragma once
+// A described robot in MuJoCo: its compiled model, the indices of what the description names,
+// damage and the reality gap applied to a copy of the model, and one trial, the same schedule
+// as the hexapod's (src/hexapod/trial_runner.hpp) over any feet and joints.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "mjcf_robot/damage.hpp"
+#include "mjcf_robot/description.hpp"
+
+struct mjModel_;
+
+namespace tres::mjcf_robot {
+
+struct ModelDeleter {
+  void operator()(mjModel_* model) const;
+};
+using ModelPtr = std::unique_ptr<mjModel_, ModelDeleter>;
+
+// MuJoCo's own parser on the file (includes and meshes relative to it); core::InputError with
+// MuJoCo's message when it refuses the model.
+ModelPtr load_model(const std::filesystem::path& mjcf);
+double model_timestep(const mjModel_& model);
+// Physics steps per control step; core::InputError (starting with `what`) unless `timestep`
+// divides `control_step`.
+int physics_steps_per_control_step(double timestep, double control_step, const std::string& what);
+
+// A joint the oscillators drive, in the model.
+struct ServoJoint {
+  std::string name;
+  int qpos = -1, dof = -1, actuator = -1;
+  double gear = 1;  // torque = ctrl * gear (velocity servo)
+};
+
+// What the description names, as indices of the compiled model (checked: core::InputError
+// naming the field and the names the model has).
+struct Layout {
+  int root_body = -1, root_qpos = -1, root_dof = -1, floor_geom = -1;
+  std::vector<int> feet;            // geoms
+  std::vector<ServoJoint> joints;   // every driven joint, once, in the order first driven
+  // drives[o]: (index into `joints`, sign * scale) of oscillator o's joints.
+  std::vector<std::vector<std::pair<std::size_t, double>>> drives;
+  static Layout of(const Description& robot, const mjModel_& model);
+};
+
+DamageTargets damage_targets(const Description& robot, const mjModel_& model);
+
+enum class JointCondition { working, unpowered, blocked, lost };
+
+// The physics a trial needs besides the model: servo stiffness and joint conditions.
+struct Machine {
+  ModelPtr model;
+  Layout layout;
+  std::vector<JointCondition> conditions;  // per Layout::joints
+  double velocity_gain = 0;                // velocity servo: torque = gain (v - qdot)
+};
+
+// The undamaged self-model at `timestep` and `velocity_gain`.
+Machine self_model_machine(const Description& robot, const mjModel_& model, double timestep,
+                           double velocity_gain);
+// The robot's physics (RealityGap, reality_gap.hpp's fields as a run records them).
+struct RobotPhysics {
+  double timestep = 0, servo_velocity_gain = 0, friction_scale = 1, mass_spread = 0;
+  std::uint64_t mass_seed = 1;
+};
+RobotPhysics robot_physics(const RealityGap& gap);
+// `damage` applied to a copy of `model`: lose takes the subtree's mass and inertia to 0
+// (armature keeps its joints' inertia positive) and its geoms out of every contact; shorten
+// moves the far end of the geom and scales its body's mass and inertia as a cylinder's;
+// unpower and block are joint conditions. Then `physics`.
+Machine damaged_machine(const Description& robot, const mjModel_& model, const Damage& damage,
+                        const RobotPhysics& physics);
+
+struct Pose {
+  double x = 0, y = 0, yaw = 0;  // relative to where the trial started, forward axis first
+};
+
+struct Trial {
+  std::vector<Pose> trajectory;                     // at the end of each control step
+  std::vector<std::vector<std::uint8_t>> contacts;  // [foot][control step]: 1 when touching
+  double displacement = 0;                          // along the forward axis [m]
+  double max_tilt = 0;                              // [rad]
+  bool body_touched_ground = false;                 // a geom of the root body met the floor
+  bool tipped_over = false;                         // max_tilt beyond pi / 3
+  bool fell() const { return body_touched_ground || tipped_over; }
+};
+
+struct Divergence {
+  double time = 0;
+  std::string reason;
+};
+
+using Outcome = std::variant<Trial, Divergence>;
+
+// One trial from rest: settle, then the oscillators for the trial's duration. Thread-safe for
+// a shared machine: each call has its own simulation state.
+Outcome run_trial(const Machine& machine, const Description& robot,
+                  std::span<const double> parameters);
+
+// The joint targets at time t (one per Layout::joints).
+std::vector<double> joint_targets(const Description& robot, const Layout& layout,
+                                  std::span<const double> parameters, double t);
+
+}  // namespace tres::mjcf_robot

@@ -1,0 +1,309 @@
+// Robots described by files (src/mjcf_robot): the shipped descriptions load, bad descriptions and
+// bad damage names are refused naming the field, the paper's hexapod as a description gives the
+// built-in self-model's answers bit for bit, and a quick adaptation of the quadruped completes
+// and resumes to the same result.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "harness/adapt.hpp"
+#include "harness/platform_tools.hpp"
+#include "hexapod/body_plan.hpp"
+#include "hexapod/mujoco_self_model.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
+#include "platforms/platforms.hpp"
+
+namespace tres {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kRobots = fs::path(TRES_SOURCE_DIR) / "robots";
+
+std::string read_text(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+json read_json(const fs::path& path) {
+  return json::parse(read_text(path));
+}
+
+class MjcfRobotTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            fmt::format("tres-mjcf-{}-{}",
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    fs::copy_file(kRobots / "quadruped" / "quadruped.xml", root_ / "quadruped.xml");
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // The shipped quadruped's description changed by `edit`, written next to a copy of its model.
+  std::string edited(const std::function<void(json&)>& edit, const std::string& model = "") {
+    json d = read_json(kRobots / "quadruped" / "quadruped.json");
+    edit(d);
+    const fs::path path = root_ / "robot.json";
+    std::ofstream(path) << d.dump(2);
+    if (!model.empty()) std::ofstream(root_ / "quadruped.xml") << model;
+    return path.string();
+  }
+  // The message of the refusal of `path`; a failure when it loads.
+  static std::string refusal(const std::string& path) {
+    try {
+      platforms::choose(path);
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << path << " was accepted";
+    return "";
+  }
+
+  fs::path root_;
+};
+
+TEST(MjcfRobot, ShippedDescriptionsLoadByName) {
+  const platforms::Choice quadruped = platforms::choose("quadruped");
+  EXPECT_EQ(quadruped->name(), "quadruped");
+  EXPECT_EQ(quadruped->parameter_count(), 24u);  // 12 oscillators
+  EXPECT_EQ(quadruped->descriptor_text(), "foot contacts, 4 x 100");
+  ASSERT_TRUE(quadruped.file);
+  EXPECT_EQ(quadruped.file->path, (kRobots / "quadruped" / "quadruped.json").string());
+  EXPECT_EQ(quadruped->named_cases().size(), 4u);
+  EXPECT_EQ(quadruped->one_leg_actions(), nullptr);
+
+  const platforms::Choice hexapod = platforms::choose("hexapod-mjcf");
+  EXPECT_EQ(hexapod->parameter_count(), 24u);
+  EXPECT_EQ(hexapod->descriptor_text(), "foot contacts, 6 x 100");
+  EXPECT_EQ(hexapod->reference_controller(), hexapod::hexapod_platform().reference_controller());
+  // By path too, and the built-in name is still the built-in platform.
+  EXPECT_EQ(platforms::choose((kRobots / "quadruped" / "quadruped.json").string())->name(),
+            "quadruped");
+  EXPECT_FALSE(platforms::choose("hexapod").file);
+}
+
+TEST_F(MjcfRobotTest, BadDescriptionsAreRefusedNamingTheField) {
+  auto says = [](const std::string& message, const std::string& part) {
+    EXPECT_NE(message.find(part), std::string::npos) << message << "\nshould say: " << part;
+  };
+  const std::string missing_model = refusal(edited([](json& d) { d["model"] = "nowhere.xml"; }));
+  says(missing_model, "field 'model'");
+  says(missing_model, "nowhere.xml");
+  const std::string unknown_foot = refusal(edited([](json& d) { d["feet"][2] = "paw"; }));
+  says(unknown_foot, "field 'feet[2]'");
+  says(unknown_foot, "rl_foot");  // the geoms the model has
+  const std::string no_free_joint = refusal(edited([](json& d) { d["root_body"] = "fr_hip"; }));
+  says(no_free_joint, "field 'root_body'");
+  says(no_free_joint, "free joint");
+  const std::string unknown_joint = refusal(edited([](json& d) {
+    d["controller"]["oscillators"][0]["drives"][0]["joint"] = "elbow";
+  }));
+  says(unknown_joint, "controller.oscillators[0].drives[0].joint");
+  says(unknown_joint, "fr_knee");
+  const std::string drives_nothing = refusal(
+      edited([](json& d) { d["controller"]["oscillators"][3]["drives"] = json::array(); }));
+  says(drives_nothing, "controller.oscillators[3].drives");
+  says(drives_nothing, "drives nothing");
+  // The model without the motor of one knee: that joint has no servo.
+  std::string model = read_text(kRobots / "quadruped" / "quadruped.xml");
+  const std::string motor = "<motor name=\"fr_knee\" joint=\"fr_knee\"/>";
+  ASSERT_NE(model.find(motor), std::string::npos);
+  model.erase(model.find(motor), motor.size());
+  const std::string no_servo = refusal(edited([](json&) {}, model));
+  says(no_servo, "joint 'fr_knee' has no servo");
+  says(no_servo, "controller.oscillators[1].drives[0].joint");
+  const std::string bad_sign = refusal(edited(
+      [](json& d) { d["controller"]["oscillators"][1]["drives"][1]["sign"] = 0.5; }));
+  says(bad_sign, "controller.oscillators[1].drives[1].sign");
+  const std::string bad_reference =
+      refusal(edited([](json& d) { d["reference_controller"].erase(0); }));
+  says(bad_reference, "field 'reference_controller'");
+  says(bad_reference, "24 numbers");
+  const std::string bad_step =
+      refusal(edited([](json& d) { d["reality_gap"]["timestep"] = 0.007; }));
+  says(bad_step, "reality_gap.timestep");
+  const std::string missing = refusal(edited([](json& d) { d.erase("servo"); }));
+  says(missing, "field 'servo.type' is missing");
+  const std::string bad_case = refusal(
+      edited([](json& d) { d["damage_cases"][0]["damage"] = "lose:tail"; }));
+  says(bad_case, "damage case 'lost-leg'");
+  says(bad_case, "fr_thigh");
+  const std::string taken_name = refusal(edited([](json& d) { d["name"] = "hexapod"; }));
+  says(taken_name, "built-in platform");
+}
+
+TEST(MjcfRobot, BadDamageNamesAreRefusedWithTheNamesThatAre) {
+  const platforms::Choice q = platforms::choose("quadruped");
+  auto refused = [&](const std::string& damage, const std::string& part) {
+    try {
+      q->parse_damage(damage);
+      ADD_FAILURE() << damage << " was accepted";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  refused("lose:tail", "fr_hip, fr_thigh, fr_shin");
+  refused("lose:torso", "bodies below the root");  // the root itself cannot be lost
+  refused("shorten:torso:0.5", "fr_thigh, fr_foot");
+  refused("shorten:fr_foot:1.5", "0.05 <= FACTOR < 1");
+  refused("shorten:fr_foot:half", "not a decimal number");
+  refused("unpower:fr_elbow", "fr_hip_roll, fr_hip_pitch, fr_knee");
+  refused("block:fr_knee+unpower:fr_knee", "damaged twice");
+  refused("fly:fr_knee", "allowed: a damage case");
+  // Accepted: names, cases, '+', and the canonical forms read back.
+  const platform::Damage d = q->parse_damage("lost-leg+unpower:fl_knee+shorten:rl_foot:0.5");
+  EXPECT_EQ(d.text, "lose:fr_hip+unpower:fl_knee+shorten:rl_foot:0.5");
+  EXPECT_EQ(q->damage_from_json(d.json), d);
+  EXPECT_EQ(q->parse_damage(d.text), d);
+  EXPECT_EQ(q->parse_damage("none").text, "none");
+}
+
+// The paper's hexapod as a description of the MJCF `tres model` writes: the same self-model
+// answers, bit for bit, as the built-in platform's with the built-in's own settings.
+TEST(MjcfRobot, HexapodDescriptionGivesTheBuiltInSelfModelBitForBit) {
+  const hexapod::MujocoSettings defaults;
+  const std::string expected =
+      hexapod::hexapod_mjcf(hexapod::plan_body(hexapod::paper_hexapod(), {}), defaults);
+  ASSERT_EQ(read_text(kRobots / "hexapod-mjcf" / "hexapod.xml"), expected)
+      << "robots/hexapod-mjcf/hexapod.xml is not what the built-in hexapod is now: regenerate it "
+         "with `build/tres model --out robots/hexapod-mjcf/hexapod.xml`";
+  const platform::Platform& built_in = hexapod::hexapod_platform();
+  const platforms::Choice file = platforms::choose("hexapod-mjcf");
+  // The built-in's settings, whatever they are, drive both.
+  const json settings = built_in.self_model_settings();
+  EXPECT_EQ(json(file->self_model_settings()), settings);
+  const auto a = built_in.self_model(settings);
+  const auto b = file->self_model(settings);
+  std::vector<adaptation::Parameters> controllers = {built_in.reference_controller()};
+  for (std::uint64_t seed = 0; seed < 12; ++seed)
+    controllers.push_back(harness::random_parameters(24, 5, core::derive_seed(99, seed)));
+  for (const adaptation::Parameters& p : controllers) {
+    const auto pa = a->predict(p), pb = b->predict(p);
+    ASSERT_EQ(pa.has_value(), pb.has_value());
+    if (!pa) continue;
+    EXPECT_EQ(pa->performance, pb->performance);  // bit-identical: the same servo model
+    EXPECT_EQ(pa->descriptor, pb->descriptor);
+  }
+}
+
+// A damaged hexapod: the built-in builds the shortened tibia anew, the file platform edits the
+// compiled model (inertia as a cylinder's): close, not identical.
+TEST(MjcfRobot, HexapodDescriptionShortensATibiaAsTheBuiltInDoes) {
+  const platform::Platform& built_in = hexapod::hexapod_platform();
+  const platforms::Choice file = platforms::choose("hexapod-mjcf");
+  const json settings = built_in.self_model_settings();
+  const auto a = built_in.self_model(settings, built_in.parse_damage("C"));
+  const auto b = file->self_model(settings, file->parse_damage("C"));
+  const auto pa = a->predict(built_in.reference_controller());
+  const auto pb = b->predict(built_in.reference_controller());
+  ASSERT_TRUE(pa && pb);
+  EXPECT_NEAR(pa->performance, pb->performance, 0.02);  // m, of about 0.2
+}
+
+TEST(MjcfRobot, QuadrupedReferenceTrotWalksAndDamageHurtsIt) {
+  const platforms::Choice q = platforms::choose("quadruped");
+  const json settings = q->self_model_settings();
+  const auto undamaged = q->self_model(settings)->predict(q->reference_controller());
+  ASSERT_TRUE(undamaged);
+  EXPECT_GT(undamaged->performance, 0.3);  // m in 3 s
+  for (const platform::NamedCase& c : q->named_cases()) {
+    const auto damaged = q->self_model(settings, c.damage)->predict(q->reference_controller());
+    ASSERT_TRUE(damaged) << c.name;
+    EXPECT_LT(damaged->performance, 0.8 * undamaged->performance) << c.name;
+  }
+}
+
+class QuadrupedAdaptTest : public MjcfRobotTest {
+ protected:
+  harness::AdaptOptions tiny(const std::string& name) const {
+    harness::AdaptOptions o;
+    o.platform = "quadruped";
+    o.damage = "lost-leg";
+    o.set("--population", 8);
+    o.set("--generations", 16);
+    o.set("--transfer-every", 8);
+    o.out = (root_ / name).string();
+    return o;
+  }
+  static harness::AdaptHooks quiet() {
+    harness::AdaptHooks hooks;
+    hooks.progress = nullptr;
+    return hooks;
+  }
+};
+
+json without_timing(json result) {
+  for (const char* field : {"compute_time_s", "wall_time_s", "finished"}) result.erase(field);
+  return result;
+}
+
+TEST_F(QuadrupedAdaptTest, QuickAdaptationCompletesAndResumesToTheSameResult) {
+  const harness::AdaptOutcome full = harness::run_adapt(tiny("full"), quiet());
+  EXPECT_EQ(full.result["trials"], 3);  // ceil(16 / 8) + 1
+  const json config = read_json(full.directory / "config.json");
+  EXPECT_EQ(config["platform"], "quadruped");
+  EXPECT_EQ(config["platform_file"]["path"], (kRobots / "quadruped" / "quadruped.json").string());
+  EXPECT_EQ(config["damage"], "lose:fr_hip");
+  EXPECT_TRUE(full.result["true_displacement"].is_number());
+
+  // The same run stopped after its first trial (the journal cut to one line), resumed.
+  harness::AdaptOptions second = tiny("stopped");
+  harness::run_adapt(second, quiet());
+  const fs::path dir = root_ / "stopped";
+  const std::string journal = read_text(dir / "trials.jsonl");
+  std::ofstream(dir / "trials.jsonl") << journal.substr(0, journal.find('\n') + 1);
+  fs::remove(dir / "result.json");
+  harness::AdaptOptions resume;
+  resume.resume = dir.string();
+  const harness::AdaptOutcome resumed = harness::run_adapt(resume, quiet());
+  EXPECT_EQ(resumed.replayed, 1u);
+  EXPECT_EQ(resumed.recorded, 2u);
+  EXPECT_EQ(without_timing(resumed.result), without_timing(full.result));
+}
+
+TEST_F(QuadrupedAdaptTest, AResumeIsRefusedWhenTheDescriptionChanged) {
+  const std::string path = edited([](json&) {});
+  harness::AdaptOptions o = tiny("run");
+  o.platform = path;
+  harness::run_adapt(o, quiet());
+  fs::remove(root_ / "run" / "result.json");
+  edited([](json& d) { d["trial"]["settle_time"] = 0.4; });
+  harness::AdaptOptions resume;
+  resume.resume = (root_ / "run").string();
+  try {
+    harness::run_adapt(resume, quiet());
+    ADD_FAILURE() << "resumed a run whose description changed";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("changed since the run began"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(MjcfRobot, SelfModelingIsRefusedForADescribedRobot) {
+  harness::AdaptOptions o;
+  o.platform = "quadruped";
+  o.algorithm = "self-modeling";
+  o.damage = "lost-leg";
+  try {
+    harness::run_adapt(o);
+    ADD_FAILURE() << "self-modeling ran on the quadruped";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("one-leg actions"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tres
