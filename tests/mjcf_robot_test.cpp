@@ -58,7 +58,8 @@ class MjcfRobotTest : public ::testing::Test {
     edit(d);
     const fs::path path = root_ / "robot.json";
     std::ofstream(path) << d.dump(2);
-    if (!model.empty()) std::ofstream(root_ / "quadruped.xml") << model;
+    std::ofstream(root_ / "quadruped.xml")
+        << (model.empty() ? read_text(kRobots / "quadruped" / "quadruped.xml") : model);
     return path.string();
   }
   // The message of the refusal of `path`; a failure when it loads.
@@ -160,7 +161,7 @@ TEST(MjcfRobot, BadDamageNamesAreRefusedWithTheNamesThatAre) {
   refused("shorten:torso:0.5", "fr_thigh, fr_foot");
   refused("shorten:fr_foot:1.5", "0.05 <= FACTOR < 1");
   refused("shorten:fr_foot:half", "not a decimal number");
-  refused("unpower:fr_elbow", "fr_hip_roll, fr_hip_pitch, fr_knee");
+  refused("unpower:fr_elbow", "fr_hip_pitch, fr_knee, fr_hip_roll");
   refused("block:fr_knee+unpower:fr_knee", "damaged twice");
   refused("fly:fr_knee", "allowed: a damage case");
   // Accepted: names, cases, '+', and the canonical forms read back.
@@ -199,18 +200,33 @@ TEST(MjcfRobot, HexapodDescriptionGivesTheBuiltInSelfModelBitForBit) {
   }
 }
 
-// A damaged hexapod: the built-in builds the shortened tibia anew, the file platform edits the
-// compiled model (inertia as a cylinder's): close, not identical.
-TEST(MjcfRobot, HexapodDescriptionShortensATibiaAsTheBuiltInDoes) {
+// Damaged hexapods: the built-in builds the damaged robot anew, the file platform edits the
+// compiled model. Servo conditions (B, G) and a shortened tibia (C: the geom moved, its body
+// given the mass properties MuJoCo's compiler computes for the shorter capsule) give the same
+// bits. A lost leg (D, E, F) is massless and out of contact rather than gone: its joints'
+// integration leaves rounding differences (measured: below 1e-12 m), the contacts are the same.
+TEST(MjcfRobot, HexapodDescriptionDamagesTheRobotAsTheBuiltInDoes) {
   const platform::Platform& built_in = hexapod::hexapod_platform();
   const platforms::Choice file = platforms::choose("hexapod-mjcf");
   const json settings = built_in.self_model_settings();
-  const auto a = built_in.self_model(settings, built_in.parse_damage("C"));
-  const auto b = file->self_model(settings, file->parse_damage("C"));
-  const auto pa = a->predict(built_in.reference_controller());
-  const auto pb = b->predict(built_in.reference_controller());
-  ASSERT_TRUE(pa && pb);
-  EXPECT_NEAR(pa->performance, pb->performance, 0.02);  // m, of about 0.2
+  std::vector<adaptation::Parameters> controllers = {built_in.reference_controller()};
+  for (std::uint64_t seed = 0; seed < 4; ++seed)
+    controllers.push_back(harness::random_parameters(24, 5, core::derive_seed(7, seed)));
+  for (const std::string name : {"B", "C", "D", "E", "F", "G"}) {
+    const auto a = built_in.self_model(settings, built_in.parse_damage(name));
+    const auto b = file->self_model(settings, file->parse_damage(name));
+    const bool lost_leg = name == "D" || name == "E" || name == "F";
+    for (const adaptation::Parameters& p : controllers) {
+      const auto pa = a->predict(p), pb = b->predict(p);
+      ASSERT_EQ(pa.has_value(), pb.has_value()) << name;
+      if (!pa) continue;
+      if (lost_leg)
+        EXPECT_NEAR(pa->performance, pb->performance, 1e-9) << name;
+      else
+        EXPECT_EQ(pa->performance, pb->performance) << name;
+      EXPECT_EQ(pa->descriptor, pb->descriptor) << name;
+    }
+  }
 }
 
 TEST(MjcfRobot, QuadrupedReferenceTrotWalksAndDamageHurtsIt) {

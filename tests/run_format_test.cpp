@@ -126,7 +126,7 @@ TEST_F(RunFormatTest, ConfigReadsBackAsWritten) {
   const AdaptConfig read =
       config_from_json(nlohmann::json::parse(config_json(written).dump()), "config.json");
   EXPECT_EQ(config_json(read).dump(), config_json(written).dump());
-  EXPECT_EQ(read.platform, "hexapod");
+  EXPECT_EQ(read.platform->name(), "hexapod");
   EXPECT_EQ(read.damage, written.damage);
 }
 
@@ -138,7 +138,7 @@ TEST_F(RunFormatTest, ConfigOfFormatOneIsTheHexapods) {
   old["format"] = 1;
   old.erase("platform");
   const AdaptConfig read = config_from_json(nlohmann::json::parse(old.dump()), "config.json");
-  EXPECT_EQ(read.platform, "hexapod");
+  EXPECT_EQ(read.platform->name(), "hexapod");
   write(kConfigFile, old);
   EXPECT_EQ(read_labels(dir_).platform, "hexapod");
   EXPECT_EQ(read_labels(dir_).damage_given, "C");

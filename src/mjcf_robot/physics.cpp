@@ -1,6 +1,8 @@
 #include "mjcf_robot/physics.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <memory>
 #include <cmath>
 #include <mutex>
 #include <numbers>
@@ -104,33 +106,52 @@ void lose(mjModel& m, int root, std::vector<JointCondition>& conditions, const L
   });
 }
 
+// The mass properties MuJoCo's compiler gives a lone capsule or cylinder of this size and mass,
+// along its own z axis: the inertia of a shortened geom as a fresh model would have it.
+struct RodInertia {
+  double inertia[3];
+  double iquat[4];
+};
+RodInertia rod_inertia(int type, double radius, double half_length, double mass) {
+  const std::string xml = fmt::format(
+      "<mujoco><worldbody><body><freejoint/><geom type=\"{}\" size=\"{:.17g} {:.17g}\" "
+      "mass=\"{:.17g}\"/></body></worldbody></mujoco>",
+      type == mjGEOM_CAPSULE ? "capsule" : "cylinder", radius, half_length, mass);
+  auto vfs = std::make_unique<mjVFS>();  // large: keep it off the stack
+  mj_defaultVFS(vfs.get());
+  const char* name = "rod.xml";
+  mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size()));
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
+  char error[500] = "";
+  ModelPtr rod(mj_loadXML(name, vfs.get(), error, sizeof error));
+  mj_deleteVFS(vfs.get());
+  if (!rod) throw std::runtime_error(fmt::format("MuJoCo: the shortened geom: {}", error));
+  RodInertia r;
+  std::copy(rod->body_inertia + 3, rod->body_inertia + 6, r.inertia);
+  std::copy(rod->body_iquat + 4, rod->body_iquat + 8, r.iquat);
+  return r;
+}
+
 // A capsule or cylinder keeps the end nearer its body's origin (the joint) and loses the rest;
-// the body's mass, centre of mass and inertia follow as a cylinder's of the same radius.
+// the body (whose only geom it is) gets the mass properties of the shorter geom, as MuJoCo's
+// compiler computes them.
 void shorten(mjModel& m, int g, double factor) {
   const int b = m.geom_bodyid[g];
   mjtNum axis[3], z[3] = {0, 0, 1};
   mju_rotVecQuat(axis, z, m.geom_quat + 4 * g);
   mjtNum* c = m.geom_pos + 3 * g;
-  const double h = m.geom_size[3 * g + 1], r = m.geom_size[3 * g];
+  const double h = m.geom_size[3 * g + 1];
   const double toward = mju_dot3(c, axis) >= 0 ? 1 : -1;  // from the near end to the far one
   mjtNum near_end[3];
   for (int k = 0; k < 3; ++k) near_end[k] = c[k] - toward * h * axis[k];
   for (int k = 0; k < 3; ++k) c[k] = near_end[k] + toward * factor * h * axis[k];
   m.geom_size[3 * g + 1] = factor * h;
   m.geom_rbound[g] -= (1 - factor) * h;
-  const double mass = m.body_mass[b];
-  const double axial = factor, across = factor * (3 * r * r + 4 * factor * factor * h * h) /
-                                        (3 * r * r + 4 * h * h);
-  m.body_mass[b] = factor * mass;
+  m.body_mass[b] *= factor;
+  const RodInertia rod = rod_inertia(m.geom_type[g], m.geom_size[3 * g], factor * h, m.body_mass[b]);
   for (int k = 0; k < 3; ++k) m.body_ipos[3 * b + k] = c[k];
-  mjtNum e[3] = {0, 0, 0};
-  for (int k = 0; k < 3; ++k) {
-    mjtNum principal[3];
-    e[k] = 1;
-    mju_rotVecQuat(principal, e, m.body_iquat + 4 * b);
-    e[k] = 0;
-    m.body_inertia[3 * b + k] *= std::abs(mju_dot3(principal, axis)) > 0.99 ? axial : across;
-  }
+  for (int k = 0; k < 3; ++k) m.body_inertia[3 * b + k] = rod.inertia[k];
+  mju_mulQuat(m.body_iquat + 4 * b, m.geom_quat + 4 * g, rod.iquat);
 }
 
 void apply_physics(mjModel& m, const RobotPhysics& p) {
