@@ -43,9 +43,10 @@ json read_json(const fs::path& path) {
 class MjcfRobotTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            fmt::format("tres-mjcf-{}-{}",
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    root_ =
+        fs::temp_directory_path() /
+        fmt::format("tres-mjcf-{}-{}",
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
     fs::remove_all(root_);
     fs::create_directories(root_);
     fs::copy_file(kRobots / "quadruped" / "quadruped.xml", root_ / "quadruped.xml");
@@ -109,13 +110,12 @@ TEST_F(MjcfRobotTest, BadDescriptionsAreRefusedNamingTheField) {
   const std::string no_free_joint = refusal(edited([](json& d) { d["root_body"] = "fr_hip"; }));
   says(no_free_joint, "field 'root_body'");
   says(no_free_joint, "free joint");
-  const std::string unknown_joint = refusal(edited([](json& d) {
-    d["controller"]["oscillators"][0]["drives"][0]["joint"] = "elbow";
-  }));
+  const std::string unknown_joint = refusal(
+      edited([](json& d) { d["controller"]["oscillators"][0]["drives"][0]["joint"] = "elbow"; }));
   says(unknown_joint, "controller.oscillators[0].drives[0].joint");
   says(unknown_joint, "fr_knee");
-  const std::string drives_nothing = refusal(
-      edited([](json& d) { d["controller"]["oscillators"][3]["drives"] = json::array(); }));
+  const std::string drives_nothing =
+      refusal(edited([](json& d) { d["controller"]["oscillators"][3]["drives"] = json::array(); }));
   says(drives_nothing, "controller.oscillators[3].drives");
   says(drives_nothing, "drives nothing");
   // The model without the motor of one knee: that joint has no servo.
@@ -126,8 +126,8 @@ TEST_F(MjcfRobotTest, BadDescriptionsAreRefusedNamingTheField) {
   const std::string no_servo = refusal(edited([](json&) {}, model));
   says(no_servo, "joint 'fr_knee' has no servo");
   says(no_servo, "controller.oscillators[1].drives[0].joint");
-  const std::string bad_sign = refusal(edited(
-      [](json& d) { d["controller"]["oscillators"][1]["drives"][1]["sign"] = 0.5; }));
+  const std::string bad_sign = refusal(
+      edited([](json& d) { d["controller"]["oscillators"][1]["drives"][1]["sign"] = 0.5; }));
   says(bad_sign, "controller.oscillators[1].drives[1].sign");
   const std::string bad_reference =
       refusal(edited([](json& d) { d["reference_controller"].erase(0); }));
@@ -138,8 +138,8 @@ TEST_F(MjcfRobotTest, BadDescriptionsAreRefusedNamingTheField) {
   says(bad_step, "reality_gap.timestep");
   const std::string missing = refusal(edited([](json& d) { d.erase("servo"); }));
   says(missing, "field 'servo.type' is missing");
-  const std::string bad_case = refusal(
-      edited([](json& d) { d["damage_cases"][0]["damage"] = "lose:tail"; }));
+  const std::string bad_case =
+      refusal(edited([](json& d) { d["damage_cases"][0]["damage"] = "lose:tail"; }));
   says(bad_case, "damage case 'lost-leg'");
   says(bad_case, "fr_thigh");
   const std::string taken_name = refusal(edited([](json& d) { d["name"] = "hexapod"; }));

@@ -550,9 +550,8 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
     write_atomically(dir / kConfigFile, config_text(config));
   }
   if (o.render && !platform_of(config).renderer())
-    throw core::InputError(
-        fmt::format("--render: the {} platform draws no trials; run without it",
-                    config.platform->name()));
+    throw core::InputError(fmt::format("--render: the {} platform draws no trials; run without it",
+                                       config.platform->name()));
   AdaptOutcome outcome = execute(dir, config, resuming, {o.robot_token, o.robot_timeout}, hooks);
   if (o.render) render_result(outcome, config, hooks.progress);
   return outcome;

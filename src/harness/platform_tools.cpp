@@ -2,11 +2,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/json_input.hpp"
@@ -30,10 +31,10 @@ adaptation::Parameters list_of(const platform::Platform& platform, const std::st
     const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
     const std::optional<double> value = core::parse_number(item);
     if (!value)
-      throw core::InputError(fmt::format(
-          "--controller: parameter {} is '{}', not a decimal number; give reference, "
-          "random:SEED, FILE.json or {} numbers separated by commas",
-          p.size(), item.substr(0, 40), platform.parameter_count()));
+      throw core::InputError(
+          fmt::format("--controller: parameter {} is '{}', not a decimal number; give reference, "
+                      "random:SEED, FILE.json or {} numbers separated by commas",
+                      p.size(), item.substr(0, 40), platform.parameter_count()));
     p.push_back(*value);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -73,12 +74,14 @@ void print_table(const platform::Platform& platform, const PlatformEvalOptions& 
                platform.name(), "case", "damage", "self-model", "ground truth", "estimate");
   for (const auto& [name, damage] : cases) {
     const auto prediction = platform.self_model(settings, damage)->predict(gait);
-    const platform::TrueTrial truth = platform.true_trial(spec_of(platform, damage, o.seed), gait, 0);
-    rows.push_back({{"case", name},
-                    {"damage", damage.text},
-                    {"self_model_displacement", prediction ? json(prediction->performance) : json()},
-                    {"true_displacement", truth.displacement ? json(*truth.displacement) : json()},
-                    {"displacement", truth.estimate ? json(*truth.estimate) : json()}});
+    const platform::TrueTrial truth =
+        platform.true_trial(spec_of(platform, damage, o.seed), gait, 0);
+    rows.push_back(
+        {{"case", name},
+         {"damage", damage.text},
+         {"self_model_displacement", prediction ? json(prediction->performance) : json()},
+         {"true_displacement", truth.displacement ? json(*truth.displacement) : json()},
+         {"displacement", truth.estimate ? json(*truth.estimate) : json()}});
     if (!o.json)
       fmt::print(out, "{:<16} {:<28} {:>11} {:>13} {:>10}\n", name, damage.text.substr(0, 28),
                  prediction ? fmt::format("{:+.3f}", prediction->performance) : "diverged",
@@ -190,6 +193,20 @@ void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {
     fmt::print(out, "  final pose      x {:+.3f} m  y {:+.3f} m  yaw {:.0f} deg\n",
                truth.trajectory.back().x, truth.trajectory.back().y,
                truth.trajectory.back().yaw * 180 / 3.141592653589793);
+}
+
+void render_on_platform(const PlatformEvalOptions& o, const std::string& directory,
+                        std::FILE* out) {
+  const platforms::Choice choice = platforms::choose(o.platform);
+  const platform::Platform& platform = *choice;
+  const platform::Renderer* renderer = platform.renderer();
+  if (!renderer)
+    throw core::InputError(fmt::format("the {} platform draws no trials", platform.name()));
+  const adaptation::Parameters p = platform_controller(platform, o.controller);
+  const platform::RobotSpec spec = spec_of(platform, damage_of(platform, o.damage), o.seed);
+  std::filesystem::create_directories(directory);
+  for (const std::filesystem::path& file : renderer->render_comparison(directory, spec, p))
+    fmt::print(out, "wrote {}\n", file.string());
 }
 
 void reality_gap_on_platform(const RealityGapOptions& o, std::FILE* out) {

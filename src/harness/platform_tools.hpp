@@ -30,6 +30,11 @@ struct PlatformEvalOptions {
 };
 void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out = stdout);
 
+// `tres render --platform`: the controller next to the reference controller on the damaged
+// simulated robot, drawn by the platform into `directory` (render.mp4, render.png).
+void render_on_platform(const PlatformEvalOptions& o, const std::string& directory,
+                        std::FILE* out = stdout);
+
 struct RealityGapOptions {
   std::string platform;
   int controllers = 100;

@@ -106,7 +106,7 @@ std::vector<ParetoPoint> read_pareto(const std::filesystem::path& directory);
 // runs of other programs' versions): the platform, the damage as given, the preset and the
 // algorithm's parameters.
 struct RunLabels {
-  std::string platform;  // "hexapod" for format 1
+  std::string platform;                      // "hexapod" for format 1
   std::optional<std::string> platform_file;  // the robot description of a file platform
   std::string damage_given;
   std::string preset;  // empty when not said

@@ -4,8 +4,9 @@ add_library(tres_mjcf_robot STATIC
   description.cpp
   file_platform.cpp
   physics.cpp
+  render.cpp
 )
 target_include_directories(tres_mjcf_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tres_mjcf_robot
   PUBLIC tres_platform tres_adaptation tres_core fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE mujoco::mujoco)
+  PRIVATE tres_render mujoco::mujoco)

@@ -45,9 +45,9 @@ const char* what_names(DamageType type) {
 void check_item(const DamageItem& item, const DamageTargets& targets, const std::string& label) {
   const std::vector<std::string>& names = allowed(targets, item.type);
   if (std::find(names.begin(), names.end(), item.name) == names.end())
-    throw InputError(fmt::format("damage '{}': '{}' cannot be damaged this way; the {} are: {}",
-                                 label, item.name, what_names(item.type),
-                                 names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+    throw InputError(fmt::format(
+        "damage '{}': '{}' cannot be damaged this way; the {} are: {}", label, item.name,
+        what_names(item.type), names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
   if (item.type == DamageType::shorten && !(item.factor >= kMinShortenFactor && item.factor < 1))
     throw InputError(fmt::format("damage '{}': factor {} is not allowed; {} <= FACTOR < 1", label,
                                  item.factor, kMinShortenFactor));
@@ -138,8 +138,8 @@ Damage damage_from_json(const json& j, const DamageTargets& targets) {
                                      [&](const TypeName& t) { return type == t.text; });
     if (found == std::end(kTypes))
       throw InputError(fmt::format(
-          "the damage: items[{}].type '{}' is not a damage; use lose, shorten, unpower or block",
-          i, type));
+          "the damage: items[{}].type '{}' is not a damage; use lose, shorten, unpower or block", i,
+          type));
     DamageItem item{found->type, r.get<std::string>(found->field), 1.0};
     if (item.type == DamageType::shorten) item.factor = r.get<double>("factor");
     check_item(item, targets, node.dump());

@@ -30,7 +30,9 @@ std::string read_bytes(const fs::path& path, const std::string& what) {
 class Reader {
  public:
   Reader(const json& root, std::string what, std::string prefix = "")
-      : root_(root), fields_(root_, what, prefix), what_(std::move(what)),
+      : root_(root),
+        fields_(root_, what, prefix),
+        what_(std::move(what)),
         prefix_(std::move(prefix)) {}
 
   template <class T>
@@ -115,9 +117,10 @@ ServoSpec read_servo(const Reader& r) {
     return s;
   }
   if (type != "velocity")
-    r.refuse("servo.type", type,
-             "\"velocity\" (the paper's loop: position_gain, max_speed, max_torque, "
-             "velocity_gain, blocked_torque) or \"actuators\" (the model's own position actuators)");
+    r.refuse(
+        "servo.type", type,
+        "\"velocity\" (the paper's loop: position_gain, max_speed, max_torque, "
+        "velocity_gain, blocked_torque) or \"actuators\" (the model's own position actuators)");
   s.position_gain = r.positive("servo.position_gain");
   s.max_speed = r.positive("servo.max_speed");
   s.max_torque = r.positive("servo.max_torque");

@@ -26,9 +26,9 @@ struct Oscillator {
 };
 
 struct ControllerSpec {
-  int levels = 5;             // each parameter is one of `levels` evenly spaced values in [0, 1]
-  double period = 1.0;        // of the oscillators [s]
-  double control_step = 0.03; // targets are sent this often [s]
+  int levels = 5;              // each parameter is one of `levels` evenly spaced values in [0, 1]
+  double period = 1.0;         // of the oscillators [s]
+  double control_step = 0.03;  // targets are sent this often [s]
   std::vector<Oscillator> oscillators;
 };
 
@@ -78,8 +78,8 @@ struct Description {
   std::filesystem::path model;  // the MJCF, absolute
   std::string name, title;
   std::string root_body, floor_geom;
-  int forward_axis = 0;       // 0 x, 1 y: the world axis (and the root body's at rest)
-  double forward_sign = 1;    // +1 or -1
+  int forward_axis = 0;           // 0 x, 1 y: the world axis (and the root body's at rest)
+  double forward_sign = 1;        // +1 or -1
   std::vector<std::string> feet;  // geoms whose floor contacts make the descriptor
   ControllerSpec controller;
   ServoSpec servo;

@@ -11,6 +11,7 @@
 #include "core/rng.hpp"
 #include "mjcf_robot/damage.hpp"
 #include "mjcf_robot/physics.hpp"
+#include "mjcf_robot/render.hpp"
 
 namespace tres::mjcf_robot {
 namespace {
@@ -137,9 +138,8 @@ class FileRobot final : public adaptation::Robot {
   }
   void check(std::span<const double> parameters) const {
     if (parameters.size() != robot_->parameter_count())
-      throw core::InputError(fmt::format("a {} controller has {} parameters, not {}",
-                                         robot_->name, robot_->parameter_count(),
-                                         parameters.size()));
+      throw core::InputError(fmt::format("a {} controller has {} parameters, not {}", robot_->name,
+                                         robot_->parameter_count(), parameters.size()));
   }
 
  private:
@@ -148,7 +148,7 @@ class FileRobot final : public adaptation::Robot {
   Machine machine_;
 };
 
-class Platform final : public FilePlatform {
+class Platform final : public FilePlatform, public platform::Renderer {
  public:
   explicit Platform(Description robot)
       : robot_(std::move(robot)),
@@ -181,9 +181,9 @@ class Platform final : public FilePlatform {
                                          parameter_count(), parameters.size()));
     for (std::size_t i = 0; i < parameters.size(); ++i)
       if (!std::isfinite(parameters[i]) || parameters[i] < 0 || parameters[i] > 1)
-        throw core::InputError(fmt::format(
-            "controller parameter {} is {}; every parameter must be a number in [0, 1]", i,
-            parameters[i]));
+        throw core::InputError(
+            fmt::format("controller parameter {} is {}; every parameter must be a number in [0, 1]",
+                        i, parameters[i]));
   }
   std::string controller_text(std::span<const double> parameters) const override {
     check_controller(parameters);
@@ -218,8 +218,8 @@ class Platform final : public FilePlatform {
       return std::make_unique<FileSelfModel>(robot_,
                                              self_model_machine(robot_, *model_, timestep, gain));
     RobotPhysics exact{timestep, gain, 1.0, 0.0, 0};
-    return std::make_unique<FileSelfModel>(
-        robot_, damaged_machine(robot_, *model_, of(*damage), exact));
+    return std::make_unique<FileSelfModel>(robot_,
+                                           damaged_machine(robot_, *model_, of(*damage), exact));
   }
   std::string descriptor_text() const override {
     return fmt::format("foot contacts, {} x {}", robot_.feet.size(), robot_.control_steps());
@@ -257,9 +257,9 @@ class Platform final : public FilePlatform {
     const Machine machine = damaged_machine(robot_, *model_, parts.damage, parts.physics);
     const Outcome outcome = run_trial(machine, robot_, parameters);
     platform::TrueTrial truth;
-    truth.estimate = read_sensors(outcome, parts.sensors, 0,
-                                  core::derive_seed(parts.sensor_seed, trial_id))
-                         .performance;
+    truth.estimate =
+        read_sensors(outcome, parts.sensors, 0, core::derive_seed(parts.sensor_seed, trial_id))
+            .performance;
     if (const auto* trial = std::get_if<Trial>(&outcome)) {
       truth.displacement = trial->displacement;
       for (const Pose& p : trial->trajectory) truth.trajectory.push_back({p.x, p.y, p.yaw});
@@ -298,6 +298,16 @@ class Platform final : public FilePlatform {
         {"physics", physics_json(read_physics(r, "physics."))}};
     return spec;
   }
+  const platform::Renderer* renderer() const override { return this; }
+  std::vector<std::filesystem::path> render_comparison(
+      const std::filesystem::path& directory, const platform::RobotSpec& spec,
+      std::span<const double> chosen) const override {
+    check_controller(chosen);
+    const RobotParts parts = parts_of(spec);
+    return mjcf_robot::render_comparison(
+        directory, robot_, damaged_machine(robot_, *model_, parts.damage, parts.physics), chosen,
+        robot_.reference_controller);
+  }
   std::string simulated_robot_name() const override {
     return fmt::format("tres simulated {} (MuJoCo, reality gap of its description)", name());
   }
@@ -305,8 +315,8 @@ class Platform final : public FilePlatform {
  private:
   // The algorithms a campaign runs on a described robot's cases: all but self-modeling, which
   // needs one-leg actions a description does not give.
-  inline static const std::vector<std::string> kCaseAlgorithms = {
-      "t-resilience", "local-search", "policy-gradient", "reference"};
+  inline static const std::vector<std::string> kCaseAlgorithms = {"t-resilience", "local-search",
+                                                                  "policy-gradient", "reference"};
 
   static platform::Damage platform_damage(const Damage& damage) {
     return {to_string(damage), to_json(damage)};

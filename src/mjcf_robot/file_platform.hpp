@@ -1,7 +1,8 @@
 #pragma once
 // A robot described by a file as a platform (src/platform): the MuJoCo self-model of the MJCF,
 // a simulated robot that is the damaged model in MuJoCo with the description's reality gap,
-// the oscillator controller, damage by name. No one-leg actions (self-modeling refuses it).
+// the oscillator controller, damage by name, rendering. No one-leg actions (self-modeling
+// refuses it).
 #include <filesystem>
 #include <memory>
 

@@ -1,9 +1,9 @@
 #include "mjcf_robot/physics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
-#include <cmath>
 #include <mutex>
 #include <numbers>
 
@@ -61,13 +61,13 @@ int actuator_of(const mjModel& m, int joint) {
 void check_servo(const Description& robot, const mjModel& m, const ServoJoint& j,
                  const std::string& field) {
   if (j.actuator < 0)
-    throw InputError(fmt::format(
-        "{}: field '{}': joint '{}' has no servo: the model has no actuator on it (add "
-        "<motor joint=\"{}\"/> for the velocity servo, <position joint=\"{}\"/> for "
-        "\"actuators\")",
-        robot.file.string(), field, j.name, j.name, j.name));
-  const bool motor =
-      m.actuator_gaintype[j.actuator] == mjGAIN_FIXED && m.actuator_biastype[j.actuator] == mjBIAS_NONE;
+    throw InputError(
+        fmt::format("{}: field '{}': joint '{}' has no servo: the model has no actuator on it (add "
+                    "<motor joint=\"{}\"/> for the velocity servo, <position joint=\"{}\"/> for "
+                    "\"actuators\")",
+                    robot.file.string(), field, j.name, j.name, j.name));
+  const bool motor = m.actuator_gaintype[j.actuator] == mjGAIN_FIXED &&
+                     m.actuator_biastype[j.actuator] == mjBIAS_NONE;
   if (robot.servo.kind == ServoKind::velocity && !motor)
     throw InputError(fmt::format(
         "{}: field '{}': joint '{}' has an actuator that is not a <motor>; the velocity servo "
@@ -148,7 +148,8 @@ void shorten(mjModel& m, int g, double factor) {
   m.geom_size[3 * g + 1] = factor * h;
   m.geom_rbound[g] -= (1 - factor) * h;
   m.body_mass[b] *= factor;
-  const RodInertia rod = rod_inertia(m.geom_type[g], m.geom_size[3 * g], factor * h, m.body_mass[b]);
+  const RodInertia rod =
+      rod_inertia(m.geom_type[g], m.geom_size[3 * g], factor * h, m.body_mass[b]);
   for (int k = 0; k < 3; ++k) m.body_ipos[3 * b + k] = c[k];
   for (int k = 0; k < 3; ++k) m.body_inertia[3 * b + k] = rod.inertia[k];
   mju_mulQuat(m.body_iquat + 4 * b, m.geom_quat + 4 * g, rod.iquat);
@@ -191,7 +192,8 @@ struct BodyState {
 // One trial's simulation state and its readings (the hexapod's MujocoPhysics, generalized).
 class Simulation {
  public:
-  Simulation(const Machine& machine) : m_(machine.model.get()), d_(mj_makeData(m_)), machine_(machine) {
+  Simulation(const Machine& machine)
+      : m_(machine.model.get()), d_(mj_makeData(m_)), machine_(machine) {
     if (!d_) throw std::runtime_error("MuJoCo: cannot allocate simulation data");
     foot_contact_.assign(machine.layout.feet.size(), 0);
     mj_forward(m_, d_);
@@ -225,7 +227,9 @@ class Simulation {
     const int b = machine_.layout.root_body;
     const mjtNum* p = d_->xpos + 3 * b;
     const mjtNum* v = d_->qvel + machine_.layout.root_dof;  // free joint: linear velocity first
-    return {{p[0], p[1], p[2]}, d_->xmat[9 * b + 8], std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])};
+    return {{p[0], p[1], p[2]},
+            d_->xmat[9 * b + 8],
+            std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])};
   }
   // The body's forward axis's heading in the (forward, left) frame of the world.
   double yaw(const Description& robot) const {
@@ -235,6 +239,7 @@ class Simulation {
     const double fx = s * r[a], fy = s * r[3 + a];  // the body's forward axis in the world
     return a == 0 ? std::atan2(s * fy, s * fx) : std::atan2(-s * fx, s * fy);
   }
+  std::vector<double> qpos() const { return {d_->qpos, d_->qpos + m_->nq}; }
   const std::vector<std::uint8_t>& feet() const { return foot_contact_; }
   bool body_touches_floor() const { return body_contact_; }
   double timestep() const { return m_->opt.timestep; }
@@ -296,7 +301,8 @@ Layout Layout::of(const Description& robot, const mjModel_& model) {
     }
   };
   Layout l;
-  l.root_body = in_file([&] { return find_id(m, mjOBJ_BODY, robot.root_body, "root_body", "body", m.nbody); });
+  l.root_body = in_file(
+      [&] { return find_id(m, mjOBJ_BODY, robot.root_body, "root_body", "body", m.nbody); });
   const int free = m.body_jntadr[l.root_body];
   if (m.body_jntnum[l.root_body] < 1 || m.jnt_type[free] != mjJNT_FREE)
     throw InputError(fmt::format(
@@ -305,13 +311,16 @@ Layout Layout::of(const Description& robot, const mjModel_& model) {
         file, robot.root_body));
   l.root_qpos = m.jnt_qposadr[free];
   l.root_dof = m.jnt_dofadr[free];
-  l.floor_geom = in_file([&] { return find_id(m, mjOBJ_GEOM, robot.floor_geom, "floor_geom", "geom", m.ngeom); });
+  l.floor_geom = in_file(
+      [&] { return find_id(m, mjOBJ_GEOM, robot.floor_geom, "floor_geom", "geom", m.ngeom); });
   for (std::size_t f = 0; f < robot.feet.size(); ++f) {
     const std::string field = fmt::format("feet[{}]", f);
-    const int g = in_file([&] { return find_id(m, mjOBJ_GEOM, robot.feet[f], field, "geom", m.ngeom); });
+    const int g =
+        in_file([&] { return find_id(m, mjOBJ_GEOM, robot.feet[f], field, "geom", m.ngeom); });
     if (!in_subtree(m, m.geom_bodyid[g], l.root_body))
-      throw InputError(fmt::format("robot description '{}': field '{}': geom '{}' is not on the robot",
-                                   file, field, robot.feet[f]));
+      throw InputError(
+          fmt::format("robot description '{}': field '{}': geom '{}' is not on the robot", file,
+                      field, robot.feet[f]));
     l.feet.push_back(g);
   }
   for (std::size_t o = 0; o < robot.controller.oscillators.size(); ++o) {
@@ -320,10 +329,12 @@ Layout Layout::of(const Description& robot, const mjModel_& model) {
     for (std::size_t k = 0; k < osc.drives.size(); ++k) {
       const Drive& d = osc.drives[k];
       const std::string field = fmt::format("controller.oscillators[{}].drives[{}].joint", o, k);
-      const int j = in_file([&] { return find_id(m, mjOBJ_JOINT, d.joint, field, "joint", m.njnt); });
+      const int j =
+          in_file([&] { return find_id(m, mjOBJ_JOINT, d.joint, field, "joint", m.njnt); });
       if (m.jnt_type[j] != mjJNT_HINGE && m.jnt_type[j] != mjJNT_SLIDE)
-        throw InputError(fmt::format("robot description '{}': field '{}': joint '{}' is not a hinge or slide joint",
-                                     file, field, d.joint));
+        throw InputError(fmt::format(
+            "robot description '{}': field '{}': joint '{}' is not a hinge or slide joint", file,
+            field, d.joint));
       const auto found = std::find_if(l.joints.begin(), l.joints.end(),
                                       [&](const ServoJoint& s) { return s.name == d.joint; });
       std::size_t index = found - l.joints.begin();
@@ -391,7 +402,8 @@ Machine damaged_machine(const Description& robot, const mjModel_& model, const D
         c = item.type == DamageType::unpower ? JointCondition::unpowered : JointCondition::blocked;
       if (item.type == DamageType::unpower && robot.servo.kind == ServoKind::actuators)
         for (int k = 0; k < 3; ++k)  // a position actuator with no gain gives no force
-          m.actuator_gainprm[mjNGAIN * j->actuator + k] = m.actuator_biasprm[mjNBIAS * j->actuator + k] = 0;
+          m.actuator_gainprm[mjNGAIN * j->actuator + k] =
+              m.actuator_biasprm[mjNBIAS * j->actuator + k] = 0;
     }
   }
   apply_physics(m, physics);
@@ -410,7 +422,7 @@ std::vector<double> joint_targets(const Description& robot, const Layout& layout
 }
 
 Outcome run_trial(const Machine& machine, const Description& robot,
-                  std::span<const double> parameters) {
+                  std::span<const double> parameters, std::optional<double> frame_rate) {
   Simulation sim(machine);
   const Layout& l = machine.layout;
   const ServoSpec& servo = robot.servo;
@@ -422,23 +434,29 @@ Outcome run_trial(const Machine& machine, const Description& robot,
     for (std::size_t i = 0; i < l.joints.size(); ++i) {
       const ServoJoint& j = l.joints[i];
       const JointCondition c = trial_started ? machine.conditions[i]
-                               : machine.conditions[i] == JointCondition::lost ? JointCondition::lost
-                                                                               : JointCondition::working;
+                               : machine.conditions[i] == JointCondition::lost
+                                   ? JointCondition::lost
+                                   : JointCondition::working;
       if (c == JointCondition::lost) {
         sim.idle(j);
       } else if (servo.kind == ServoKind::actuators) {
-        if (c == JointCondition::working) sim.target(j, targets[i]);
-        else sim.target(j, c == JointCondition::blocked ? hold[i] : 0.0);
+        if (c == JointCondition::working)
+          sim.target(j, targets[i]);
+        else
+          sim.target(j, c == JointCondition::blocked ? hold[i] : 0.0);
       } else if (c == JointCondition::working) {
         const double q = sim.angle(j);
-        sim.torque(j, std::clamp(servo.position_gain * (targets[i] - q), -servo.max_speed, servo.max_speed),
-                   servo.max_torque);
+        sim.torque(
+            j,
+            std::clamp(servo.position_gain * (targets[i] - q), -servo.max_speed, servo.max_speed),
+            servo.max_torque);
       } else if (c == JointCondition::unpowered) {
         sim.torque(j, 0.0, 0.0);
       } else {
         const double q = sim.angle(j);
-        sim.torque(j, std::clamp(servo.position_gain * (hold[i] - q), -servo.max_speed, servo.max_speed),
-                   servo.blocked_torque);
+        sim.torque(
+            j, std::clamp(servo.position_gain * (hold[i] - q), -servo.max_speed, servo.max_speed),
+            servo.blocked_torque);
       }
     }
   };
@@ -446,7 +464,8 @@ Outcome run_trial(const Machine& machine, const Description& robot,
     if (const char* alarm = sim.failure()) return alarm;
     const BodyState b = sim.body();
     if (!std::isfinite(b.p[0] + b.p[1] + b.p[2] + b.up_z + b.speed)) return "non-finite body state";
-    if (std::abs(b.p[0]) > 50 || std::abs(b.p[1]) > 50 || b.p[2] > 10 || b.p[2] < -1 || b.speed > 30)
+    if (std::abs(b.p[0]) > 50 || std::abs(b.p[1]) > 50 || b.p[2] > 10 || b.p[2] < -1 ||
+        b.speed > 30)
       return "body thrown off";
     return nullptr;
   };
@@ -466,6 +485,15 @@ Outcome run_trial(const Machine& machine, const Description& robot,
   r.contacts.assign(l.feet.size(), std::vector<std::uint8_t>(steps, 0));
   const int a = robot.forward_axis, side = 1 - a;
   const double s = robot.forward_sign, side_sign = a == 0 ? s : -s;  // left = up x forward
+  const int frames =
+      frame_rate ? static_cast<int>(std::floor(robot.trial.duration * *frame_rate + 1e-9)) + 1 : 0;
+  auto record = [&](int physics_steps) {
+    const double t = physics_steps * sim.timestep();
+    while (static_cast<int>(r.frames.size()) < frames &&
+           t >= static_cast<double>(r.frames.size()) / *frame_rate - sim.timestep() / 2)
+      r.frames.push_back(sim.qpos());
+  };
+  record(0);
   for (int step = 0; step < steps; ++step) {
     const std::vector<double> targets = joint_targets(robot, l, parameters, step * control_step);
     for (int k = 0; k < substeps; ++k) {
@@ -473,10 +501,12 @@ Outcome run_trial(const Machine& machine, const Description& robot,
       sim.step();
       r.max_tilt = std::max(r.max_tilt, std::acos(std::clamp(sim.body().up_z, -1.0, 1.0)));
       r.body_touched_ground = r.body_touched_ground || sim.body_touches_floor();
+      record(step * substeps + k + 1);
     }
     if (const char* why = diverged()) return Divergence{(step + 1) * control_step, why};
     const BodyState b = sim.body();
-    r.trajectory.push_back({s * (b.p[a] - start.p[a]), side_sign * (b.p[side] - start.p[side]), sim.yaw(robot)});
+    r.trajectory.push_back(
+        {s * (b.p[a] - start.p[a]), side_sign * (b.p[side] - start.p[side]), sim.yaw(robot)});
     for (std::size_t f = 0; f < l.feet.size(); ++f) r.contacts[f][step] = sim.feet()[f];
   }
   r.displacement = r.trajectory.back().x;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <variant>
@@ -41,8 +42,8 @@ struct ServoJoint {
 // naming the field and the names the model has).
 struct Layout {
   int root_body = -1, root_qpos = -1, root_dof = -1, floor_geom = -1;
-  std::vector<int> feet;            // geoms
-  std::vector<ServoJoint> joints;   // every driven joint, once, in the order first driven
+  std::vector<int> feet;           // geoms
+  std::vector<ServoJoint> joints;  // every driven joint, once, in the order first driven
   // drives[o]: (index into `joints`, sign * scale) of oscillator o's joints.
   std::vector<std::vector<std::pair<std::size_t, double>>> drives;
   static Layout of(const Description& robot, const mjModel_& model);
@@ -87,6 +88,9 @@ struct Trial {
   double max_tilt = 0;                              // [rad]
   bool body_touched_ground = false;                 // a geom of the root body met the floor
   bool tipped_over = false;                         // max_tilt beyond pi / 3
+  // The generalized coordinates at run_trial's frame rate from the trial's start, for drawing;
+  // empty unless asked for.
+  std::vector<std::vector<double>> frames;
   bool fell() const { return body_touched_ground || tipped_over; }
 };
 
@@ -98,9 +102,11 @@ struct Divergence {
 using Outcome = std::variant<Trial, Divergence>;
 
 // One trial from rest: settle, then the oscillators for the trial's duration. Thread-safe for
-// a shared machine: each call has its own simulation state.
+// a shared machine: each call has its own simulation state. With `frame_rate`, Trial::frames
+// holds the pose at the physics step nearest to each frame.
 Outcome run_trial(const Machine& machine, const Description& robot,
-                  std::span<const double> parameters);
+                  std::span<const double> parameters,
+                  std::optional<double> frame_rate = std::nullopt);
 
 // The joint targets at time t (one per Layout::joints).
 std::vector<double> joint_targets(const Description& robot, const Layout& layout,

@@ -40,7 +40,7 @@ Choice reopen(const std::string& name, const std::optional<DescriptionFile>& fil
 
 // The built-in platform `name`; core::InputError listing the known names when there is none.
 const platform::Platform& find(const std::string& name);
-std::string names();  // "hexapod | quadruped | ... | FILE.json"
+std::string names();                                  // "hexapod | quadruped | ... | FILE.json"
 const std::vector<const platform::Platform*>& all();  // the built-in ones
 // The named case `name` of any built-in platform, for readers of results; nullptr when none
 // has it.

@@ -14,9 +14,9 @@
 #include "harness/platform_tools.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/platform/rollout_json.hpp"
 #include "hexapod/simulated_robot.hpp"
-#include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/tools/commands.hpp"
 
 namespace tres::hexapod::tools {

@@ -6,8 +6,10 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "harness/platform_tools.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/platform/render_trial.hpp"
 #include "hexapod/tools/commands.hpp"
 #include "render/ffmpeg.hpp"
@@ -24,6 +26,7 @@ struct RenderOptions {
   std::string on = "self-model";
   std::string out;
   render::VideoSettings video;
+  std::string platform = kPlatformName;
 };
 
 // The controller as the user named it, short enough for a panel's title.
@@ -33,6 +36,9 @@ std::string controller_title(const std::string& given) {
 }
 
 void run_render(const RenderOptions& o) {
+  if (o.platform != kPlatformName)
+    return harness::render_on_platform(
+        {o.platform, o.controller, o.damage, "robot", 1, false, false}, o.out);
   const Controller controller = load_controller(o.controller);
   const Damage damage = parse_damage(o.damage);
   const Engine engine = o.on == "robot" ? Engine::robot : Engine::self_model;
@@ -82,6 +88,12 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--fps", o->video.fps, "Frames per second of trial time")->capture_default_str();
   cmd->add_option("--strip-frames", o->video.strip_frames, "Frames in a PNG strip")
+      ->capture_default_str();
+  cmd->add_option("--platform", o->platform,
+                  "Another platform (a robot description: FILE.json or a shipped name): the "
+                  "controller next to the reference controller on its damaged simulated robot, "
+                  "render.mp4 and render.png in the directory --out; the other options are the "
+                  "hexapod's")
       ->capture_default_str();
   cmd->callback([o] { run_render(*o); });
 }
