@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # The quadruped (robots/quadruped): T-Resilience (quick and paper presets) against the
-# reference gait and local search on three of its damage cases, several seeds, ground truth;
+# reference gait and local search on three of its damage cases, several seeds, ground truth
+# (not lost-leg by default: with a leg lost, the robot's tracker loses almost every trial, 0 of
+# 25 random controllers measured, docs/bring-your-own-robot.md, and T-Resilience learns from
+# none);
 # then a summary table. Interrupted runs are resumed, finished ones kept, so the script can be
 # run again until it completes (issue 19, "What it must show").
 #   usage: scripts/quality-quadruped.sh [SEEDS] [OUT] [CASES]
@@ -8,7 +11,7 @@
 set -euo pipefail
 seeds=${1:-"1 2 3 4 5"}
 out=${2:-runs/quality-quadruped}
-cases=${3:-"lost-leg short-shin unpowered-knee"}
+cases=${3:-"short-shin unpowered-knee blocked-hip"}
 tres=${TRES:-build/tres}
 mkdir -p "$out"
 run() {  # DIR, then the options of a new run

@@ -1,9 +1,10 @@
 <mujoco model="quadruped">
   <!-- A small research quadruped of our own design for tres (docs/bring-your-own-robot.md):
-       a 0.30 x 0.16 x 0.05 m body, four legs of three joints (hip roll, hip pitch, knee),
-       10 cm thigh and shin, 1.5 kg in all. At rest (every angle 0) the knees point forward
-       and each foot is under its hip. Motors take torque: tres closes the servo's velocity
-       loop around them every step (quadruped.json, "servo"). -->
+       a 0.30 x 0.16 x 0.05 m body, four legs of three joints (hip roll, hip pitch, knee) with
+       their hips 3 cm outside the body's sides (a wide stance), 10 cm thigh and shin, 1.6 kg
+       in all. At rest (every angle 0) the knees point forward and each foot is under its hip.
+       Motors take torque: tres closes the servo's velocity loop around them every step
+       (quadruped.json, "servo"). -->
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="0.005" integrator="Euler" cone="pyramidal"/>
   <size nstack="100000"/>
@@ -18,7 +19,7 @@
     <body name="torso" pos="0 0 0.2">
       <freejoint name="root"/>
       <geom name="torso" type="box" size="0.15 0.08 0.025" mass="0.9" rgba="0.3 0.3 0.35 1"/>
-      <body name="fr_hip" pos="0.13 -0.08 0">
+      <body name="fr_hip" pos="0.13 -0.11 0">
         <joint name="fr_hip_roll" axis="1 0 0" range="-0.5 0.5"/>
         <geom name="fr_hip" type="sphere" size="0.018" mass="0.04"/>
         <body name="fr_thigh">
@@ -30,7 +31,7 @@
           </body>
         </body>
       </body>
-      <body name="fl_hip" pos="0.13 0.08 0">
+      <body name="fl_hip" pos="0.13 0.11 0">
         <joint name="fl_hip_roll" axis="1 0 0" range="-0.5 0.5"/>
         <geom name="fl_hip" type="sphere" size="0.018" mass="0.04"/>
         <body name="fl_thigh">
@@ -42,7 +43,7 @@
           </body>
         </body>
       </body>
-      <body name="rr_hip" pos="-0.13 -0.08 0">
+      <body name="rr_hip" pos="-0.13 -0.11 0">
         <joint name="rr_hip_roll" axis="1 0 0" range="-0.5 0.5"/>
         <geom name="rr_hip" type="sphere" size="0.018" mass="0.04"/>
         <body name="rr_thigh">
@@ -54,7 +55,7 @@
           </body>
         </body>
       </body>
-      <body name="rl_hip" pos="-0.13 0.08 0">
+      <body name="rl_hip" pos="-0.13 0.11 0">
         <joint name="rl_hip_roll" axis="1 0 0" range="-0.5 0.5"/>
         <geom name="rl_hip" type="sphere" size="0.018" mass="0.04"/>
         <body name="rl_thigh">

@@ -64,7 +64,9 @@ struct Machine {
 // The undamaged self-model at `timestep` and `velocity_gain`.
 Machine self_model_machine(const Description& robot, const mjModel_& model, double timestep,
                            double velocity_gain);
-// The robot's physics (RealityGap, reality_gap.hpp's fields as a run records them).
+// The robot's physics: the description's RealityGap as a run records it (config.json's
+// "robot.physics"); the self-model of a damaged robot is the same with the model's own step
+// and servo, friction 1 and no mass spread.
 struct RobotPhysics {
   double timestep = 0, servo_velocity_gain = 0, friction_scale = 1, mass_spread = 0;
   std::uint64_t mass_seed = 1;
@@ -72,8 +74,8 @@ struct RobotPhysics {
 RobotPhysics robot_physics(const RealityGap& gap);
 // `damage` applied to a copy of `model`: lose takes the subtree's mass and inertia to 0
 // (armature keeps its joints' inertia positive) and its geoms out of every contact; shorten
-// moves the far end of the geom and scales its body's mass and inertia as a cylinder's;
-// unpower and block are joint conditions. Then `physics`.
+// moves the far end of the geom in and gives its body the mass properties MuJoCo computes for
+// the shorter geom; unpower and block are joint conditions. Then `physics`.
 Machine damaged_machine(const Description& robot, const mjModel_& model, const Damage& damage,
                         const RobotPhysics& physics);
 
