@@ -23,9 +23,12 @@ void robot_trial(benchmark::State& state, const char* name) {
   const platform::RobotSpec spec{p->parse_damage("none"), 1, p->robot_settings()};
   const auto robot = p->simulated_robot(spec);
   std::uint64_t seed = 0;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(robot.robot->trial(
-        harness::random_parameters(p->parameter_count(), p->levels(), seed), seed++));
+  for (auto _ : state) {
+    const adaptation::Parameters parameters =
+        harness::random_parameters(p->parameter_count(), p->levels(), seed);
+    benchmark::DoNotOptimize(robot.robot->trial(parameters, seed));
+    ++seed;
+  }
   state.SetItemsProcessed(state.iterations());
 }
 

@@ -183,9 +183,12 @@ TEST(MjcfRobot, HexapodDescriptionGivesTheBuiltInSelfModelBitForBit) {
          "with `build/tres model --out robots/hexapod-mjcf/hexapod.xml`";
   const platform::Platform& built_in = hexapod::hexapod_platform();
   const platforms::Choice file = platforms::choose("hexapod-mjcf");
-  // The built-in's settings, whatever they are, drive both.
+  // The built-in's settings, whatever they are, drive both. The file platform records the
+  // time step and the servo gain, the MJCF's own; the rest (the armature) is in the MJCF,
+  // checked above to be what the built-in writes with its defaults.
   const json settings = built_in.self_model_settings();
-  EXPECT_EQ(json(file->self_model_settings()), settings);
+  const json recorded = file->self_model_settings();
+  for (const auto& [field, value] : recorded.items()) EXPECT_EQ(value, settings.at(field)) << field;
   const auto a = built_in.self_model(settings);
   const auto b = file->self_model(settings);
   std::vector<adaptation::Parameters> controllers = {built_in.reference_controller()};
