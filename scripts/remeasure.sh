@@ -43,7 +43,8 @@ part() {
     local preset=${1#quality-}
     start "$1" "$results/$1"
     mkdir -p "$results/$1"
-    scripts/quality.sh "$preset" "1 2 3 4 5" "$results/$1" >"$results/$1/summary.txt"
+    scripts/quality.sh "$preset" "1 2 3 4 5" "$results/$1" >&2  # progress, then the table
+    "$tres" summarize "$results/$1"/*/ >"$results/$1/summary.txt"
     ;;
   campaign-quick-B)
     start "$1" "$results/$1"
