@@ -9,6 +9,7 @@ packages=(
   libode-dev         # simulated robot physics
   libsvm-dev         # transferability regression
   libtbb-dev         # threads
+  libeigen3-dev      # linear algebra of the Gaussian-process regressor (src/regression)
   libopenmpi-dev openmpi-bin   # cluster campaigns
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
