@@ -36,6 +36,8 @@ add_subdirectory(src/adaptation)
 add_subdirectory(src/resilience)
 add_subdirectory(src/self_modeling)
 add_subdirectory(src/baselines)
+# Intelligent Trial and Error (Cully et al. 2015): a behaviour map, then M-BOA on the robot.
+add_subdirectory(src/ite)
 # The robot protocol: a remote robot and the server loop (docs/robot-protocol.md).
 add_subdirectory(src/protocol)
 # What the program needs of a kind of robot.
@@ -55,7 +57,7 @@ add_subdirectory(src/cli)
 
 # What tests and benchmarks link against.
 set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adaptation
-  tres_resilience tres_baselines tres_self_modeling tres_protocol tres_hexapod tres_render
+  tres_resilience tres_baselines tres_ite tres_self_modeling tres_protocol tres_hexapod tres_render
   tres_hexapod_platform tres_platforms tres_harness tres_experiments tres_report tres_hexapod_tools tres_cli)
 
 enable_testing()

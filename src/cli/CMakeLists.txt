@@ -3,6 +3,7 @@ add_library(tres_cli STATIC
   adapt_command.cpp
   campaign_command.cpp
   experiment_command.cpp
+  ite_map_command.cpp
   predefined_command.cpp
   report_command.cpp
   robot_server_command.cpp

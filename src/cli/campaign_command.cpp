@@ -28,8 +28,9 @@ void add_campaign_command(CLI::App& app) {
       "--cases", [o](const std::string& cases) { o->cases = cases; },
       "The platform's named damage cases: a range (A-G), a list (B,C,F) or one [all]");
   cmd->add_option("--algorithms", o->algorithms,
-                  fmt::format("all, or a comma-separated list of: {}. Each runs on the cases "
-                              "the platform's design runs it on (the hexapod's: the paper's)",
+                  fmt::format("all (the paper's six), or a comma-separated list of: {}. Each "
+                              "runs on the cases the platform's design runs it on (the "
+                              "hexapod's: the paper's); those after the paper on every case",
                               fmt::join(kCampaignAlgorithms, ", ")))
       ->capture_default_str();
   cmd->add_option("--replicates", o->replicates, "Runs per (case, algorithm, variant)")

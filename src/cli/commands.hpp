@@ -7,6 +7,7 @@ namespace tres::cli {
 void add_adapt_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
+void add_ite_map_command(CLI::App& app);
 void add_robot_server_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_predefined_command(CLI::App& app);

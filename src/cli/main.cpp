@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   tres::cli::add_robot_server_command(app);
   tres::cli::add_report_command(app);
   tres::cli::add_predefined_command(app);
+  tres::cli::add_ite_map_command(app);
   tres::cli::add_summarize_command(app);
   tres::hexapod::tools::add_commands(app);  // the hexapod's own: eval, model, render, ...
   try {

@@ -25,9 +25,12 @@ using harness::clock_text;
 using harness::write_atomically;
 using nlohmann::ordered_json;
 
-// The order is part of how seeds are derived: append, never reorder.
+// The order is part of how seeds are derived: append, never reorder. The paper's algorithms
+// come first; "all" means them.
 const std::vector<std::string> kCampaignAlgorithms = {
-    "t-resilience", "local-search", "policy-gradient", "self-modeling", "reference", "predefined"};
+    "t-resilience", "local-search", "policy-gradient", "self-modeling", "reference", "predefined",
+    "ite"};
+constexpr std::size_t kPaperAlgorithms = 6;
 
 namespace {
 
@@ -81,7 +84,7 @@ std::vector<std::size_t> parse_cases(const std::string& text,
 std::vector<std::size_t> parse_algorithms(const std::string& text) {
   std::vector<std::size_t> chosen;
   if (text == "all") {
-    for (std::size_t a = 0; a < kCampaignAlgorithms.size(); ++a) chosen.push_back(a);
+    for (std::size_t a = 0; a < kPaperAlgorithms; ++a) chosen.push_back(a);
     return chosen;
   }
   for (std::size_t start = 0; start <= text.size();) {
@@ -147,9 +150,12 @@ void check_overrides(const CampaignOptions& o, const std::vector<CampaignRun>& r
       harness::check_algorithm_options(new_run_options(o, run), run.algorithm);
 }
 
-// Whether the case's design runs `algorithm` (every algorithm when it names none).
-bool runs_on(const platform::NamedCase& c, const std::string& algorithm) {
-  return c.campaign_algorithms.empty() ||
+// Whether the case's design runs algorithm `a` (every algorithm when it names none). The
+// paper's design does not know the algorithms after it: they run on every case they are named
+// for.
+bool runs_on(const platform::NamedCase& c, std::size_t a) {
+  const std::string& algorithm = kCampaignAlgorithms[a];
+  return a >= kPaperAlgorithms || c.campaign_algorithms.empty() ||
          std::find(c.campaign_algorithms.begin(), c.campaign_algorithms.end(), algorithm) !=
              c.campaign_algorithms.end();
 }
@@ -170,7 +176,7 @@ std::vector<CampaignRun> plan_campaign(const CampaignOptions& o) {
   for (std::size_t c : cases)
     for (std::size_t a : algorithms) {
       const std::string& algorithm = kCampaignAlgorithms[a];
-      if (!runs_on(named[c], algorithm)) continue;
+      if (!runs_on(named[c], a)) continue;
       const bool variants = harness::has_budget_variants(algorithm);
       for (std::size_t v = 0; v < (variants ? 2 : 1); ++v)
         for (int r = 1; r <= o.replicates; ++r) {

@@ -23,7 +23,9 @@ struct CampaignOptions {
   std::string platform = platforms::kDefaultPlatform;
   // The platform's named cases: a range ("A-G"), a list ("B,C,F") or one ("D"); none: all.
   std::optional<std::string> cases;
-  std::string algorithms = "all";  // "all" or names from kCampaignAlgorithms, comma-separated
+  // "all" (the paper's algorithms, the first six) or names from kCampaignAlgorithms,
+  // comma-separated
+  std::string algorithms = "all";
   int replicates = 5;
   std::string out;
   std::string preset = "paper";

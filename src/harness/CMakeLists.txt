@@ -3,6 +3,8 @@
 add_library(tres_harness STATIC
   adapt.cpp
   adapt_algorithms.cpp
+  ite_adapter.cpp
+  ite_map_file.cpp
   progress.cpp
   robots.cpp
   run_directory.cpp
@@ -11,7 +13,7 @@ add_library(tres_harness STATIC
 target_include_directories(tres_harness PUBLIC ${PROJECT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tres_harness PUBLIC tres_platforms tres_platform tres_resilience
-  tres_baselines tres_self_modeling tres_adaptation tres_protocol tres_regression tres_core
+  tres_ite tres_baselines tres_self_modeling tres_adaptation tres_protocol tres_regression tres_core
   fmt::fmt nlohmann_json::nlohmann_json TBB::tbb)
 # The committed predefined controllers of case G are the default of --algorithm predefined.
 set(TRES_PREDEFINED_FILE ${PROJECT_SOURCE_DIR}/data/predefined-G.json)

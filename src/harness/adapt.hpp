@@ -23,6 +23,7 @@
 #include "baselines/policy_gradient.hpp"
 #include "harness/robots.hpp"
 #include "harness/run_format.hpp"
+#include "ite/mboa.hpp"
 #include "platform/platform.hpp"
 #include "regression/linear_nu_svr.hpp"
 #include "resilience/t_resilience.hpp"
@@ -112,6 +113,9 @@ struct AdaptConfig {
   std::optional<std::string> robot_address;  // tcp://HOST:PORT; empty: the built-in robot
   std::string robot_session;                 // the run's key in the remote robot's record
   self_modeling::Params self_modeling;       // self-modeling
+  ite::MboaParams ite;                       // ite
+  std::string ite_map;                       // ite: the behaviour map file
+  std::string ite_map_fingerprint;           // ite: its bytes' hash (harness/ite_map_file.hpp)
 };
 
 // The sensor-noise seed of a run's simulated robot, derived from the run's seed: the built-in

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/field_reader.hpp"
 #include "core/parse.hpp"
+#include "harness/ite_adapter.hpp"
 #include "harness/predefined_controllers.hpp"
 #include "harness/progress.hpp"
 
@@ -737,6 +738,7 @@ const std::vector<Algorithm>& algorithms() {
                     "the controllers file (tres predefined learn) [data/predefined-G.json, built "
                     "in]",
                     true}}},
+      ite_algorithm(),
   };
   return table;
 }

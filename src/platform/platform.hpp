@@ -136,6 +136,9 @@ class Platform {
   virtual std::unique_ptr<adaptation::SelfModel> self_model(
       const nlohmann::json& settings, const std::optional<Damage>& damage = std::nullopt) const = 0;
   virtual std::string descriptor_text() const = 0;  // what the behaviour descriptor is
+  // How many feet, when the descriptor is a contact matrix stored foot by foot (a row of 0 or
+  // 1 per control step); empty when it is something else. IT&E's duty factors need it.
+  virtual std::optional<std::size_t> contact_feet() const { return std::nullopt; }
 
   // The simulated robot.
   virtual RobotSettings robot_settings() const = 0;  // the defaults

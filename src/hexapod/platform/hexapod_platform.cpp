@@ -218,6 +218,7 @@ class HexapodPlatform final : public platform::Platform,
         read_numbers(r, "", kSelfModelFields));
   }
   std::string descriptor_text() const override { return "foot contacts, 6 x 100"; }
+  std::optional<std::size_t> contact_feet() const override { return hexapod::kLegs; }
 
   platform::RobotSettings robot_settings() const override {
     return {SensorSpec{}.reset_time,
