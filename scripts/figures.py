@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Draws the figures of a `tres report` (Koos et al. 2013, Figs. 9-12, and the Pareto fronts).
+"""Draws the figures of a `tres report` (Koos et al. 2013, Figs. 9-12, the Pareto fronts,
+and the trials-to-quality curves of the algorithms after the paper).
 
 Usage: python3 plot.py FIGURES_DIR
 
@@ -246,12 +247,39 @@ def pareto_fronts(directory):
     save(fig, directory, "pareto_fronts")
 
 
+def trials_to_quality(directory):
+    panels = load(directory, "trials_to_quality")
+    if not panels:
+        return
+    fig, axes = panel_grid(len(panels), width=4.0, height=3.3)
+    colors = plt.get_cmap("tab10")
+    for ax, panel in zip(axes, panels):
+        for i, line in enumerate(panel["lines"]):
+            trials = list(range(1, len(line["median"]) + 1))
+            paper = line["label"] == "T-Resilience"
+            color = TRESILIENCE if paper else colors(i % 10)
+            label = "%s (%d runs)" % (line["label"], line["runs"])
+            ax.plot(trials, line["median"], "-", color=color, linewidth=1.8 if paper else 1.1,
+                    label=label)
+            ax.fill_between(trials, line["q1"], line["q3"], color=color, alpha=0.15,
+                            linewidth=0)
+        ax.set_title(panel["title"])
+        ax.set_xlabel("Robot trials used")
+        ax.set_ylabel("Ground-truth distance of the best measured (m)")
+        ax.set_xlim(1, len(panel["lines"][0]["median"]))
+        ax.legend(loc="lower right", frameon=False, fontsize=6)
+    fig.suptitle("Ground truth of the best measured controller against robot trials "
+                 "(median; band: quartiles)", y=1.0)
+    fig.tight_layout()
+    save(fig, directory, "trials_to_quality")
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: python3 plot.py FIGURES_DIR")
     directory = sys.argv[1]
     for draw in (fig9_trajectories, fig10_distances, fig11_predefined, fig12_time,
-                 pareto_fronts):
+                 pareto_fronts, trials_to_quality):
         draw(directory)
 
 

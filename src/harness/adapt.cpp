@@ -267,6 +267,7 @@ AdaptConfig read_run_directory(const fs::path& dir) {
 struct GroundTruth {
   bool known = false;  // false for a robot the harness cannot simulate
   platform::TrueTrial chosen, reference;
+  std::optional<std::vector<BestSoFar>> best_so_far;
 };
 
 // ground_truth.json's content (the report's Fig. 9), after the run.
@@ -314,6 +315,29 @@ void score_candidates(const platform::Platform& platform,
   });
 }
 
+// Every algorithm: the ground truth of each controller that became the best measured, trial
+// by trial, from the journal (the algorithm has finished and never sees these). Each runs again
+// on a fresh robot with its own trial id, exactly as its trial did.
+std::optional<std::vector<BestSoFar>> score_best_so_far(
+    const platform::Platform& platform, const std::optional<platform::RobotSpec>& robot,
+    const std::vector<adaptation::JournalEntry>& trials) {
+  if (!robot) return std::nullopt;
+  std::vector<BestSoFar> records;
+  std::vector<const adaptation::Parameters*> controllers;
+  for (const adaptation::JournalEntry& t : trials) {
+    const std::optional<double>& measured = t.measurement.performance;
+    if (!measured || (!records.empty() && *measured <= records.back().measured_displacement))
+      continue;
+    records.push_back({t.trial_id, *measured, std::nullopt});
+    controllers.push_back(&t.parameters);
+  }
+  tbb::parallel_for(std::size_t{0}, records.size(), [&](std::size_t i) {
+    records[i].true_displacement =
+        platform.true_trial(*robot, *controllers[i], records[i].trial_id).displacement;
+  });
+  return records;
+}
+
 void print_header(std::FILE* out, const AdaptConfig& config, const fs::path& dir, bool resuming,
                   std::size_t journaled, const adaptation::JournaledActionRobot* actions) {
   if (!out) return;
@@ -351,6 +375,7 @@ RunResult run_result(const AdaptConfig& config, const AlgorithmOutcome& outcome,
   r.reference_true_displacement = truth.reference.displacement;
   r.final_choice = outcome.final_choice;
   r.candidates = outcome.candidates;
+  r.best_so_far = truth.best_so_far;
   r.details = outcome.details;
   r.tres_version = kVersion;
   r.compute_time_s = compute_seconds;
@@ -451,7 +476,8 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   confirm_journal(journal, "trials");
   if (actions.journal) confirm_journal(*actions.journal, "one-leg actions");
 
-  const GroundTruth truth = ground_truth(platform, robot.truth, result.best, result.best_trial);
+  GroundTruth truth = ground_truth(platform, robot.truth, result.best, result.best_trial);
+  truth.best_so_far = score_best_so_far(platform, robot.truth, journal.entries());
   score_candidates(platform, robot.truth, config.controllers_learned_on, result.candidates);
   if (truth.known && truth.chosen.estimate != result.best_measured)
     fmt::print(stderr,

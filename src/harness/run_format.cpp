@@ -36,6 +36,18 @@ ordered_json candidate_json(const Candidate& c) {
   return j;
 }
 
+ordered_json best_so_far_json(const BestSoFar& b) {
+  return {{"trial_id", b.trial_id},
+          {"measured_displacement", b.measured_displacement},
+          {"true_displacement", optional_json(b.true_displacement)}};
+}
+
+BestSoFar best_so_far_from(const json& j, const std::string& what) {
+  const core::FieldReader r(j, what, "best_so_far[].");
+  return {r.get<std::uint64_t>("trial_id"), r.get<double>("measured_displacement"),
+          r.find<double>("true_displacement")};
+}
+
 // Fields written by earlier versions may be missing: a reader of results takes what is there.
 FinalChoice final_choice_from(const json& j, const std::string& what) {
   const core::FieldReader r(j, what, "final_choice.");
@@ -109,6 +121,10 @@ ordered_json result_json(const RunResult& r) {
     j["candidates"] = ordered_json::array();
     for (const Candidate& c : *r.candidates) j["candidates"].push_back(candidate_json(c));
   }
+  if (r.best_so_far) {
+    j["best_so_far"] = ordered_json::array();
+    for (const BestSoFar& b : *r.best_so_far) j["best_so_far"].push_back(best_so_far_json(b));
+  }
   for (const auto& [key, value] : r.details.items()) j[key] = value;
   j["tres_version"] = r.tres_version;
   j["compute_time_s"] = r.compute_time_s;
@@ -135,6 +151,7 @@ void read_algorithm_fields(const ordered_json& j, RunResult& result) {
                                                "reference_true_displacement",
                                                "final_choice",
                                                "candidates",
+                                               "best_so_far",
                                                "tres_version",
                                                "compute_time_s",
                                                "wall_time_s",
@@ -176,6 +193,13 @@ RunResult result_from_json(const ordered_json& ordered, const std::string& what)
       throw core::InputError(fmt::format("{}: field 'candidates' is not a list", what));
     result.candidates.emplace();
     for (const json& c : j.at("candidates")) result.candidates->push_back(candidate_from(c, what));
+  }
+  if (j.contains("best_so_far")) {
+    if (!j.at("best_so_far").is_array())
+      throw core::InputError(fmt::format("{}: field 'best_so_far' is not a list", what));
+    result.best_so_far.emplace();
+    for (const json& b : j.at("best_so_far"))
+      result.best_so_far->push_back(best_so_far_from(b, what));
   }
   result.tres_version = r.find<std::string>("tres_version").value_or("");
   result.compute_time_s = r.get<double>("compute_time_s");

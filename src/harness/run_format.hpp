@@ -49,6 +49,16 @@ struct Candidate {
   std::optional<double> true_displacement, learned_true_displacement;  // empty: diverged
 };
 
+// Every trial after which the best measured controller changed, with that controller's ground
+// truth (harness only, simulated robots): after k trials the best is the last entry with
+// trial_id <= k (before the first, none: every trial so far was lost). The report's
+// trials-to-quality figure reads it.
+struct BestSoFar {
+  std::uint64_t trial_id = 0;
+  double measured_displacement = 0;
+  std::optional<double> true_displacement;  // empty: the physics diverged
+};
+
 // result.json: what a finished run found. Fields in the file's order.
 struct RunResult {
   std::string algorithm;
@@ -66,6 +76,7 @@ struct RunResult {
   std::optional<double> reference_true_displacement;
   std::optional<FinalChoice> final_choice;                            // t-resilience
   std::optional<std::vector<Candidate>> candidates;                   // predefined
+  std::optional<std::vector<BestSoFar>> best_so_far;  // absent: a real robot, or an older run
   nlohmann::ordered_json details = nlohmann::ordered_json::object();  // the algorithm's own
   std::string tres_version;
   double compute_time_s = 0, wall_time_s = 0;

@@ -328,6 +328,46 @@ double Comparison::ratio() const {
   return tresilience_median / other_median;
 }
 
+namespace {
+
+// A run's ground truth after k trials (TrialCurve's rules).
+double distance_after(const std::vector<BestSoFar>& records, int k) {
+  double distance = 0;
+  for (const BestSoFar& b : records)
+    if (b.trial <= static_cast<std::uint64_t>(k)) distance = b.true_distance.value_or(0.0);
+  return distance;
+}
+
+std::vector<TrialCurve> trial_curves(const Campaign& campaign, const Analysis& a) {
+  std::map<std::pair<std::string, Variant>, std::vector<const RunRecord*>> runs;
+  for (const RunRecord& run : campaign.runs)
+    if (run.best_so_far) runs[{run.group, run.variant}].push_back(&run);
+  std::vector<TrialCurve> curves;
+  for (const std::string& g : a.groups)
+    for (const auto& [key, members] : runs) {
+      if (key.first != g) continue;
+      TrialCurve curve{g, key.second, members.size(), {}, std::nullopt};
+      for (int k = 1; k <= kCurveTrials; ++k) {
+        std::vector<double> sample;
+        for (const RunRecord* run : members) sample.push_back(distance_after(*run->best_so_far, k));
+        curve.after.push_back(stats::quartiles(sample));
+      }
+      curves.push_back(std::move(curve));
+    }
+  for (TrialCurve& curve : curves) {
+    const auto paper = std::find_if(curves.begin(), curves.end(), [&](const TrialCurve& c) {
+      return c.group == curve.group && c.variant == kTResilience;
+    });
+    if (paper == curves.end()) continue;
+    const double target = paper->after.back().median;
+    for (int k = 1; k <= kCurveTrials && !curve.trials_to_tresilience; ++k)
+      if (curve.after[k - 1].median >= target) curve.trials_to_tresilience = k;
+  }
+  return curves;
+}
+
+}  // namespace
+
 Analysis analyze(const Campaign& campaign) {
   Analysis a;
   a.groups = groups(campaign);
@@ -340,6 +380,7 @@ Analysis analyze(const Campaign& campaign) {
   a.predefined = predefined_panels(campaign, a);
   a.signed_rank = signed_rank_summary(a);
   a.trajectories = trajectory_panels(campaign, a);
+  a.trial_curves = trial_curves(campaign, a);
   std::set<std::string> presets;
   for (const RunRecord& run : campaign.runs)
     if (!run.preset.empty()) presets.insert(run.preset);

@@ -110,6 +110,21 @@ struct TrajectoryPanel {
   std::vector<Pose> tresilience, reference;
 };
 
+// The trials-to-quality figure: per group and variant, the ground truth of the best measured
+// controller after k robot trials, k = 1..kCurveTrials, over the runs that record it. A run
+// that stopped before k trials keeps its result; before its first measured trial (all lost so
+// far) and when the physics diverged a run counts 0 m: it has no gait that walks.
+inline constexpr int kCurveTrials = 25;
+struct TrialCurve {
+  std::string group;
+  Variant variant;
+  std::size_t runs = 0;
+  std::vector<stats::Quartiles> after;  // after[k - 1]: after k trials
+  // The fewest trials whose median reaches the paper's T-Resilience median after
+  // kCurveTrials trials in the same group; none: not within kCurveTrials (or no such runs).
+  std::optional<int> trials_to_tresilience;
+};
+
 struct Analysis {
   std::vector<std::string> groups;
   std::vector<Variant> box_variants;
@@ -121,6 +136,7 @@ struct Analysis {
   std::vector<PredefinedPanel> predefined;
   SignedRankSummary signed_rank;
   std::vector<TrajectoryPanel> trajectories;  // groups with a ground_truth.json only
+  std::vector<TrialCurve> trial_curves;       // groups and variants with best_so_far
   std::vector<std::string> presets;           // distinct, sorted
 };
 

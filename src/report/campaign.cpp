@@ -83,6 +83,11 @@ RunRecord read_run(const fs::path& directory) {
     for (const harness::Candidate& c : *result.candidates)
       run.candidates.push_back({c.controller, c.measured_displacement, c.true_displacement,
                                 c.learned_true_displacement});
+  if (result.best_so_far) {
+    run.best_so_far.emplace();
+    for (const harness::BestSoFar& b : *result.best_so_far)
+      run.best_so_far->push_back({b.trial_id, b.true_displacement});
+  }
   const platform::Platform* platform = &platforms::find(platforms::kDefaultPlatform);
   std::string damage_given;
   if (fs::exists(directory / kConfigFile)) {

@@ -32,6 +32,13 @@ struct ParetoPoint {
   double self_performance = 0, predicted_discrepancy = 0;
 };
 
+// A trial after which a run's best measured controller changed, and that controller's ground
+// truth (result.json's best_so_far; harness/run_format.hpp).
+struct BestSoFar {
+  std::uint64_t trial = 0;
+  std::optional<double> true_distance;  // none: the physics diverged
+};
+
 // The algorithm and its budget variant ("tests" or "time"; none for one-variant algorithms).
 struct Variant {
   std::string algorithm;
@@ -57,6 +64,7 @@ struct RunRecord {
   std::optional<ParetoPoint> final_choice;
   std::vector<Candidate> candidates;  // predefined runs
   std::vector<ParetoPoint> pareto;    // T-Resilience runs
+  std::optional<std::vector<BestSoFar>> best_so_far;  // none: not recorded (older runs)
   std::optional<GroundTruthRecord> ground_truth;
 };
 

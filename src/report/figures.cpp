@@ -143,6 +143,34 @@ ordered_json pareto_json(const Campaign& campaign, const Analysis& a) {
   return panels;
 }
 
+ordered_json trial_curves_json(const Analysis& a) {
+  ordered_json panels = ordered_json::array();
+  for (const std::string& g : a.groups) {
+    ordered_json lines = ordered_json::array();
+    for (const TrialCurve& c : a.trial_curves) {
+      if (c.group != g) continue;
+      ordered_json q1 = ordered_json::array(), med = ordered_json::array(),
+                   q3 = ordered_json::array();
+      for (const stats::Quartiles& q : c.after) {
+        q1.push_back(q.lower);
+        med.push_back(q.median);
+        q3.push_back(q.upper);
+      }
+      lines.push_back({{"label", variant_label(c.variant)},
+                       {"runs", c.runs},
+                       {"q1", q1},
+                       {"median", med},
+                       {"q3", q3},
+                       {"trials_to_tresilience", c.trials_to_tresilience
+                                                     ? ordered_json(*c.trials_to_tresilience)
+                                                     : ordered_json(nullptr)}});
+    }
+    if (!lines.empty())
+      panels.push_back({{"group", g}, {"title", group_title(g)}, {"lines", lines}});
+  }
+  return panels;
+}
+
 // Exit status of `argv`, or a message when it cannot be started.
 std::variant<int, std::string> run_process(const std::vector<std::string>& arguments) {
   std::vector<char*> argv;
@@ -169,7 +197,9 @@ std::vector<FigureStatus> write_figure_data(const Campaign& campaign, const Anal
       {"fig10_distances", distances_json(a), "no run has a ground-truth distance"},
       {"fig11_predefined", predefined_json(a), "no predefined-controller runs"},
       {"fig12_time", durations_json(a), "no runs of the compared algorithms"},
-      {"pareto_fronts", pareto_json(campaign, a), "no T-Resilience run has a pareto.json"}};
+      {"pareto_fronts", pareto_json(campaign, a), "no T-Resilience run has a pareto.json"},
+      {"trials_to_quality", trial_curves_json(a),
+       "no run records its best controller trial by trial (best_so_far)"}};
   std::vector<FigureStatus> status;
   for (const auto& [name, json, absent] : data) {
     const bool empty = json.is_array() ? json.empty() : json.at("bars").empty();

@@ -430,6 +430,34 @@ std::string pareto(const std::vector<FigureStatus>& figures) {
          figure_block(figures, "pareto_fronts", "Final Pareto fronts per case");
 }
 
+std::string trials_to_quality(const Analysis& a, const std::vector<FigureStatus>& figures) {
+  std::string text = fmt::format(
+      "## Beyond the paper: trials to quality
+
+"
+      "The ground truth of each run's best measured controller after k robot trials, k = 1..{} "
+      "(median and quartiles over the runs; `best_so_far` in result.json). A run that stopped "
+      "earlier keeps its result; before its first measured trial, or when the physics "
+      "diverged, a run counts 0 m. The table gives the fewest trials whose median reaches the "
+      "paper's T-Resilience median after {} trials in the same case (\u2014: not within {}).\n\n",
+      kCurveTrials, kCurveTrials, kCurveTrials);
+  text += figure_block(figures, "trials_to_quality", "Ground truth against robot trials");
+  Rows rows;
+  for (const TrialCurve& c : a.trial_curves)
+    rows.push_back({c.group, variant_label(c.variant), fmt::format("{}", c.runs),
+                    fmt::format("{:.3f}", c.after[11].median),
+                    fmt::format("{:.3f}", c.after.back().median),
+                    c.trials_to_tresilience ? fmt::format("{}", *c.trials_to_tresilience)
+                                            : std::string("\u2014")});
+  if (rows.empty()) return text + "No run records its best controller trial by trial.\n\n";
+  return text +
+         markdown_table({"case", "algorithm", "runs", "median after 12 trials (m)",
+                         fmt::format("median after {} trials (m)", kCurveTrials),
+                         "trials to T-Resilience's median"},
+                        rows) +
+         "\n";
+}
+
 std::string skipped(const Campaign& campaign) {
   std::string text = "## Unfinished and unreadable runs\n\n";
   if (campaign.unfinished.empty() && campaign.unreadable.empty()) return text + "None.\n";
@@ -446,7 +474,8 @@ std::string markdown(const Campaign& campaign, const Analysis& a,
                      const std::vector<FigureStatus>& figures, const std::string& command) {
   return header(campaign, a, command) + runs_per_cell(campaign, a) + table2(a) + fig9(a, figures) +
          fig10(a, figures) + table3(a) + table5(a) + fig11(a, figures) + fig12(a, figures) +
-         table6(a) + signed_rank(a) + pareto(figures) + skipped(campaign);
+         table6(a) + signed_rank(a) + pareto(figures) + trials_to_quality(a, figures) +
+         skipped(campaign);
 }
 
 }  // namespace tres::report
