@@ -1,0 +1,26 @@
+#pragma once
+// Named variants of T-Resilience (not the paper's; its Algorithm 1 is the default, unchanged):
+// each switch below changes one thing, and `tres adapt --algorithm` names the ladder of them
+// (harness/adapt_algorithms.cpp). They need a regressor with a predictive variance.
+#include <optional>
+#include <string>
+
+namespace tres::resilience {
+
+struct Variant {
+  // The next trial is the population member of largest UCB (acquisition.hpp) instead of a
+  // random one.
+  bool chosen_transfers = false;
+  double kappa = 1.0;  // the UCB's weight of the discrepancy's standard deviation
+  // A trial whose tracking was lost is learned as a discrepancy of |F_self| (the robot
+  // measured no progress) instead of being discarded: the robot paid for it.
+  bool learn_lost_trials = false;
+  // Stop (without the final choice) once a measured performance reaches this fraction of the
+  // best predicted robot performance in the population, max(F_self - predicted discrepancy).
+  std::optional<double> stop_fraction;
+};
+
+// core::InputError naming the bad field.
+void validate(const Variant& variant);
+
+}  // namespace tres::resilience
