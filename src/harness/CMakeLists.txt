@@ -9,6 +9,7 @@ add_library(tres_harness STATIC
   robots.cpp
   run_directory.cpp
   run_format.cpp
+  t_resilience_variants.cpp
 )
 target_include_directories(tres_harness PUBLIC ${PROJECT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -376,6 +376,7 @@ RunResult run_result(const AdaptConfig& config, const AlgorithmOutcome& outcome,
   r.final_choice = outcome.final_choice;
   r.candidates = outcome.candidates;
   r.best_so_far = truth.best_so_far;
+  r.prior_compute_time_s = outcome.prior_compute_time;
   r.details = outcome.details;
   r.tres_version = kVersion;
   r.compute_time_s = compute_seconds;

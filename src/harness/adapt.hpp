@@ -25,6 +25,7 @@
 #include "harness/run_format.hpp"
 #include "ite/mboa.hpp"
 #include "platform/platform.hpp"
+#include "regression/gaussian_process.hpp"
 #include "regression/linear_nu_svr.hpp"
 #include "resilience/t_resilience.hpp"
 #include "self_modeling/self_modeling.hpp"
@@ -109,7 +110,9 @@ struct AdaptConfig {
   std::vector<adaptation::Parameters> controllers;  // reference: the gait; predefined: the file's
   platform::RobotSettings robot;                    // the simulated robot's (the platform's)
   nlohmann::ordered_json self_model;  // t-resilience: the platform's self-model settings
-  regression::NuSvrParams regression;
+  regression::NuSvrParams regression;   // t-resilience
+  resilience::Variant variant;          // t-resilience's named variants (t_resilience_variants)
+  regression::GpParams transferability;  // their Gaussian process
   std::optional<std::string> robot_address;  // tcp://HOST:PORT; empty: the built-in robot
   std::string robot_session;                 // the run's key in the remote robot's record
   self_modeling::Params self_modeling;       // self-modeling

@@ -16,6 +16,7 @@
 #include "harness/ite_adapter.hpp"
 #include "harness/predefined_controllers.hpp"
 #include "harness/progress.hpp"
+#include "harness/t_resilience_variants.hpp"
 
 namespace tres::harness {
 namespace fs = std::filesystem;
@@ -55,6 +56,10 @@ void configure_t_resilience(const AdaptOptions& o, AdaptConfig& config) {
         "during the run",
         config.params.transfer_every, config.params.generations));
   resilience::validate(config.params);
+  if (const NamedVariant* v = find_t_resilience_variant(config.algorithm)) {
+    config.variant = v->variant;
+    config.transferability = transferability_gp();
+  }
 }
 
 std::size_t t_resilience_trials(const AdaptConfig& c) {
@@ -76,6 +81,10 @@ ordered_json t_resilience_head(const AdaptConfig& c) {
 ordered_json t_resilience_tail(const AdaptConfig& c) {
   ordered_json j;
   j["self_model"] = c.self_model;
+  if (find_t_resilience_variant(c.algorithm)) {
+    j.update(variant_config_json(c.variant, c.transferability));
+    return j;
+  }
   j["regression"] = {{"type", "linear-nu-svr"},
                      {"descriptor", platform_of(c).descriptor_text()},
                      {"nu", c.regression.nu},
@@ -96,6 +105,10 @@ void read_t_resilience(const core::FieldReader& r, AdaptConfig& c) {
   c.params.transferable_threshold = r.get<double>("params.transferable_threshold");
   resilience::validate(c.params);
   c.self_model = platform_of(c).read_self_model_settings(r.get<json>("self_model"), r.what());
+  if (find_t_resilience_variant(c.algorithm)) {
+    read_variant_config(r, c.variant, c.transferability);
+    return;
+  }
   c.regression.nu = r.get<double>("regression.nu");
   c.regression.c = r.get<double>("regression.c");
   c.regression.tolerance = r.get<double>("regression.tolerance");
@@ -250,11 +263,15 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
   const std::unique_ptr<adaptation::SelfModel> self_model =
       run.platform.self_model(config.self_model);
   regression::LinearNuSvr regression(config.regression);
+  regression::GaussianProcess transferability(config.transferability);
+  const bool variant = find_t_resilience_variant(config.algorithm) != nullptr;
   Harness harness(config, run.directory, run.robot, run.out);
   resilience::Result result;
   try {
-    result =
-        resilience::run(config.params, *self_model, run.robot, regression, config.seed, &harness);
+    result = variant ? resilience::run_variant(config.params, config.variant, *self_model,
+                                               run.robot, transferability, config.seed, &harness)
+                     : resilience::run(config.params, *self_model, run.robot, regression,
+                                       config.seed, &harness);
   } catch (...) {
     harness.finish_line();
     throw;
@@ -275,9 +292,11 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
   const resilience::Transfer& best = result.transfers.at(result.best_trial - 1);
   const resilience::Transfer& final_transfer = result.transfers.back();
   outcome.about_best["self_performance"] = best.self_performance;
-  outcome.final_choice = FinalChoice{
-      final_transfer.trial_id, final_transfer.parameters, final_transfer.self_performance,
-      final_transfer.predicted_discrepancy, final_transfer.measurement.performance};
+  if (!result.stopped_early)  // otherwise there was no final choice
+    outcome.final_choice = FinalChoice{
+        final_transfer.trial_id, final_transfer.parameters, final_transfer.self_performance,
+        final_transfer.predicted_discrepancy, final_transfer.measurement.performance};
+  if (variant) outcome.details["stopped_early"] = result.stopped_early;
   outcome.details["pareto_size"] = result.pareto.size();
   outcome.details["evaluations"] = result.evaluations;
   outcome.details["cache_hits"] = result.cache_hits;
@@ -661,8 +680,21 @@ const AlgorithmOption kPresetOption = {
     "computing only, not its 25 or 11 actions) [paper]",
     true};
 
+// The table with, after it, T-Resilience's named variants (t_resilience_variants.hpp): each the
+// paper's entry (its options too) under the variant's name.
+std::vector<Algorithm> with_t_resilience_variants(std::vector<Algorithm> table) {
+  const Algorithm paper = table.front();
+  for (const NamedVariant& v : t_resilience_variants()) {
+    Algorithm a = paper;
+    a.name = v.name;
+    a.title = v.title;
+    table.push_back(std::move(a));
+  }
+  return table;
+}
+
 const std::vector<Algorithm>& algorithms() {
-  static const std::vector<Algorithm> table = {
+  static const std::vector<Algorithm> table = with_t_resilience_variants({
       {.name = kAlgorithm,
        .title = "T-Resilience",
        .configure = configure_t_resilience,
@@ -739,7 +771,7 @@ const std::vector<Algorithm>& algorithms() {
                     "in]",
                     true}}},
       ite_algorithm(),
-  };
+  });
   return table;
 }
 

@@ -47,6 +47,7 @@ struct AlgorithmOutcome {
   nlohmann::ordered_json about_best = nlohmann::ordered_json::object();
   std::optional<FinalChoice> final_choice;           // t-resilience
   std::optional<std::vector<Candidate>> candidates;  // controllers tried, scored by the harness
+  std::optional<double> prior_compute_time;          // computing done beforehand for it [s]
   nlohmann::ordered_json details = nlohmann::ordered_json::object();
   std::vector<std::pair<std::string, std::string>> files;  // extra files: name, content
 };

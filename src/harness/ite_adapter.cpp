@@ -107,9 +107,9 @@ AlgorithmOutcome run_ite(RunContext& run) {
   outcome.about_best["map_performance"] = r.trials.at(r.best_trial - 1).map_performance;
   outcome.details["stopped"] = ite::text(r.stopped);
   outcome.details["map_entries"] = map.entries.size();
-  // What making the map cost, beforehand (Table 5 and Fig. 12 count it).
+  // What making the map cost, beforehand (prior_compute_time: Table 5 and Fig. 12 count it).
   outcome.details["map_evaluations"] = map.params.evaluations;
-  outcome.details["map_compute_time_s"] = map.compute_time_s;
+  outcome.prior_compute_time = map.compute_time_s;
   ordered_json trials = ordered_json::array();
   for (const ite::MboaTrial& t : r.trials)
     trials.push_back({{"trial_id", t.trial_id},

@@ -129,6 +129,7 @@ ordered_json result_json(const RunResult& r) {
   j["tres_version"] = r.tres_version;
   j["compute_time_s"] = r.compute_time_s;
   j["wall_time_s"] = r.wall_time_s;
+  if (r.prior_compute_time_s) j["prior_compute_time_s"] = *r.prior_compute_time_s;
   j["finished"] = r.finished;
   return j;
 }
@@ -155,6 +156,7 @@ void read_algorithm_fields(const ordered_json& j, RunResult& result) {
                                                "tres_version",
                                                "compute_time_s",
                                                "wall_time_s",
+                                               "prior_compute_time_s",
                                                "finished"};
   ordered_json* part = &result.settings;
   for (const auto& [key, value] : j.items()) {
@@ -204,6 +206,7 @@ RunResult result_from_json(const ordered_json& ordered, const std::string& what)
   result.tres_version = r.find<std::string>("tres_version").value_or("");
   result.compute_time_s = r.get<double>("compute_time_s");
   result.wall_time_s = r.find<double>("wall_time_s").value_or(0);
+  result.prior_compute_time_s = r.find<double>("prior_compute_time_s");
   result.finished = r.find<std::string>("finished").value_or("");
   return result;
 }

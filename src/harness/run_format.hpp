@@ -80,6 +80,9 @@ struct RunResult {
   nlohmann::ordered_json details = nlohmann::ordered_json::object();  // the algorithm's own
   std::string tres_version;
   double compute_time_s = 0, wall_time_s = 0;
+  // Computing done once beforehand that the run needs (IT&E: making its map), not part of
+  // compute_time_s; the report adds it to the run's duration. Absent: none.
+  std::optional<double> prior_compute_time_s;
   std::string finished;  // UTC time stamp
 };
 nlohmann::ordered_json result_json(const RunResult& result);

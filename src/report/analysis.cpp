@@ -131,10 +131,13 @@ std::vector<DurationRow> duration_rows(const Campaign& campaign, const Analysis&
     std::vector<double> duration, robot, compute, wall, trials, share;
     for (const RunRecord& run : campaign.runs) {
       if (run.variant != v || !pooled.contains(run.group)) continue;
-      const double total = run.robot_time_s + run.compute_time_s;
+      // Computing done beforehand for the run (IT&E's map) counts: it is part of what the
+      // algorithm needs, even if paid once.
+      const double computing = run.compute_time_s + run.prior_compute_time_s;
+      const double total = run.robot_time_s + computing;
       duration.push_back(total / 60);
       robot.push_back(run.robot_time_s / 60);
-      compute.push_back(run.compute_time_s / 60);
+      compute.push_back(computing / 60);
       wall.push_back(run.wall_time_s / 60);
       trials.push_back(run.trials);
       share.push_back(total > 0 ? run.robot_time_s / total : 0);
@@ -247,7 +250,12 @@ std::string algorithm_label(const std::string& algorithm) {
   static const std::map<std::string, std::string> labels = {
       {"t-resilience", "T-Resilience"},     {"local-search", "Local search"},
       {"policy-gradient", "Policy search"}, {"self-modeling", "Self-modeling"},
-      {"reference", "Reference gait"},      {"predefined", "Predefined controllers"}};
+      {"reference", "Reference gait"},      {"predefined", "Predefined controllers"},
+      {"ite", "IT&E"},
+      {"t-resilience-gp", "T-Resilience + GP"},
+      {"t-resilience-chosen", "T-R + GP, chosen transfers"},
+      {"t-resilience-lost", "T-R + chosen + lost trials learned"},
+      {"t-resilience-stop", "T-R + chosen + lost + early stop"}};
   const auto label = labels.find(algorithm);
   return label == labels.end() ? algorithm : label->second;
 }

@@ -73,6 +73,7 @@ RunRecord read_run(const fs::path& directory) {
   run.robot_time_s = result.robot_time_s;
   run.compute_time_s = result.compute_time_s;
   run.wall_time_s = result.wall_time_s;
+  run.prior_compute_time_s = result.prior_compute_time_s.value_or(0);
   run.measured = result.measured_displacement;
   run.true_distance = result.true_displacement;
   run.reference_distance = result.reference_true_displacement;

@@ -321,8 +321,9 @@ std::string table5(const Analysis& a) {
              "## Table 5: median duration and robot trials (appendix F)\n\n"
              "\"time\" variant, the \"tests\" variant in parentheses; cases {}. Duration = "
              "robot time (3 s and the reset per trial, as a real robot would take) + compute "
-             "time; the wall time of the simulation is given for reference (it spends no real "
-             "robot time).\n\n",
+             "time (for IT&E, making its map included: done once per platform, needed by every run); "
+             "the wall time of the simulation is given for reference (it spends no real robot "
+             "time).\n\n",
              groups_text(a.duration_groups)) +
          markdown_table(
              {"Algorithm", "Median duration (min)", "Median trials", "Robot time (min)",
@@ -432,9 +433,7 @@ std::string pareto(const std::vector<FigureStatus>& figures) {
 
 std::string trials_to_quality(const Analysis& a, const std::vector<FigureStatus>& figures) {
   std::string text = fmt::format(
-      "## Beyond the paper: trials to quality
-
-"
+      "## Beyond the paper: trials to quality\n\n"
       "The ground truth of each run's best measured controller after k robot trials, k = 1..{} "
       "(median and quartiles over the runs; `best_so_far` in result.json). A run that stopped "
       "earlier keeps its result; before its first measured trial, or when the physics "

@@ -16,6 +16,7 @@
 #include "optimizer/nsga2.hpp"
 #include "optimizer/pareto.hpp"
 #include "optimizer/variation.hpp"
+#include "resilience/acquisition.hpp"
 
 namespace tres::resilience {
 
@@ -53,10 +54,14 @@ constexpr std::size_t kSelfPerformance = 0, kNegatedDiscrepancy = 1;
 
 class TResilience {
  public:
-  TResilience(const Params& params, const adaptation::SelfModel& self_model,
-              adaptation::Robot& robot, regression::Regressor& regression, std::uint64_t seed,
-              Observer* observer)
+  // `uncertain` is the same regressor when a variant needs its variance, else nullptr.
+  TResilience(const Params& params, const Variant& variant,
+              const adaptation::SelfModel& self_model, adaptation::Robot& robot,
+              regression::Regressor& regression, const regression::UncertainRegressor* uncertain,
+              std::uint64_t seed, Observer* observer)
       : params_(params),
+        variant_(variant),
+        uncertain_(uncertain),
         self_model_(self_model),
         robot_(robot),
         regression_(regression),
@@ -69,7 +74,10 @@ class TResilience {
     optimizer_.initialize([this](core::Rng& rng) { return variation_.random(rng); });
     keep_only_population_in_cache();
     for (std::size_t generation = 0; generation < params_.generations; ++generation) {
-      if (generation % params_.transfer_every == 0) transfer(random_valid_individual(), false);
+      if (generation % params_.transfer_every == 0) {
+        transfer(next_transfer(), false);
+        if (stopped_early_) break;
+      }
       optimizer_.step();
       keep_only_population_in_cache();
       report_generation();
@@ -132,6 +140,39 @@ class TResilience {
     return population[valid[pick_.below(valid.size())]];
   }
 
+  const optimizer::Individual<DiscreteGenome>& next_transfer() {
+    return variant_.chosen_transfers ? chosen_individual() : random_valid_individual();
+  }
+
+  // Chosen transfers: the untried valid individual of largest UCB (acquisition.hpp); when every
+  // one has been tried, a random one.
+  const optimizer::Individual<DiscreteGenome>& chosen_individual() {
+    const auto& population = optimizer_.population();
+    std::vector<std::size_t> valid;
+    std::vector<TransferCandidate> candidates;
+    for (std::size_t i = 0; i < population.size(); ++i) {
+      if (!population[i].valid) continue;
+      valid.push_back(i);
+      TransferCandidate c;
+      c.self_performance = population[i].objectives[kSelfPerformance];
+      if (uncertain_->fitted()) c.discrepancy = uncertain_->posterior(predict(population[i].genome)->descriptor);
+      c.tried = tried_.contains(population[i].genome);
+      candidates.push_back(c);
+    }
+    const std::optional<std::size_t> best = best_transfer(candidates, variant_.kappa);
+    return best ? population[valid[*best]] : random_valid_individual();
+  }
+
+  // The population's best predicted robot performance, max(F_self - predicted discrepancy).
+  double best_predicted_robot_performance() const {
+    double best = -INFINITY;
+    for (const auto& individual : optimizer_.population())
+      if (individual.valid)
+        best = std::max(best, individual.objectives[kSelfPerformance] +
+                                  individual.objectives[kNegatedDiscrepancy]);
+    return best;
+  }
+
   void transfer(const optimizer::Individual<DiscreteGenome>& individual, bool final_choice) {
     const adaptation::Prediction prediction = *predict(individual.genome);
     Transfer t;
@@ -142,10 +183,17 @@ class TResilience {
     t.predicted_discrepancy = predicted_discrepancy(prediction);
     t.final_choice = final_choice;
     t.measurement = robot_.trial(t.parameters, t.trial_id);
+    tried_.insert(individual.genome);
     if (t.measurement.performance) {
       t.discrepancy = std::abs(prediction.performance - *t.measurement.performance);
       if (!final_choice) learn(prediction.descriptor, *t.discrepancy);
+    } else if (variant_.learn_lost_trials && !final_choice) {
+      learn(prediction.descriptor, std::abs(prediction.performance));
     }
+    if (!final_choice && variant_.stop_fraction && t.measurement.performance &&
+        *t.measurement.performance >=
+            *variant_.stop_fraction * best_predicted_robot_performance())
+      stopped_early_ = true;
     transfers_.push_back(t);
     if (observer_) observer_->on_transfer(t);
   }
@@ -229,7 +277,8 @@ class TResilience {
            regression_.fitted() ? std::optional(-individual.objectives[kNegatedDiscrepancy])
                                 : std::nullopt});
     }
-    transfer(optimizer_.population()[final_choice(front)], true);
+    if (!stopped_early_) transfer(optimizer_.population()[final_choice(front)], true);
+    result.stopped_early = stopped_early_;
     result.transfers = transfers_;
     for (const Transfer& t : transfers_) {
       result.robot_time += t.measurement.duration;
@@ -250,6 +299,8 @@ class TResilience {
   }
 
   const Params& params_;
+  const Variant& variant_;
+  const regression::UncertainRegressor* uncertain_;
   const adaptation::SelfModel& self_model_;
   adaptation::Robot& robot_;
   regression::Regressor& regression_;
@@ -262,6 +313,8 @@ class TResilience {
   std::vector<std::vector<double>> rows_;
   std::vector<double> targets_;
   std::vector<Transfer> transfers_;
+  std::set<DiscreteGenome> tried_;  // controllers already tried on the robot
+  bool stopped_early_ = false;
 };
 
 }  // namespace
@@ -271,7 +324,20 @@ Result run(const Params& params, const adaptation::SelfModel& self_model, adapta
   validate(params);
   if (self_model.parameter_count() == 0)
     throw core::InputError("T-Resilience: the self-model has no parameters");
-  return TResilience(params, self_model, robot, regression, seed, observer).run();
+  return TResilience(params, Variant{}, self_model, robot, regression, nullptr, seed, observer)
+      .run();
+}
+
+Result run_variant(const Params& params, const Variant& variant,
+                   const adaptation::SelfModel& self_model, adaptation::Robot& robot,
+                   regression::UncertainRegressor& regression, std::uint64_t seed,
+                   Observer* observer) {
+  validate(params);
+  validate(variant);
+  if (self_model.parameter_count() == 0)
+    throw core::InputError("T-Resilience: the self-model has no parameters");
+  return TResilience(params, variant, self_model, robot, regression, &regression, seed, observer)
+      .run();
 }
 
 }  // namespace tres::resilience

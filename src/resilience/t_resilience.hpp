@@ -14,6 +14,8 @@
 
 #include "adaptation/robot.hpp"
 #include "regression/regressor.hpp"
+#include "regression/uncertain_regressor.hpp"
+#include "resilience/variants.hpp"
 
 namespace tres::resilience {
 
@@ -74,11 +76,19 @@ struct Result {
   std::vector<ParetoEntry> pareto;  // final non-dominated set on (F_self, predicted discrepancy)
   std::size_t evaluations = 0, cache_hits = 0;
   double robot_time = 0;  // sum of the trials' durations [s]
+  bool stopped_early = false;  // a variant's stop rule ended the run (no final choice)
 };
 
 // `regression` is refitted after every trial that gave a measurement. The seed fixes the
 // run whatever the number of threads.
 Result run(const Params& params, const adaptation::SelfModel& self_model, adaptation::Robot& robot,
            regression::Regressor& regression, std::uint64_t seed, Observer* observer = nullptr);
+
+// A named variant (variants.hpp), with a regressor that also gives a predictive variance.
+// run() above is the paper's algorithm and stays as it is: Variant{} here behaves like it.
+Result run_variant(const Params& params, const Variant& variant,
+                   const adaptation::SelfModel& self_model, adaptation::Robot& robot,
+                   regression::UncertainRegressor& regression, std::uint64_t seed,
+                   Observer* observer = nullptr);
 
 }  // namespace tres::resilience

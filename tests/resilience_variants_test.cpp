@@ -1,0 +1,168 @@
+// T-Resilience's named variants on a toy problem (the self-model says every parameter helps;
+// on the robot parameter 0 hurts): Variant{} is the paper's algorithm, chosen transfers start
+// from the best F_self and never repeat a controller, lost trials are learned, the early stop
+// ends the run by its rule. And a variant's run through the harness resumes to the
+// uninterrupted result.
+#include <unistd.h>
+
+#include <filesystem>
+#include <numeric>
+#include <set>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "harness/adapt.hpp"
+#include "regression/gaussian_process.hpp"
+#include "resilience/t_resilience.hpp"
+
+namespace tres::resilience {
+namespace {
+
+constexpr std::size_t kParameters = 6;
+
+class ToySelfModel : public adaptation::SelfModel {
+ public:
+  std::size_t parameter_count() const override { return kParameters; }
+  std::optional<adaptation::Prediction> predict(std::span<const double> p) const override {
+    return adaptation::Prediction{0.1 * std::accumulate(p.begin(), p.end(), 0.0),
+                                  {p.begin(), p.end()}};
+  }
+};
+
+class ToyRobot : public adaptation::Robot {
+ public:
+  bool always_lost = false;
+  double parameter0_weight = -2.0;  // the self-model says +1
+  adaptation::Measurement trial(std::span<const double> p, std::uint64_t) override {
+    if (always_lost) return {std::nullopt, "lost", 13.0};
+    return {0.1 * (std::accumulate(p.begin(), p.end(), 0.0) + (parameter0_weight - 1) * p[0]), "",
+            13.0};
+  }
+};
+
+Params small() {
+  Params p;
+  p.population = 20;
+  p.generations = 60;
+  p.transfer_every = 5;  // 12 + 1 trials
+  return p;
+}
+
+Result run_variant_toy(const Variant& v, ToyRobot& robot, std::uint64_t seed = 3) {
+  ToySelfModel self_model;
+  regression::GaussianProcess gp;
+  return run_variant(small(), v, self_model, robot, gp, seed);
+}
+
+TEST(TResilienceVariants, NoSwitchIsThePapersAlgorithm) {
+  ToySelfModel self_model;
+  ToyRobot a, b;
+  regression::GaussianProcess gp_a, gp_b;
+  const Result paper = run(small(), self_model, a, gp_a, 5);
+  const Result variant = run_variant(small(), Variant{}, self_model, b, gp_b, 5);
+  ASSERT_EQ(paper.transfers.size(), variant.transfers.size());
+  for (std::size_t i = 0; i < paper.transfers.size(); ++i)
+    EXPECT_EQ(paper.transfers[i].parameters, variant.transfers[i].parameters) << i;
+  EXPECT_EQ(paper.best, variant.best);
+}
+
+TEST(TResilienceVariants, ChosenTransfersStartAtTheBestSelfPerformanceAndNeverRepeat) {
+  Variant v;
+  v.chosen_transfers = true;
+  ToyRobot robot;
+  const Result r = run_variant_toy(v, robot);
+  ASSERT_EQ(r.transfers.size(), planned_trials(small()));
+  std::set<adaptation::Parameters> tried;
+  for (const Transfer& t : r.transfers)
+    if (!t.final_choice) EXPECT_TRUE(tried.insert(t.parameters).second) << t.trial_id;
+  // Trial 1, before any measurement, is the initial population's best F_self: no other trial
+  // before the first learning can beat it in the self-model.
+  EXPECT_FALSE(r.transfers[0].predicted_discrepancy.has_value());
+  ASSERT_TRUE(r.best_measured);
+  EXPECT_LE(r.best[0], 0.25);  // it learned that parameter 0 hurts
+  EXPECT_GT(*r.best_measured, 0.35);
+}
+
+TEST(TResilienceVariants, LostTrialsAreLearnedWhenAsked) {
+  ToyRobot robot;
+  robot.always_lost = true;
+  Variant v;
+  v.chosen_transfers = true;
+  const Result discarded = run_variant_toy(v, robot);
+  for (const Transfer& t : discarded.transfers) EXPECT_FALSE(t.predicted_discrepancy);
+  v.learn_lost_trials = true;
+  const Result learned = run_variant_toy(v, robot);
+  EXPECT_FALSE(learned.transfers[0].predicted_discrepancy);
+  for (std::size_t i = 1; i < learned.transfers.size(); ++i)
+    EXPECT_TRUE(learned.transfers[i].predicted_discrepancy) << i;
+}
+
+TEST(TResilienceVariants, EarlyStopEndsTheRunByItsRule) {
+  ToyRobot robot;
+  robot.parameter0_weight = 1.0;  // the robot is its self-model: the first trial is as good
+  Variant v;
+  v.chosen_transfers = true;
+  v.stop_fraction = 0.9;
+  const Result r = run_variant_toy(v, robot);
+  ASSERT_EQ(r.transfers.size(), 1u);  // measured F_self >= 0.9 x the best F_self in the population
+  EXPECT_TRUE(r.stopped_early);
+  EXPECT_FALSE(r.transfers[0].final_choice);
+  // On the damaged toy robot the first trials lose parameter 0's share, so it goes on longer.
+  ToyRobot damaged;
+  const Result longer = run_variant_toy(v, damaged);
+  EXPECT_GT(longer.transfers.size(), 1u);
+}
+
+class CrashingRobot final : public adaptation::Robot {
+ public:
+  CrashingRobot(adaptation::Robot& inner, std::size_t limit) : inner_(&inner), limit_(limit) {}
+  adaptation::Measurement trial(std::span<const double> p, std::uint64_t id) override {
+    if (calls_++ >= limit_) throw std::runtime_error("simulated crash");
+    return inner_->trial(p, id);
+  }
+
+ private:
+  adaptation::Robot* inner_;
+  std::size_t limit_, calls_ = 0;
+};
+
+TEST(TResilienceVariants, AVariantRunResumesToTheUninterruptedResult) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / fmt::format("tres-variant-{}", ::getpid());
+  fs::remove_all(root);
+  harness::AdaptOptions o;
+  o.algorithm = "t-resilience-lost";
+  o.damage = "D";
+  o.seed = 4;
+  o.set("--population", 8);
+  o.set("--generations", 12);
+  o.set("--transfer-every", 4);
+  o.out = (root / "whole").string();
+  harness::AdaptHooks quiet;
+  quiet.progress = nullptr;
+  const harness::AdaptOutcome whole = harness::run_adapt(o, quiet);
+  EXPECT_EQ(whole.result["trials"], 4u);
+  EXPECT_EQ(whole.result["stopped_early"], false);
+  o.out = (root / "stopped").string();
+  harness::AdaptHooks crash = quiet;
+  crash.decorate_robot = [](adaptation::Robot& inner) {
+    return std::make_unique<CrashingRobot>(inner, 2);
+  };
+  EXPECT_THROW(harness::run_adapt(o, crash), std::runtime_error);
+  harness::AdaptOptions resume;
+  resume.resume = (root / "stopped").string();
+  const harness::AdaptOutcome resumed = harness::run_adapt(resume, quiet);
+  EXPECT_EQ(resumed.replayed, 2u);
+  nlohmann::json a = whole.result, b = resumed.result;
+  for (const char* field : harness::kTimingFields) a.erase(field), b.erase(field);
+  EXPECT_EQ(a, b);
+  const nlohmann::json config = harness::config_json(harness::config_from_json(
+      nlohmann::json::parse(harness::config_json(harness::new_run_config(o)).dump()), "config"));
+  EXPECT_EQ(config["variant"]["learn_lost_trials"], true);
+  EXPECT_EQ(config["regression"]["type"], "gaussian-process");
+  fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace tres::resilience
