@@ -74,8 +74,11 @@ TEST(TResilienceVariants, ChosenTransfersStartAtTheBestSelfPerformanceAndNeverRe
   const Result r = run_variant_toy(v, robot);
   ASSERT_EQ(r.transfers.size(), planned_trials(small()));
   std::set<adaptation::Parameters> tried;
-  for (const Transfer& t : r.transfers)
-    if (!t.final_choice) EXPECT_TRUE(tried.insert(t.parameters).second) << t.trial_id;
+  for (const Transfer& t : r.transfers) {
+    if (!t.final_choice) {
+      EXPECT_TRUE(tried.insert(t.parameters).second) << t.trial_id;
+    }
+  }
   // Trial 1, before any measurement, is the initial population's best F_self: no other trial
   // before the first learning can beat it in the self-model.
   EXPECT_FALSE(r.transfers[0].predicted_discrepancy.has_value());

@@ -117,7 +117,7 @@ AlgorithmOutcome run_ite(RunContext& run) {
                       {"map_performance", t.map_performance},
                       {"predicted", t.predicted},
                       {"variance", t.variance}});
-  outcome.details["trials"] = trials;
+  outcome.details["mboa"] = trials;  // per trial: the map entry and the GP before it
   return outcome;
 }
 
