@@ -57,18 +57,6 @@ TEST(GaussianProcess, PriorMeanShiftsThePosteriorAsByHand) {
   EXPECT_NEAR(gp.posterior(far).variance, 1.0, 1e-9);
 }
 
-TEST(GaussianProcess, ACentredProcessReturnsToTheTargetsMeanFarFromTheData) {
-  GpParams params = hand_case();
-  params.centred = true;
-  GaussianProcess gp(params);
-  gp.fit(kRows, kTargets);
-  const std::vector<double> far = {40.0}, query = {0.5};
-  EXPECT_NEAR(gp.predict(far), 1.5, 1e-9);
-  // At 0.5 the residuals are -0.5 and +0.5: by symmetry the posterior is the mean itself.
-  EXPECT_NEAR(gp.predict(query), 1.5, 1e-12);
-  EXPECT_NEAR(gp.posterior(query).variance, 0.1047431052349932, 1e-12);
-}
-
 TEST(GaussianProcess, ChoosesTheLengthScaleOfLargestMarginalLikelihood) {
   // A slow sine on 8 points: a long length scale explains it far better than a short one.
   std::vector<Row> rows;

@@ -1,16 +1,9 @@
 #include "harness/t_resilience_variants.hpp"
 
-#include <fmt/format.h>
-
-#include "core/error.hpp"
-
 namespace tres::harness {
 using nlohmann::ordered_json;
 
 namespace {
-constexpr const char* kZeroMean = "zero";
-constexpr const char* kCentredMean = "mean of the learned discrepancies";
-
 resilience::Variant ladder(bool chosen, bool lost, bool stop) {
   resilience::Variant v;
   v.chosen_transfers = chosen;
@@ -41,7 +34,6 @@ const NamedVariant* find_t_resilience_variant(const std::string& algorithm) {
 regression::GpParams transferability_gp() {
   regression::GpParams p;
   p.noise_variance = 6.25e-4;
-  p.centred = true;  // an untried behaviour is expected to lose what tried ones lost on average
   return p;
 }
 
@@ -51,8 +43,7 @@ ordered_json variant_config_json(const resilience::Variant& v, const regression:
                      {"kernel", "matern-5/2"},
                      {"length_scale_factors", gp.length_scale_factors},
                      {"min_signal_variance", gp.min_signal_variance},
-                     {"noise_variance", gp.noise_variance},
-                     {"prior_mean", gp.centred ? kCentredMean : kZeroMean}};
+                     {"noise_variance", gp.noise_variance}};
   j["variant"] = {{"chosen_transfers", v.chosen_transfers},
                   {"kappa", v.kappa},
                   {"learn_lost_trials", v.learn_lost_trials},
@@ -67,11 +58,6 @@ void read_variant_config(const core::FieldReader& r, resilience::Variant& v,
   gp.length_scale_factors = r.get<std::vector<double>>("regression.length_scale_factors");
   gp.min_signal_variance = r.get<double>("regression.min_signal_variance");
   gp.noise_variance = r.get<double>("regression.noise_variance");
-  const std::string mean = r.get<std::string>("regression.prior_mean");
-  if (mean != kZeroMean && mean != kCentredMean)
-    throw core::InputError(fmt::format("{}: field 'regression.prior_mean' is '{}', not '{}' or '{}'",
-                                       r.what(), mean, kZeroMean, kCentredMean));
-  gp.centred = mean == kCentredMean;
   regression::validate(gp);
   v.chosen_transfers = r.get<bool>("variant.chosen_transfers");
   v.kappa = r.get<double>("variant.kappa");

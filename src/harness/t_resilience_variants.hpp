@@ -28,8 +28,7 @@ const NamedVariant* find_t_resilience_variant(const std::string& algorithm);
 
 // The transferability GP of every variant: Matern 5/2, length scale by marginal likelihood
 // (regression/gaussian_process.hpp), noise variance 6.25e-4 m^2 (a standard deviation of
-// 2.5 cm, about the simulated robot's on-board estimate noise on a 0.3 m gait), prior mean
-// the mean of the discrepancies learned so far.
+// 2.5 cm, about the simulated robot's on-board estimate noise on a 0.3 m gait).
 regression::GpParams transferability_gp();
 
 // config.json's "regression" and "variant" of a variant's run, and their reader

@@ -70,9 +70,8 @@ GaussianProcess::GaussianProcess(GpParams params) : params_(std::move(params)) {
   validate(params_);
 }
 
-double GaussianProcess::prior(std::span<const double> row, double target_mean) const {
-  if (params_.prior_mean) return params_.prior_mean(row);
-  return params_.centred ? target_mean : 0.0;
+double GaussianProcess::prior(std::span<const double> row) const {
+  return params_.prior_mean ? params_.prior_mean(row) : 0.0;
 }
 
 double GaussianProcess::kernel(std::span<const double> a, std::span<const double> b) const {
@@ -113,11 +112,9 @@ void GaussianProcess::fit(const std::vector<Row>& rows, std::span<const double> 
     if (!std::isfinite(targets[i]))
       refuse(fmt::format("target {} is not finite", i + 1));
   }
-  double mean = 0;
-  for (double t : targets) mean += t / static_cast<double>(targets.size());
   Eigen::VectorXd residuals(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i)
-    residuals[static_cast<Eigen::Index>(i)] = targets[i] - prior(rows[i], mean);
+    residuals[static_cast<Eigen::Index>(i)] = targets[i] - prior(rows[i]);
 
   const double signal = params_.signal_variance.value_or(
       std::max(params_.min_signal_variance, residuals.squaredNorm() / residuals.size()));
@@ -144,7 +141,6 @@ void GaussianProcess::fit(const std::vector<Row>& rows, std::span<const double> 
   log_likelihood_ = best->log_likelihood;
   length_ = best_length;
   signal_ = signal;
-  target_mean_ = mean;
 }
 
 void GaussianProcess::check_row(std::span<const double> row) const {
@@ -164,7 +160,7 @@ Posterior GaussianProcess::posterior(std::span<const double> row) const {
   for (std::size_t i = 0; i < rows_.size(); ++i)
     k_star[static_cast<Eigen::Index>(i)] = kernel(rows_[i], row);
   const Eigen::VectorXd v = cholesky_.matrixL().solve(k_star);
-  return {prior(row, target_mean_) + k_star.dot(alpha_), std::max(0.0, signal_ - v.squaredNorm())};
+  return {prior(row) + k_star.dot(alpha_), std::max(0.0, signal_ - v.squaredNorm())};
 }
 
 double GaussianProcess::length_scale() const {

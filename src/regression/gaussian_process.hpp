@@ -32,10 +32,7 @@ struct GpParams {
   std::optional<double> signal_variance;
   double min_signal_variance = 1e-4;
   double noise_variance = 1e-4;  // n2, in the targets' squared unit
-  PriorMean prior_mean;          // empty: zero, or the targets' mean when `centred`
-  // Without prior_mean: the prior mean is the training targets' mean, refitted with them (an
-  // unseen row is expected to be like the average seen one, rather than 0).
-  bool centred = false;
+  PriorMean prior_mean;          // empty: zero
 };
 
 // core::InputError naming the bad parameter.
@@ -60,7 +57,7 @@ class GaussianProcess final : public UncertainRegressor {
   Fit solve(const std::vector<Row>& rows, const Eigen::VectorXd& residuals, double length,
             double signal) const;
   double kernel(std::span<const double> a, std::span<const double> b) const;
-  double prior(std::span<const double> row, double target_mean) const;
+  double prior(std::span<const double> row) const;
   void check_row(std::span<const double> row) const;
 
   GpParams params_;
@@ -68,7 +65,6 @@ class GaussianProcess final : public UncertainRegressor {
   Eigen::LLT<Eigen::MatrixXd> cholesky_;  // of K + n2 I
   Eigen::VectorXd alpha_;                 // (K + n2 I)^-1 (y - m(X))
   double length_ = 0, signal_ = 0, log_likelihood_ = 0;
-  double target_mean_ = 0;  // of the current fit (the prior mean when centred)
 };
 
 }  // namespace tres::regression
