@@ -28,7 +28,10 @@ const NamedVariant* find_t_resilience_variant(const std::string& algorithm);
 
 // The transferability GP of every variant: Matern 5/2, length scale by marginal likelihood
 // (regression/gaussian_process.hpp), noise variance 6.25e-4 m^2 (a standard deviation of
-// 2.5 cm, about the simulated robot's on-board estimate noise on a 0.3 m gait).
+// 2.5 cm, about the simulated robot's on-board estimate noise on a 0.3 m gait), prior mean
+// zero: until the robot says otherwise a behaviour is expected to transfer, as IT&E expects
+// its map's performance (a prior at the mean of the learned discrepancies was tried: one
+// trial then lowers every prediction alike, and the early stop fires at the first trial).
 regression::GpParams transferability_gp();
 
 // config.json's "regression" and "variant" of a variant's run, and their reader
