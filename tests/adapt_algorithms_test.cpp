@@ -307,7 +307,8 @@ TEST_F(AdaptAlgorithmsTest, BadOptionsAreClearErrors) {
   refused(o, "--budget 'fast'");
   o = options("local-search", "bad");
   o.set("--population", 20);
-  refused(o, "--population applies to --algorithm t-resilience only");
+  refused(o, "--population applies to --algorithm t-resilience, t-resilience-gp, "
+             "t-resilience-chosen, t-resilience-lost, t-resilience-stop only");
   o = options("t-resilience", "bad");
   o.set("--trials", 20);
   refused(o, "--trials applies to --algorithm local-search only");
@@ -329,6 +330,9 @@ TEST_F(AdaptAlgorithmsTest, BadOptionsAreClearErrors) {
   o = options("self-modeling", "bad");
   o.set("--preset", "slow");
   refused(o, "--preset 'slow' is not a preset");
+  o = options("ite", "bad");
+  o.set("--map", (root_ / "no-map.json").string());
+  refused(o, "make it with: tres ite-map");
   EXPECT_FALSE(fs::exists(root_ / "bad")) << "a refused run created its directory";
 }
 

@@ -80,13 +80,12 @@ TEST(MapElites, TheSeedFixesTheMapWhateverTheThreads) {
     return cells;
   };
   EXPECT_EQ(genomes(1), genomes(2));
-  EXPECT_THROW(optimizer::validate(optimizer::MapElitesParams{{5, 1}, 10, 1, 1}),
-               core::InputError);
+  EXPECT_THROW(optimizer::validate(optimizer::MapElitesParams{{5, 1}, 10, 1, 1}), core::InputError);
 }
 
 TEST(Ite, DutyFactorsAreEachFootsShareOfContactSteps) {
-  const std::vector<double> contacts = {1, 1, 0, 0, /* foot 2 */ 1, 1, 1, 1, /* foot 3 */ 0, 0,
-                                        0, 1};
+  const std::vector<double> contacts = {1, 1, 0, 0, /* foot 2 */ 1, 1, 1, 1, /* foot 3 */ 0,
+                                        0, 0, 1};
   EXPECT_EQ(ite::duty_factors(contacts, 3), (std::vector<double>{0.5, 1.0, 0.25}));
   EXPECT_THROW(ite::duty_factors(contacts, 5), core::InputError);
 }
@@ -160,9 +159,10 @@ TEST(Mboa, RunsToItsTrialLimitWhenNothingReachesTheFraction) {
 class IteAdaptTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            fmt::format("tres-ite-{}-{}",
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    root_ =
+        fs::temp_directory_path() /
+        fmt::format("tres-ite-{}-{}",
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
     fs::remove_all(root_);
     fs::create_directories(root_);
   }

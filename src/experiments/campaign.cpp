@@ -27,10 +27,17 @@ using nlohmann::ordered_json;
 
 // The order is part of how seeds are derived: append, never reorder. The paper's algorithms
 // come first; "all" means them.
-const std::vector<std::string> kCampaignAlgorithms = {
-    "t-resilience",      "local-search",        "policy-gradient",   "self-modeling",
-    "reference",         "predefined",          "ite",               "t-resilience-gp",
-    "t-resilience-chosen", "t-resilience-lost", "t-resilience-stop"};
+const std::vector<std::string> kCampaignAlgorithms = {"t-resilience",
+                                                      "local-search",
+                                                      "policy-gradient",
+                                                      "self-modeling",
+                                                      "reference",
+                                                      "predefined",
+                                                      "ite",
+                                                      "t-resilience-gp",
+                                                      "t-resilience-chosen",
+                                                      "t-resilience-lost",
+                                                      "t-resilience-stop"};
 constexpr std::size_t kPaperAlgorithms = 6;
 
 namespace {

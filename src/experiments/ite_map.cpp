@@ -55,7 +55,8 @@ harness::IteMapFile compute_ite_map(const IteMapOptions& o, std::FILE* out) {
     next_line = p.evaluations + std::max<std::size_t>(1, p.planned / 20);
     const double elapsed = seconds();
     const double eta = elapsed / p.evaluations * (p.planned - p.evaluations);
-    fmt::print(out, "  {:>9}/{} evaluations  {:>5}/{} cells filled  best {:+.3f} m  {:.0f} eval/s  "
+    fmt::print(out,
+               "  {:>9}/{} evaluations  {:>5}/{} cells filled  best {:+.3f} m  {:.0f} eval/s  "
                "ETA {}\n",
                p.evaluations, p.planned, p.filled, p.cells, p.best_fitness,
                elapsed > 0 ? p.evaluations / elapsed : 0.0, harness::clock_text(eta));

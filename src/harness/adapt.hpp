@@ -109,9 +109,9 @@ struct AdaptConfig {
   std::string controllers_learned_on;  // predefined: the damage they were learned for ("": unsaid)
   std::vector<adaptation::Parameters> controllers;  // reference: the gait; predefined: the file's
   platform::RobotSettings robot;                    // the simulated robot's (the platform's)
-  nlohmann::ordered_json self_model;  // t-resilience: the platform's self-model settings
-  regression::NuSvrParams regression;   // t-resilience
-  resilience::Variant variant;          // t-resilience's named variants (t_resilience_variants)
+  nlohmann::ordered_json self_model;     // t-resilience: the platform's self-model settings
+  regression::NuSvrParams regression;    // t-resilience
+  resilience::Variant variant;           // t-resilience's named variants (t_resilience_variants)
   regression::GpParams transferability;  // their Gaussian process
   std::optional<std::string> robot_address;  // tcp://HOST:PORT; empty: the built-in robot
   std::string robot_session;                 // the run's key in the remote robot's record

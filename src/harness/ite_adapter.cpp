@@ -133,8 +133,8 @@ Algorithm ite_algorithm() {
           .read_config = read_ite,
           .header = ite_header,
           .run = run_ite,
-          .options = {{kMapOption,
-                       "the behaviour map (tres ite-map) [data/ite-map-PLATFORM.json]", true}}};
+          .options = {
+              {kMapOption, "the behaviour map (tres ite-map) [data/ite-map-PLATFORM.json]", true}}};
 }
 
 }  // namespace tres::harness

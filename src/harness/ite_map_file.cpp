@@ -23,12 +23,10 @@ ordered_json ite_map_json(const IteMapFile& m) {
   j["platform"] = m.platform;
   j["self_model"] = m.self_model;
   j["descriptor"] = "duty factors: per foot, the fraction of control steps it touches the ground";
-  j["params"] = {{"bins", m.params.bins},
-                 {"evaluations", m.params.evaluations},
-                 {"initial", m.params.initial},
-                 {"batch", m.params.batch},
-                 {"levels", m.params.levels},
-                 {"mutation_probability", m.params.mutation_probability}};
+  j["params"] = {
+      {"bins", m.params.bins},       {"evaluations", m.params.evaluations},
+      {"initial", m.params.initial}, {"batch", m.params.batch},
+      {"levels", m.params.levels},   {"mutation_probability", m.params.mutation_probability}};
   j["seed"] = m.seed;
   j["cells"] = m.cells;
   j["filled"] = m.entries.size();
@@ -55,8 +53,8 @@ IteMapFile read_ite_map(const std::string& path, const platform::Platform& platf
   IteMapFile m;
   m.platform = r.get<std::string>("platform");
   if (m.platform != platform.name())
-    throw core::InputError(fmt::format("{}: a map of the {} platform, not of {}", path,
-                                       m.platform, platform.name()));
+    throw core::InputError(
+        fmt::format("{}: a map of the {} platform, not of {}", path, m.platform, platform.name()));
   m.self_model = r.get<json>("self_model");
   m.params.bins = r.get<std::size_t>("params.bins");
   m.params.evaluations = r.get<std::size_t>("params.evaluations");

@@ -19,9 +19,9 @@ struct IteMapFile {
   nlohmann::ordered_json self_model;  // the self-model settings it was made in
   ite::MapParams params;
   std::uint64_t seed = 0;
-  std::size_t cells = 0;     // bins ^ feet
+  std::size_t cells = 0;      // bins ^ feet
   double compute_time_s = 0;  // making it, wall time
-  std::size_t threads = 0;   // worker threads it had
+  std::size_t threads = 0;    // worker threads it had
   std::string tres_version;
   std::string finished;  // UTC
   std::vector<ite::MapEntry> entries;

@@ -74,8 +74,8 @@ struct RunResult {
   std::optional<double> measured_displacement;  // on-board estimate; empty when all were lost
   std::optional<double> true_displacement;      // ground truth; empty for a real robot
   std::optional<double> reference_true_displacement;
-  std::optional<FinalChoice> final_choice;                            // t-resilience
-  std::optional<std::vector<Candidate>> candidates;                   // predefined
+  std::optional<FinalChoice> final_choice;            // t-resilience
+  std::optional<std::vector<Candidate>> candidates;   // predefined
   std::optional<std::vector<BestSoFar>> best_so_far;  // absent: a real robot, or an older run
   nlohmann::ordered_json details = nlohmann::ordered_json::object();  // the algorithm's own
   std::string tres_version;

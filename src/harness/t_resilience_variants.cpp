@@ -44,11 +44,11 @@ ordered_json variant_config_json(const resilience::Variant& v, const regression:
                      {"length_scale_factors", gp.length_scale_factors},
                      {"min_signal_variance", gp.min_signal_variance},
                      {"noise_variance", gp.noise_variance}};
-  j["variant"] = {{"chosen_transfers", v.chosen_transfers},
-                  {"kappa", v.kappa},
-                  {"learn_lost_trials", v.learn_lost_trials},
-                  {"stop_fraction", v.stop_fraction ? ordered_json(*v.stop_fraction)
-                                                    : ordered_json(nullptr)}};
+  j["variant"] = {
+      {"chosen_transfers", v.chosen_transfers},
+      {"kappa", v.kappa},
+      {"learn_lost_trials", v.learn_lost_trials},
+      {"stop_fraction", v.stop_fraction ? ordered_json(*v.stop_fraction) : ordered_json(nullptr)}};
   return j;
 }
 

@@ -37,8 +37,8 @@ std::vector<MapEntry> make_map(const MapParams& params, const adaptation::SelfMo
   const optimizer::DiscreteMutation variation(
       {self_model.parameter_count(), params.levels, params.mutation_probability});
   optimizer::MapElitesProblem<optimizer::DiscreteGenome> problem;
-  problem.evaluate = [&](const optimizer::DiscreteGenome& genome)
-      -> std::optional<optimizer::Behaviour> {
+  problem.evaluate =
+      [&](const optimizer::DiscreteGenome& genome) -> std::optional<optimizer::Behaviour> {
     const std::optional<adaptation::Prediction> p =
         self_model.predict(variation.to_unit_interval(genome));
     if (!p) return std::nullopt;

@@ -60,10 +60,9 @@ Choice next_entry(const MboaParams& p, const std::vector<MapEntry>& map,
   std::optional<Choice> best;
   double best_bound = 0;
   for (std::size_t i = 0; i < map.size(); ++i) {
-    const regression::Posterior post = gp.fitted()
-                                           ? gp.posterior(map[i].descriptor)
-                                           : regression::Posterior{map[i].performance,
-                                                                   p.signal_variance};
+    const regression::Posterior post =
+        gp.fitted() ? gp.posterior(map[i].descriptor)
+                    : regression::Posterior{map[i].performance, p.signal_variance};
     const double bound = post.mean + p.kappa * std::sqrt(post.variance);
     if (!best || bound > best_bound) {
       best = Choice{i, post};

@@ -42,7 +42,7 @@ enum class StopReason { reached_fraction, max_trials };
 std::string text(StopReason reason);  // "reached-fraction", "max-trials"
 
 struct MboaResult {
-  adaptation::Parameters best;  // the tried controller with the best measured performance
+  adaptation::Parameters best;          // the tried controller with the best measured performance
   std::optional<double> best_measured;  // empty when the robot lost track in every trial
   std::uint64_t best_trial = 0;
   std::vector<MboaTrial> trials;

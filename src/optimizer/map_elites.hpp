@@ -126,7 +126,8 @@ BehaviourMap<Genome> map_elites(const MapElitesParams& params,
   std::vector<std::size_t> filled;
   while (done < params.evaluations) {
     const bool random_phase = done < params.initial || filled.empty();
-    const std::size_t limit = random_phase && done < params.initial ? params.initial : params.evaluations;
+    const std::size_t limit =
+        random_phase && done < params.initial ? params.initial : params.evaluations;
     const std::size_t count = std::min(params.batch, limit - done);
     std::vector<Genome> batch;
     for (std::size_t i = 0; i < count; ++i) {

@@ -55,9 +55,10 @@ void validate(const GpParams& p) {
     refuse(fmt::format("the signal variance is {}; it must be positive", *p.signal_variance));
   if (!positive(p.min_signal_variance)) refuse("the minimum signal variance must be positive");
   if (!positive(p.noise_variance))
-    refuse(fmt::format("the noise variance is {}; it must be positive (it keeps the kernel "
-                       "matrix invertible)",
-                       p.noise_variance));
+    refuse(
+        fmt::format("the noise variance is {}; it must be positive (it keeps the kernel "
+                    "matrix invertible)",
+                    p.noise_variance));
 }
 
 struct GaussianProcess::Fit {
@@ -93,8 +94,7 @@ GaussianProcess::Fit GaussianProcess::solve(const std::vector<Row>& rows,
     throw std::runtime_error("Gaussian process: the kernel matrix is not positive definite");
   fit.alpha = fit.cholesky.solve(residuals);
   const Eigen::MatrixXd l = fit.cholesky.matrixL();
-  fit.log_likelihood = -0.5 * residuals.dot(fit.alpha) -
-                       l.diagonal().array().log().sum() -
+  fit.log_likelihood = -0.5 * residuals.dot(fit.alpha) - l.diagonal().array().log().sum() -
                        0.5 * static_cast<double>(n) * std::log(2 * std::numbers::pi);
   return fit;
 }
@@ -109,8 +109,7 @@ void GaussianProcess::fit(const std::vector<Row>& rows, std::span<const double> 
                          i + 1, rows[i].size(), rows[0].size()));
     for (double v : rows[i])
       if (!std::isfinite(v)) refuse(fmt::format("row {} has a value that is not finite", i + 1));
-    if (!std::isfinite(targets[i]))
-      refuse(fmt::format("target {} is not finite", i + 1));
+    if (!std::isfinite(targets[i])) refuse(fmt::format("target {} is not finite", i + 1));
   }
   Eigen::VectorXd residuals(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -146,8 +145,8 @@ void GaussianProcess::fit(const std::vector<Row>& rows, std::span<const double> 
 void GaussianProcess::check_row(std::span<const double> row) const {
   if (!fitted()) throw std::logic_error("Gaussian process: predict before any fit");
   if (row.size() != rows_[0].size())
-    refuse(fmt::format("a row of {} values; the training rows have {}", row.size(),
-                       rows_[0].size()));
+    refuse(
+        fmt::format("a row of {} values; the training rows have {}", row.size(), rows_[0].size()));
 }
 
 double GaussianProcess::predict(std::span<const double> row) const {

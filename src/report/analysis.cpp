@@ -248,9 +248,12 @@ std::vector<TrajectoryPanel> trajectory_panels(const Campaign& campaign, const A
 
 std::string algorithm_label(const std::string& algorithm) {
   static const std::map<std::string, std::string> labels = {
-      {"t-resilience", "T-Resilience"},     {"local-search", "Local search"},
-      {"policy-gradient", "Policy search"}, {"self-modeling", "Self-modeling"},
-      {"reference", "Reference gait"},      {"predefined", "Predefined controllers"},
+      {"t-resilience", "T-Resilience"},
+      {"local-search", "Local search"},
+      {"policy-gradient", "Policy search"},
+      {"self-modeling", "Self-modeling"},
+      {"reference", "Reference gait"},
+      {"predefined", "Predefined controllers"},
       {"ite", "IT&E"},
       {"t-resilience-gp", "T-Resilience + GP"},
       {"t-resilience-chosen", "T-R + GP, chosen transfers"},

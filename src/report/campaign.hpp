@@ -57,14 +57,14 @@ struct RunRecord {
   std::string settings;  // config.json's params, as text: a run's settings beyond the preset
   int trials = 0;
   double robot_time_s = 0, compute_time_s = 0, wall_time_s = 0;
-  double prior_compute_time_s = 0;  // computing done beforehand for it (IT&E's map)
+  double prior_compute_time_s = 0;               // computing done beforehand for it (IT&E's map)
   std::optional<double> measured;                // on-board estimate of the result; none: lost
   std::optional<double> true_distance;           // ground truth of the result
   std::optional<double> reference_distance;      // ground truth of the reference gait, same robot
   std::optional<double> transferable_threshold;  // T-Resilience's final-choice bound (m)
   std::optional<ParetoPoint> final_choice;
-  std::vector<Candidate> candidates;  // predefined runs
-  std::vector<ParetoPoint> pareto;    // T-Resilience runs
+  std::vector<Candidate> candidates;                  // predefined runs
+  std::vector<ParetoPoint> pareto;                    // T-Resilience runs
   std::optional<std::vector<BestSoFar>> best_so_far;  // none: not recorded (older runs)
   std::optional<GroundTruthRecord> ground_truth;
 };

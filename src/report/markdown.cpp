@@ -321,7 +321,8 @@ std::string table5(const Analysis& a) {
              "## Table 5: median duration and robot trials (appendix F)\n\n"
              "\"time\" variant, the \"tests\" variant in parentheses; cases {}. Duration = "
              "robot time (3 s and the reset per trial, as a real robot would take) + compute "
-             "time (for IT&E, making its map included: done once per platform, needed by every run); "
+             "time (for IT&E, making its map included: done once per platform, needed by every "
+             "run); "
              "the wall time of the simulation is given for reference (it spends no real robot "
              "time).\n\n",
              groups_text(a.duration_groups)) +

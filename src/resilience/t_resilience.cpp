@@ -55,10 +55,10 @@ constexpr std::size_t kSelfPerformance = 0, kNegatedDiscrepancy = 1;
 class TResilience {
  public:
   // `uncertain` is the same regressor when a variant needs its variance, else nullptr.
-  TResilience(const Params& params, const Variant& variant,
-              const adaptation::SelfModel& self_model, adaptation::Robot& robot,
-              regression::Regressor& regression, const regression::UncertainRegressor* uncertain,
-              std::uint64_t seed, Observer* observer)
+  TResilience(const Params& params, const Variant& variant, const adaptation::SelfModel& self_model,
+              adaptation::Robot& robot, regression::Regressor& regression,
+              const regression::UncertainRegressor* uncertain, std::uint64_t seed,
+              Observer* observer)
       : params_(params),
         variant_(variant),
         uncertain_(uncertain),
@@ -155,7 +155,8 @@ class TResilience {
       valid.push_back(i);
       TransferCandidate c;
       c.self_performance = population[i].objectives[kSelfPerformance];
-      if (uncertain_->fitted()) c.discrepancy = uncertain_->posterior(predict(population[i].genome)->descriptor);
+      if (uncertain_->fitted())
+        c.discrepancy = uncertain_->posterior(predict(population[i].genome)->descriptor);
       c.tried = tried_.contains(population[i].genome);
       candidates.push_back(c);
     }
@@ -191,8 +192,7 @@ class TResilience {
       learn(prediction.descriptor, std::abs(prediction.performance));
     }
     if (!final_choice && variant_.stop_fraction && t.measurement.performance &&
-        *t.measurement.performance >=
-            *variant_.stop_fraction * best_predicted_robot_performance())
+        *t.measurement.performance >= *variant_.stop_fraction * best_predicted_robot_performance())
       stopped_early_ = true;
     transfers_.push_back(t);
     if (observer_) observer_->on_transfer(t);

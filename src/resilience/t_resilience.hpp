@@ -75,7 +75,7 @@ struct Result {
   std::vector<Transfer> transfers;  // every robot trial, in order
   std::vector<ParetoEntry> pareto;  // final non-dominated set on (F_self, predicted discrepancy)
   std::size_t evaluations = 0, cache_hits = 0;
-  double robot_time = 0;  // sum of the trials' durations [s]
+  double robot_time = 0;       // sum of the trials' durations [s]
   bool stopped_early = false;  // a variant's stop rule ended the run (no final choice)
 };
 

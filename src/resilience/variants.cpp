@@ -10,7 +10,8 @@ namespace tres::resilience {
 
 void validate(const Variant& v) {
   if (!(std::isfinite(v.kappa) && v.kappa >= 0))
-    throw core::InputError(fmt::format("T-Resilience variant: kappa is {}; it must be >= 0", v.kappa));
+    throw core::InputError(
+        fmt::format("T-Resilience variant: kappa is {}; it must be >= 0", v.kappa));
   if (v.stop_fraction && !(*v.stop_fraction > 0 && *v.stop_fraction <= 1))
     throw core::InputError(fmt::format(
         "T-Resilience variant: the stop fraction is {}; it must be in (0, 1]", *v.stop_fraction));
