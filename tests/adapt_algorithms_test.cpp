@@ -307,8 +307,9 @@ TEST_F(AdaptAlgorithmsTest, BadOptionsAreClearErrors) {
   refused(o, "--budget 'fast'");
   o = options("local-search", "bad");
   o.set("--population", 20);
-  refused(o, "--population applies to --algorithm t-resilience, t-resilience-gp, "
-             "t-resilience-chosen, t-resilience-lost, t-resilience-stop only");
+  refused(o,
+          "--population applies to --algorithm t-resilience, t-resilience-gp, "
+          "t-resilience-chosen, t-resilience-lost, t-resilience-stop only");
   o = options("t-resilience", "bad");
   o.set("--trials", 20);
   refused(o, "--trials applies to --algorithm local-search only");

@@ -63,10 +63,12 @@ RunResult full_result() {
                                          .scored_where_learned = false,
                                          .true_displacement = std::nullopt,
                                          .learned_true_displacement = std::nullopt}};
+  r.best_so_far = std::vector<BestSoFar>{{1, 0.2, 0.21}, {3, 0.3, std::nullopt}};
   r.details = {{"evaluations", 1234}};
   r.tres_version = "0.1.0";
   r.compute_time_s = 1.5;
   r.wall_time_s = 2.5;
+  r.prior_compute_time_s = 600;
   r.finished = "2026-12-18T00:00:00Z";
   return r;
 }
@@ -81,6 +83,11 @@ TEST_F(RunFormatTest, ResultReadsBackAsWritten) {
   EXPECT_FALSE((*read.candidates)[1].scored);
   EXPECT_FALSE((*read.candidates)[0].learned_true_displacement.has_value());
   EXPECT_EQ(read.seed, written.seed);
+  ASSERT_TRUE(read.best_so_far.has_value());
+  EXPECT_EQ((*read.best_so_far)[1].trial_id, 3u);
+  EXPECT_FALSE((*read.best_so_far)[1].true_displacement.has_value());
+  EXPECT_EQ(read.prior_compute_time_s, 600);
+  EXPECT_TRUE(read.details.empty() || !read.details.contains("best_so_far"));
 }
 
 TEST_F(RunFormatTest, ResultNamesTheFileAndTheBadField) {
