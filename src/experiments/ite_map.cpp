@@ -15,7 +15,8 @@
 namespace tres::experiments {
 
 harness::IteMapFile compute_ite_map(const IteMapOptions& o, std::FILE* out) {
-  const platform::Platform& platform = platforms::find(o.platform);
+  const platforms::Choice choice = platforms::choose(o.platform);
+  const platform::Platform& platform = *choice;
   const std::optional<std::size_t> feet = platform.contact_feet();
   if (!feet)
     throw core::InputError(fmt::format(

@@ -85,6 +85,8 @@ struct RunResult {
   std::optional<double> prior_compute_time_s;
   std::string finished;  // UTC time stamp
 };
+// The field of RunResult::details where self-modeling records its chosen model's genome.
+inline constexpr const char* kChosenModelField = "model";
 nlohmann::ordered_json result_json(const RunResult& result);
 // core::InputError naming `what` (the file) and the field.
 RunResult result_from_json(const nlohmann::ordered_json& json, const std::string& what);
@@ -120,7 +122,8 @@ std::vector<ParetoPoint> read_pareto(const std::filesystem::path& directory);
 // runs of other programs' versions): the platform, the damage as given, the preset and the
 // algorithm's parameters.
 struct RunLabels {
-  std::string platform;  // "hexapod" for format 1
+  std::string platform;                      // "hexapod" for format 1
+  std::optional<std::string> platform_file;  // the robot description of a file platform
   std::string damage_given;
   std::string preset;  // empty when not said
   std::optional<nlohmann::json> params;
