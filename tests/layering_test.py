@@ -16,6 +16,7 @@ ALLOWED = {
     "adaptation": ["core"],
     "resilience": ["core", "optimizer", "regression", "adaptation"],
     "baselines": ["core", "adaptation"],
+    "ite": ["core", "optimizer", "regression", "adaptation"],
     "self_modeling": ["core", "optimizer", "adaptation"],
     "protocol": ["core", "adaptation"],
     "platform": ["core", "adaptation", "self_modeling"],
@@ -23,11 +24,11 @@ ALLOWED = {
     "render": ["core", "hexapod"],
     "hexapod/platform": ["core", "adaptation", "self_modeling", "platform", "hexapod", "render"],
     "harness": ["core", "stats", "optimizer", "regression", "adaptation", "resilience",
-                "baselines", "self_modeling", "protocol", "platform", "platforms"],
+                "baselines", "ite", "self_modeling", "protocol", "platform", "platforms"],
     # A robot described by a file (JSON next to its MJCF): a platform of its own.
     "mjcf_robot": ["core", "adaptation", "self_modeling", "platform", "render"],
     "platforms": ["core", "platform", "hexapod/platform", "mjcf_robot"],
-    "experiments": ["core", "stats", "regression", "adaptation", "baselines", "resilience",
+    "experiments": ["core", "stats", "regression", "adaptation", "baselines", "ite", "resilience",
                     "platform", "platforms", "harness"],
     "report": ["core", "stats", "platform", "platforms", "harness"],
     # The hexapod's own commands, over the harness like the generic ones.

@@ -23,8 +23,10 @@
 #include "baselines/policy_gradient.hpp"
 #include "harness/robots.hpp"
 #include "harness/run_format.hpp"
+#include "ite/mboa.hpp"
 #include "platform/platform.hpp"
 #include "platforms/platforms.hpp"
+#include "regression/gaussian_process.hpp"
 #include "regression/linear_nu_svr.hpp"
 #include "resilience/t_resilience.hpp"
 #include "self_modeling/self_modeling.hpp"
@@ -108,11 +110,16 @@ struct AdaptConfig {
   std::string controllers_learned_on;  // predefined: the damage they were learned for ("": unsaid)
   std::vector<adaptation::Parameters> controllers;  // reference: the gait; predefined: the file's
   platform::RobotSettings robot;                    // the simulated robot's (the platform's)
-  nlohmann::ordered_json self_model;  // t-resilience: the platform's self-model settings
-  regression::NuSvrParams regression;
+  nlohmann::ordered_json self_model;     // t-resilience: the platform's self-model settings
+  regression::NuSvrParams regression;    // t-resilience
+  resilience::Variant variant;           // t-resilience's named variants (t_resilience_variants)
+  regression::GpParams transferability;  // their Gaussian process
   std::optional<std::string> robot_address;  // tcp://HOST:PORT; empty: the built-in robot
   std::string robot_session;                 // the run's key in the remote robot's record
   self_modeling::Params self_modeling;       // self-modeling
+  ite::MboaParams ite;                       // ite
+  std::string ite_map;                       // ite: the behaviour map file
+  std::string ite_map_fingerprint;           // ite: its bytes' hash (harness/ite_map_file.hpp)
 };
 
 // The sensor-noise seed of a run's simulated robot, derived from the run's seed: the built-in

@@ -49,6 +49,16 @@ struct Candidate {
   std::optional<double> true_displacement, learned_true_displacement;  // empty: diverged
 };
 
+// Every trial after which the best measured controller changed, with that controller's ground
+// truth (harness only, simulated robots): after k trials the best is the last entry with
+// trial_id <= k (before the first, none: every trial so far was lost). The report's
+// trials-to-quality figure reads it.
+struct BestSoFar {
+  std::uint64_t trial_id = 0;
+  double measured_displacement = 0;
+  std::optional<double> true_displacement;  // empty: the physics diverged
+};
+
 // result.json: what a finished run found. Fields in the file's order.
 struct RunResult {
   std::string algorithm;
@@ -64,11 +74,15 @@ struct RunResult {
   std::optional<double> measured_displacement;  // on-board estimate; empty when all were lost
   std::optional<double> true_displacement;      // ground truth; empty for a real robot
   std::optional<double> reference_true_displacement;
-  std::optional<FinalChoice> final_choice;                            // t-resilience
-  std::optional<std::vector<Candidate>> candidates;                   // predefined
+  std::optional<FinalChoice> final_choice;            // t-resilience
+  std::optional<std::vector<Candidate>> candidates;   // predefined
+  std::optional<std::vector<BestSoFar>> best_so_far;  // absent: a real robot, or an older run
   nlohmann::ordered_json details = nlohmann::ordered_json::object();  // the algorithm's own
   std::string tres_version;
   double compute_time_s = 0, wall_time_s = 0;
+  // Computing done once beforehand that the run needs (IT&E: making its map), not part of
+  // compute_time_s; the report adds it to the run's duration. Absent: none.
+  std::optional<double> prior_compute_time_s;
   std::string finished;  // UTC time stamp
 };
 // The field of RunResult::details where self-modeling records its chosen model's genome.

@@ -221,6 +221,7 @@ class Platform final : public FilePlatform, public platform::Renderer {
     return std::make_unique<FileSelfModel>(robot_,
                                            damaged_machine(robot_, *model_, of(*damage), exact));
   }
+  std::optional<std::size_t> contact_feet() const override { return robot_.feet.size(); }
   std::string descriptor_text() const override {
     return fmt::format("foot contacts, {} x {}", robot_.feet.size(), robot_.control_steps());
   }

@@ -73,6 +73,7 @@ RunRecord read_run(const fs::path& directory) {
   run.robot_time_s = result.robot_time_s;
   run.compute_time_s = result.compute_time_s;
   run.wall_time_s = result.wall_time_s;
+  run.prior_compute_time_s = result.prior_compute_time_s.value_or(0);
   run.measured = result.measured_displacement;
   run.true_distance = result.true_displacement;
   run.reference_distance = result.reference_true_displacement;
@@ -83,6 +84,11 @@ RunRecord read_run(const fs::path& directory) {
     for (const harness::Candidate& c : *result.candidates)
       run.candidates.push_back({c.controller, c.measured_displacement, c.true_displacement,
                                 c.learned_true_displacement});
+  if (result.best_so_far) {
+    run.best_so_far.emplace();
+    for (const harness::BestSoFar& b : *result.best_so_far)
+      run.best_so_far->push_back({b.trial_id, b.true_displacement});
+  }
   platforms::Choice platform = platforms::choose(platforms::kDefaultPlatform);
   std::string damage_given;
   if (fs::exists(directory / kConfigFile)) {
