@@ -368,6 +368,18 @@ TEST_F(AdaptTest, AnOverlappingRunResumesToTheUninterruptedResult) {
   EXPECT_THROW(run_adapt(bad, quiet()), core::InputError);
 }
 
+// Unless told, a run overlaps with a remote robot (it takes real time) and not with the
+// built-in one.
+TEST_F(AdaptTest, OverlapIsTheDefaultForARemoteRobotOnly) {
+  AdaptOptions built_in = tiny("built-in");
+  EXPECT_FALSE(new_run_config(built_in).params.overlap);
+  AdaptOptions remote = tiny("remote");
+  remote.robot = "tcp://127.0.0.1:5555";
+  EXPECT_TRUE(new_run_config(remote).params.overlap);
+  remote.set("--overlap", std::string("off"));
+  EXPECT_FALSE(new_run_config(remote).params.overlap);
+}
+
 // Issue "Hostile input", item 7: a journal with one trial more than the run plans is refused,
 // and the run's derived files are left byte for byte (they were rewritten before the refusal).
 TEST_F(AdaptTest, AJournalWithOneTrialTooManyIsRefusedAndTheDirectoryIsLeftAsItWas) {

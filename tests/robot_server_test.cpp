@@ -129,8 +129,11 @@ class RemoteAdaptTest : public ::testing::Test {
   fs::path root_;
 };
 
+// (A remote run overlaps its trials unless told otherwise: the built-in run is told to.)
 TEST_F(RemoteAdaptTest, TheServedSimulatedRobotGivesTheBuiltInResult) {
-  const AdaptOutcome built_in = run_adapt(tiny("built-in", std::nullopt), quiet());
+  AdaptOptions local = tiny("built-in", std::nullopt);
+  local.set("--overlap", std::string("on"));
+  const AdaptOutcome built_in = run_adapt(local, quiet());
   SimulatedServer server("C", 3);
   const AdaptOutcome remote = run_adapt(tiny("remote", server.address()), quiet());
   EXPECT_EQ(without_timing(remote.result), without_timing(built_in.result));

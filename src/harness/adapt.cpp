@@ -504,7 +504,7 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
         dir / kGroundTruthFile,
         ground_truth_json({record_of(truth.chosen), record_of(truth.reference)}).dump(1) + "\n");
 
-  const double compute_seconds = algorithm_seconds - timed.seconds();
+  const double compute_seconds = algorithm_seconds - result.robot_wait.value_or(timed.seconds());
   const ordered_json r = result_json(run_result(
       config, result, truth, compute_seconds,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count()));

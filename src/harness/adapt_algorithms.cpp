@@ -59,7 +59,10 @@ void configure_t_resilience(const AdaptOptions& o, AdaptConfig& config) {
   config.params.population = size_option(o, "--population", config.params.population);
   config.params.generations = size_option(o, "--generations", config.params.generations);
   config.params.transfer_every = size_option(o, "--transfer-every", config.params.transfer_every);
-  config.params.overlap = on_off_option(o, "--overlap", config.params.overlap);
+  // A remote robot takes real time, which overlapping turns into evolution for no loss of
+  // quality measured (docs/results/README.md, "Adaptation in robot time"); the built-in one
+  // answers at once, and keeps the paper's schedule.
+  config.params.overlap = on_off_option(o, "--overlap", o.robot.has_value());
   if (config.params.transfer_every > config.params.generations)
     throw core::InputError(fmt::format(
         "--transfer-every ({}) must not exceed --generations ({}): there would be no transfer "
@@ -300,6 +303,7 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
   outcome.best_trial = result.best_trial;
   outcome.trials = result.transfers.size();
   outcome.robot_time = result.robot_time;
+  outcome.robot_wait = result.robot_wait;
   outcome.settings["preset"] = config.preset;
   outcome.settings["population"] = config.params.population;
   outcome.settings["generations"] = config.params.generations;
@@ -731,7 +735,8 @@ const std::vector<Algorithm>& algorithms() {
             {"--overlap",
              "on: the robot runs each trial while evolution goes on, its measurement learned "
              "at the next transfer (the result still depends on the seed alone); off: "
-             "evolution waits for each trial, as in the paper [off]",
+             "evolution waits for each trial, as in the paper [on with --robot, off with the "
+             "built-in robot]",
              true, 1, true}}},
       {.name = "local-search",
        .title = "stochastic local search",

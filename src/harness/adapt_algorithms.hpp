@@ -48,6 +48,9 @@ struct AlgorithmOutcome {
   std::optional<FinalChoice> final_choice;           // t-resilience
   std::optional<std::vector<Candidate>> candidates;  // controllers tried, scored by the harness
   std::optional<double> prior_compute_time;          // computing done beforehand for it [s]
+  // The wall time it waited for the robot, for an algorithm that computes while the robot
+  // runs (the harness's timing of robot calls would count that time as waiting) [s].
+  std::optional<double> robot_wait;
   nlohmann::ordered_json details = nlohmann::ordered_json::object();
   std::vector<std::pair<std::string, std::string>> files;  // extra files: name, content
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <future>
 #include <memory>
@@ -205,7 +206,10 @@ class TResilience {
     Pending p = std::move(*pending_);
     pending_.reset();
     Transfer& t = p.transfer;
+    const auto waiting = std::chrono::steady_clock::now();
     t.measurement = p.measurement.get();
+    robot_wait_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - waiting).count();
     t.learned_at = optimizer_.generation();
     if (t.measurement.performance) {
       t.discrepancy = std::abs(t.self_performance - *t.measurement.performance);
@@ -315,6 +319,7 @@ class TResilience {
       result.best = transfers_.back().parameters;
       result.best_trial = transfers_.back().trial_id;
     }
+    result.robot_wait = robot_wait_;
     result.evaluations = optimizer_.evaluations();
     result.cache_hits = result.evaluations - simulations_.load();
     return result;
@@ -335,6 +340,7 @@ class TResilience {
   std::vector<std::vector<double>> rows_;
   std::vector<double> targets_;
   std::vector<Transfer> transfers_;
+  double robot_wait_ = 0;  // [s] wall time waited for the robot's answers
   // The trial started and not yet learned from (at most one: the robot runs one at a time).
   struct Pending {
     Transfer transfer;

@@ -82,7 +82,10 @@ struct Result {
   std::vector<Transfer> transfers;  // every robot trial, in order
   std::vector<ParetoEntry> pareto;  // final non-dominated set on (F_self, predicted discrepancy)
   std::size_t evaluations = 0, cache_hits = 0;
-  double robot_time = 0;       // sum of the trials' durations [s]
+  double robot_time = 0;  // sum of the trials' durations [s]
+  // Wall time the run spent waiting for the robot [s]: all of its trials' time, less what
+  // overlapping trials spent while evolution went on.
+  double robot_wait = 0;
   bool stopped_early = false;  // a variant's stop rule ended the run (no final choice)
 };
 
