@@ -45,10 +45,6 @@ bool on_off_option(const AdaptOptions& o, const char* flag, bool preset) {
   throw core::InputError(fmt::format("{} '{}' is not allowed: use on or off", flag, *value));
 }
 
-ordered_json no_fields(const AdaptConfig&) {
-  return ordered_json::object();
-}
-
 // =======================================================================================
 // T-Resilience
 
@@ -711,6 +707,10 @@ std::vector<Algorithm> with_t_resilience_variants(std::vector<Algorithm> table) 
     table.push_back(std::move(a));
   }
   return table;
+}
+
+nlohmann::ordered_json no_fields(const AdaptConfig&) {
+  return nlohmann::ordered_json::object();
 }
 
 const std::vector<Algorithm>& algorithms() {

@@ -73,6 +73,9 @@ struct Algorithm {
   std::vector<AlgorithmOption> options;  // the options it owns (its adapter reads them)
 };
 
+// For an adapter whose config.json part has no fields (config_head or config_tail).
+nlohmann::ordered_json no_fields(const AdaptConfig&);
+
 const std::vector<Algorithm>& algorithms();
 // core::InputError listing the known names when there is no such algorithm.
 const Algorithm& find_algorithm(const std::string& name);

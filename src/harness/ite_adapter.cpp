@@ -41,10 +41,6 @@ ordered_json ite_head(const AdaptConfig& c) {
   return j;
 }
 
-ordered_json no_tail(const AdaptConfig&) {
-  return ordered_json::object();
-}
-
 void read_ite(const core::FieldReader& r, AdaptConfig& c) {
   c.ite_map = r.get<std::string>("map");
   c.ite_map_fingerprint = r.get<std::string>("map_fingerprint");
@@ -129,7 +125,7 @@ Algorithm ite_algorithm() {
           .configure = configure_ite,
           .planned_trials = ite_trials,
           .config_head = ite_head,
-          .config_tail = no_tail,
+          .config_tail = no_fields,
           .read_config = read_ite,
           .header = ite_header,
           .run = run_ite,
