@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
@@ -322,6 +323,37 @@ TEST(MjcfRobot, SelfModelingIsRefusedForADescribedRobot) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("one-leg actions"), std::string::npos) << e.what();
   }
+}
+
+// tres model: the hexapod's MJCF is the one the built-in self-model compiles; a described robot's
+// is its damaged self-model compiled (MJB), which MuJoCo loads back with the damage in it.
+TEST(MjcfRobot, TheModelFileIsTheDamagedSelfModel) {
+  const platform::Platform& built_in = hexapod::hexapod_platform();
+  const auto hexapod_file = built_in.mujoco_model(built_in.parse_damage("none"));
+  ASSERT_TRUE(hexapod_file);
+  EXPECT_EQ(hexapod_file->extension, "xml");
+  EXPECT_EQ(hexapod_file->bytes,
+            hexapod::hexapod_mjcf(hexapod::plan_body(hexapod::paper_hexapod(), {}), {}));
+  EXPECT_EQ(hexapod_file->caveat, "");
+  EXPECT_NE(built_in.mujoco_model(built_in.parse_damage("block:1"))->caveat, "");
+
+  const platforms::Choice q = platforms::choose("quadruped");
+  const auto file = q->mujoco_model(q->parse_damage("lost-leg+shorten:rl_foot:0.5"));
+  ASSERT_TRUE(file);
+  EXPECT_EQ(file->extension, "mjb");
+  EXPECT_EQ(file->caveat, "");
+  const fs::path path = fs::temp_directory_path() / fmt::format("tres-model-{}.mjb", ::getpid());
+  std::ofstream(path, std::ios::binary) << file->bytes;
+  mjModel* m = mj_loadModel(path.string().c_str(), nullptr);
+  fs::remove(path);
+  ASSERT_NE(m, nullptr);
+  const auto geom = [&](const char* name) { return mj_name2id(m, mjOBJ_GEOM, name); };
+  EXPECT_EQ(m->geom_contype[geom("fr_foot")] | m->geom_conaffinity[geom("fr_foot")], 0);
+  EXPECT_NE(m->geom_contype[geom("fl_foot")] | m->geom_conaffinity[geom("fl_foot")], 0);
+  EXPECT_NEAR(m->geom_size[3 * geom("rl_foot") + 1], 0.5 * m->geom_size[3 * geom("rr_foot") + 1],
+              1e-12);  // capsule half-lengths; the rear shins are alike undamaged
+  mj_deleteModel(m);
+  EXPECT_NE(q->mujoco_model(q->parse_damage("unpowered-knee"))->caveat, "");
 }
 
 }  // namespace

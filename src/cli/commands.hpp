@@ -8,6 +8,7 @@ void add_adapt_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_ite_map_command(CLI::App& app);
+void add_model_command(CLI::App& app);
 void add_robot_server_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_predefined_command(CLI::App& app);

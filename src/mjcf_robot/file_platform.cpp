@@ -1,5 +1,6 @@
 #include "mjcf_robot/file_platform.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <variant>
@@ -212,12 +213,10 @@ class Platform final : public FilePlatform, public platform::Renderer {
   }
   std::unique_ptr<adaptation::SelfModel> self_model(
       const json& settings, const std::optional<platform::Damage>& damage) const override {
-    const core::FieldReader r(settings, "the self-model's settings");
-    const double timestep = r.get<double>("timestep"), gain = r.get<double>("servo_velocity_gain");
+    const RobotPhysics exact = exact_physics(settings);
     if (!damage)
-      return std::make_unique<FileSelfModel>(robot_,
-                                             self_model_machine(robot_, *model_, timestep, gain));
-    RobotPhysics exact{timestep, gain, 1.0, 0.0, 0};
+      return std::make_unique<FileSelfModel>(
+          robot_, self_model_machine(robot_, *model_, exact.timestep, exact.servo_velocity_gain));
     return std::make_unique<FileSelfModel>(robot_,
                                            damaged_machine(robot_, *model_, of(*damage), exact));
   }
@@ -300,6 +299,20 @@ class Platform final : public FilePlatform, public platform::Renderer {
     return spec;
   }
   const platform::Renderer* renderer() const override { return this; }
+  std::optional<platform::ModelFile> mujoco_model(const platform::Damage& damage) const override {
+    // The damaged self-model as the transferability approach's accurate model has it; MuJoCo
+    // 2.2 cannot write an edited model back as MJCF, so it is the compiled model.
+    const Damage d = of(damage);
+    const RobotPhysics exact = exact_physics(self_model_settings());
+    const bool servo_damage = std::ranges::any_of(d.items, [](const DamageItem& item) {
+      return item.type == DamageType::unpower || item.type == DamageType::block;
+    });
+    return platform::ModelFile{
+        "mjb", saved_model(*damaged_machine(robot_, *model_, d, exact).model),
+        servo_damage ? "unpowered and blocked joints are the servo loop's: the file does not show "
+                       "them"
+                     : ""};
+  }
   std::vector<std::filesystem::path> render_comparison(
       const std::filesystem::path& directory, const platform::RobotSpec& spec,
       std::span<const double> chosen) const override {
@@ -321,6 +334,11 @@ class Platform final : public FilePlatform, public platform::Renderer {
 
   static platform::Damage platform_damage(const Damage& damage) {
     return {to_string(damage), to_json(damage)};
+  }
+  // The self-model's physics with none of the reality gap.
+  static RobotPhysics exact_physics(const json& settings) {
+    const core::FieldReader r(settings, "the self-model's settings");
+    return {r.get<double>("timestep"), r.get<double>("servo_velocity_gain"), 1.0, 0.0, 0};
   }
   Damage of(const platform::Damage& damage) const {
     return mjcf_robot::damage_from_json(json(damage.json), targets_);

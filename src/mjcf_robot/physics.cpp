@@ -1,11 +1,18 @@
 #include "mjcf_robot/physics.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <numbers>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
@@ -279,6 +286,21 @@ ModelPtr load_model(const std::filesystem::path& mjcf) {
 
 double model_timestep(const mjModel_& model) {
   return model.opt.timestep;
+}
+
+std::string saved_model(const mjModel_& model) {
+  // MuJoCo 2.2 writes the file format only to a file (into a buffer it pads the arrays, which
+  // mj_loadModel refuses), so through a temporary file.
+  std::string path = (std::filesystem::temp_directory_path() / "tres-model-XXXXXX").string();
+  const int fd = ::mkstemp(path.data());
+  if (fd < 0) throw std::runtime_error(fmt::format("cannot create a temporary file '{}'", path));
+  ::close(fd);
+  mj_saveModel(&model, path.c_str(), nullptr, 0);
+  std::ifstream file(path, std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  std::filesystem::remove(path);
+  if (bytes.empty()) throw std::runtime_error("MuJoCo wrote no model file");
+  return bytes;
 }
 
 int physics_steps_per_control_step(double timestep, double control_step, const std::string& what) {

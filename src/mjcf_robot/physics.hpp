@@ -27,6 +27,8 @@ using ModelPtr = std::unique_ptr<mjModel_, ModelDeleter>;
 // MuJoCo's message when it refuses the model.
 ModelPtr load_model(const std::filesystem::path& mjcf);
 double model_timestep(const mjModel_& model);
+// The compiled model as MuJoCo's binary file (MJB), which its viewer opens like an MJCF.
+std::string saved_model(const mjModel_& model);
 // Physics steps per control step; core::InputError (starting with `what`) unless `timestep`
 // divides `control_step`.
 int physics_steps_per_control_step(double timestep, double control_step, const std::string& what);

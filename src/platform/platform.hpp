@@ -93,6 +93,13 @@ class OneLegActions {
   virtual std::unique_ptr<self_modeling::ModelFamily> candidate_models() const = 0;
 };
 
+// The robot's MuJoCo model with a damage, as a file to open in MuJoCo's own viewer.
+struct ModelFile {
+  std::string extension;  // "xml" (MJCF text) or "mjb" (a compiled model, binary)
+  std::string bytes;
+  std::string caveat;  // what the file does not show (damage the servo loop applies), or empty
+};
+
 // Drawing trials for people to watch.
 class Renderer {
  public:
@@ -159,6 +166,10 @@ class Platform {
   // Optional capabilities: nullptr when the platform has none.
   virtual const OneLegActions* one_leg_actions() const { return nullptr; }
   virtual const Renderer* renderer() const { return nullptr; }
+  // The self-model with `damage` as a MuJoCo file; empty when the platform is not MuJoCo's.
+  virtual std::optional<ModelFile> mujoco_model(const Damage& /*damage*/) const {
+    return std::nullopt;
+  }
 };
 
 }  // namespace tres::platform

@@ -1,5 +1,6 @@
 #include "hexapod/platform/hexapod_platform.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <variant>
@@ -294,6 +295,19 @@ class HexapodPlatform final : public platform::Platform,
 
   const platform::OneLegActions* one_leg_actions() const override { return this; }
   const platform::Renderer* renderer() const override { return this; }
+  std::optional<platform::ModelFile> mujoco_model(const platform::Damage& damage) const override {
+    // Compiling the model checks that MuJoCo accepts what we write.
+    const hexapod::Damage d = hexapod::damage_from_json(damage.json);
+    const bool servo_damage = std::ranges::any_of(d.legs, [](const LegDamage& leg) {
+      return std::ranges::any_of(leg.joints,
+                                 [](JointCondition c) { return c != JointCondition::working; });
+    });
+    return platform::ModelFile{
+        "xml", MujocoHexapod(paper_hexapod(), d).mjcf(),
+        servo_damage ? "unpowered and blocked joints are the servo loop's: the file marks them "
+                       "with comments only"
+                     : ""};
+  }
 
   // One-leg actions (Fig. 14).
   std::size_t count() const override { return kActions; }

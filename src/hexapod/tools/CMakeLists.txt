@@ -1,9 +1,8 @@
-# The hexapod's own commands (tres eval, model, render, validate, self-modeling, identify), registered by
+# The hexapod's own commands (tres eval, render, validate, self-modeling, identify), registered by
 # the command line beside its generic ones.
 add_library(tres_hexapod_tools STATIC
   eval_command.cpp
   identify_command.cpp
-  model_command.cpp
   render_command.cpp
   self_modeling_command.cpp
   validate_command.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // The hexapod's own commands: tools of its physics and its simulated robot that no other
-// platform has (yet): tres eval, model, render, validate, self-modeling and identify. The command
+// platform has (yet): tres eval, render, validate, self-modeling and identify. The command
 // line registers them beside the generic commands of src/cli.
 #include <CLI/CLI.hpp>
 
@@ -8,7 +8,6 @@ namespace tres::hexapod::tools {
 
 void add_eval_command(CLI::App& app);
 void add_identify_command(CLI::App& app);
-void add_model_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_self_modeling_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
@@ -16,7 +15,6 @@ void add_validate_command(CLI::App& app);
 // All of the above.
 inline void add_commands(CLI::App& app) {
   add_eval_command(app);
-  add_model_command(app);
   add_self_modeling_command(app);
   add_render_command(app);
   add_validate_command(app);
