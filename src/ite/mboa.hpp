@@ -4,8 +4,9 @@
 // mean is each cell's self-model performance, learns how the robot's performance differs;
 // the next trial is the cell of largest upper confidence bound mean + kappa * sigma; the
 // search stops when a measured performance reaches `stop_fraction` of the largest predicted
-// one, or after `max_trials`. Defaults are the Nature paper's (Methods: kappa 0.05, Matern 5/2
-// of length scale 0.4, noise variance 0.001, alpha 0.9, 20 trials at most).
+// one, or after `max_trials`. Defaults are the Nature paper's, as its authors' code sets them
+// (resibots/ITE, hexa_bomean.cpp: UCB alpha 0.05, Matern 5/2 of sigma 1 and length scale 0.4,
+// noise 0.001, MaxPredictedValue ratio 0.9, 20 iterations at most).
 //
 // Generic: it knows a Robot and a list of map entries, nothing of what they control.
 #include <cstddef>
