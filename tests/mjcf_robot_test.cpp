@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <regex>
 #include <string>
 
 #include <fmt/format.h>
@@ -310,6 +311,24 @@ TEST_F(QuadrupedAdaptTest, AResumeIsRefusedWhenTheDescriptionChanged) {
     EXPECT_NE(std::string(e.what()).find("changed since the run began"), std::string::npos)
         << e.what();
   }
+}
+
+// The fingerprint a resume checks is of the compiled model: a change in a file the MJCF includes
+// changes it, a comment does not.
+TEST_F(MjcfRobotTest, TheFingerprintSeesIncludedFilesAndNotComments) {
+  const std::string quadruped = read_text(kRobots / "quadruped" / "quadruped.xml");
+  const std::string path = edited([](json& d) { d["model"] = "wrapper.xml"; });
+  std::ofstream(root_ / "wrapper.xml") << "<mujoco><include file=\"quadruped.xml\"/></mujoco>\n";
+  const auto fingerprint = [&] { return platforms::choose(path).file->fingerprint; };
+  const std::string original = fingerprint();
+  std::ofstream(root_ / "quadruped.xml") << quadruped << "<!-- a comment -->\n";
+  EXPECT_EQ(fingerprint(), original);
+  const std::string heavier_hip = std::regex_replace(
+      quadruped, std::regex(R"(name="fr_hip" type="sphere" size="0.018" mass="0.04")"),
+      R"(name="fr_hip" type="sphere" size="0.018" mass="0.05")");
+  ASSERT_NE(heavier_hip, quadruped);
+  std::ofstream(root_ / "quadruped.xml") << heavier_hip;
+  EXPECT_NE(fingerprint(), original);
 }
 
 TEST(MjcfRobot, SelfModelingIsRefusedForADescribedRobot) {

@@ -235,9 +235,10 @@ Description read_description(const fs::path& path) {
     d.damage_cases.push_back(
         {c.get<std::string>("name"), c.get<std::string>("title"), c.get<std::string>("damage")});
   }
-  const std::string model_bytes = read_bytes(d.model, "robot model");
-  d.fingerprint = fingerprint_of(text + '\0' + model_bytes);
   const ModelPtr compiled = load_model(d.model);
+  // The compiled model, not the MJCF's bytes: it holds what the files the MJCF includes (parts,
+  // meshes, height fields) give, and nothing of comments or layout.
+  d.fingerprint = fingerprint_of(text + '\0' + saved_model(*compiled));
   check_timing(r, d, model_timestep(*compiled));
   Layout::of(d, *compiled);  // every name is in the model, every driven joint has a servo
   return d;
