@@ -20,7 +20,7 @@ namespace tres::cli {
 namespace {
 
 struct RunSummary {
-  std::string directory, algorithm, damage;
+  std::string directory, algorithm, damage;  // algorithm: with its preset, if any
   std::uint64_t seed = 0;
   double true_displacement = 0, reference = 0, compute_time = 0, robot_time = 0;
   int trials = 0;
@@ -28,13 +28,15 @@ struct RunSummary {
 
 RunSummary read_run(const std::filesystem::path& directory) {
   const harness::RunResult r = harness::read_result(directory);
+  const std::string preset = harness::read_labels(directory).preset;
   if (!r.true_displacement || !r.reference_true_displacement)
     throw core::InputError(fmt::format(
         "{}: the run has no ground truth (a real robot's, or the physics diverged): tres "
         "summarize tables ground truth only",
         (directory / harness::kResultFile).string()));
+  // The preset is part of the label: quick and paper runs of one algorithm are not one group.
   return {directory.string(),
-          r.algorithm,
+          preset.empty() ? r.algorithm : fmt::format("{} {}", r.algorithm, preset),
           r.damage,
           r.seed,
           *r.true_displacement,
@@ -50,16 +52,16 @@ void summarize(const std::vector<std::string>& directories) {
   std::sort(runs.begin(), runs.end(), [](const RunSummary& a, const RunSummary& b) {
     return std::tie(a.damage, a.algorithm, a.seed) < std::tie(b.damage, b.algorithm, b.seed);
   });
-  fmt::print("{:<22} {:<14} {:>6} {:>10} {:>10} {:>7} {:>9} {:>9}\n", "damage", "algorithm", "seed",
+  fmt::print("{:<22} {:<20} {:>6} {:>10} {:>10} {:>7} {:>9} {:>9}\n", "damage", "algorithm", "seed",
              "distance", "reference", "trials", "robot s", "compute s");
   std::map<std::pair<std::string, std::string>, std::vector<const RunSummary*>> groups;
   for (const RunSummary& r : runs) {
-    fmt::print("{:<22} {:<14} {:>6} {:>+10.3f} {:>+10.3f} {:>7} {:>9.0f} {:>9.0f}\n", r.damage,
+    fmt::print("{:<22} {:<20} {:>6} {:>+10.3f} {:>+10.3f} {:>7} {:>9.0f} {:>9.0f}\n", r.damage,
                r.algorithm, r.seed, r.true_displacement, r.reference, r.trials, r.robot_time,
                r.compute_time);
     groups[{r.damage, r.algorithm}].push_back(&r);
   }
-  fmt::print("\nmedians (ground truth, m in 3 s)\n{:<22} {:<14} {:>5} {:>10} {:>10} {:>8}\n",
+  fmt::print("\nmedians (ground truth, m in 3 s)\n{:<22} {:<20} {:>5} {:>10} {:>10} {:>8}\n",
              "damage", "algorithm", "runs", "distance", "reference", "better");
   for (const auto& [key, members] : groups) {
     std::vector<double> distance, reference;
@@ -69,7 +71,7 @@ void summarize(const std::vector<std::string>& directories) {
       reference.push_back(r->reference);
       better += r->true_displacement > r->reference;
     }
-    fmt::print("{:<22} {:<14} {:>5} {:>+10.3f} {:>+10.3f} {:>5}/{}\n", key.first, key.second,
+    fmt::print("{:<22} {:<20} {:>5} {:>+10.3f} {:>+10.3f} {:>5}/{}\n", key.first, key.second,
                members.size(), stats::median(distance), stats::median(reference), better,
                members.size());
   }
