@@ -4,7 +4,7 @@
        torque = 0.5 (v - qdot), |torque| <= 1.5). -->
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="0.01" integrator="Euler" jacobian="sparse" cone="pyramidal"/>
-  <size nstack="100000"/>
+  <size nstack="100000" nconmax="32" njmax="146"/>
   <default>
     <geom contype="0" conaffinity="0" condim="3" friction="0.9 0.005 0.0001" rgba="0.75 0.6 0.3 1"/>
     <joint type="hinge" limited="true" range="-1.5707963267948966 1.5707963267948966" armature="0.005"/>

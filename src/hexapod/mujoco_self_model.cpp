@@ -56,6 +56,8 @@ fmt::dynamic_format_arg_store<fmt::format_context> mjcf_arguments(const BodyPlan
   fmt::dynamic_format_arg_store<fmt::format_context> args;
   args.push_back(fmt::arg("dt", settings.timestep));
   args.push_back(fmt::arg("nstack", kMujocoStackNumbers));
+  args.push_back(fmt::arg("nconmax", kMujocoMaxContacts));
+  args.push_back(fmt::arg("njmax", kMujocoMaxConstraintRows));
   args.push_back(fmt::arg("mu", plan.ground_friction));
   args.push_back(fmt::arg("lo", -servo.joint_limit));
   args.push_back(fmt::arg("hi", servo.joint_limit));
@@ -94,7 +96,7 @@ std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings) {
        torque = {kv} (v - qdot), |torque| <= {torque}). -->
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="{dt}" integrator="Euler" jacobian="sparse" cone="pyramidal"/>
-  <size nstack="{nstack}"/>
+  <size nstack="{nstack}" nconmax="{nconmax}" njmax="{njmax}"/>
   <default>
     <geom contype="0" conaffinity="0" condim="3" friction="{mu} 0.005 0.0001" rgba="0.75 0.6 0.3 1"/>
     <joint type="hinge" limited="true" range="{lo} {hi}" armature="{armature}"/>
@@ -221,6 +223,8 @@ class MujocoPhysics {
     if (d_->warning[mjWARN_BADQACC].number) return "MuJoCo: unstable acceleration";
     if (d_->warning[mjWARN_BADQPOS].number) return "MuJoCo: bad position";
     if (d_->warning[mjWARN_BADQVEL].number) return "MuJoCo: bad velocity";
+    if (d_->warning[mjWARN_CONTACTFULL].number || d_->warning[mjWARN_CNSTRFULL].number)
+      return "MuJoCo: more contacts than the model has room for";
     return nullptr;
   }
 

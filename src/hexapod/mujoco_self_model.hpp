@@ -38,6 +38,14 @@ struct MujocoSettings {
 // zeroed on every mj_makeData and copied by mj_copyData) while a hexapod step uses at most
 // about 3,600 (measured over T-Resilience and self-modeling runs). Its size changes no result.
 inline constexpr int kMujocoStackNumbers = 100000;
+// Room for contacts and constraint rows in one mjData. MuJoCo's defaults (100 and 500) make
+// mj_makeData zero about 3 MB per trial, 8% of a self-model trial's instructions. The hexapod
+// needs far less: its body's box touches the floor at 4 points at most (MuJoCo keeps the lowest
+// 4 corners), each foot's capsule at 2; a contact is 4 rows (pyramidal, condim 3) and each joint
+// limit 1. Room for twice that; overflowing it would fail the trial (MujocoPhysics::failure),
+// never change it silently. Their size changes no result.
+inline constexpr int kMujocoMaxContacts = 2 * (4 + 2 * kLegs);
+inline constexpr int kMujocoMaxConstraintRows = 4 * kMujocoMaxContacts + kJoints;
 
 // The named values every MJCF template of the hexapod fills in (hexapod_mjcf here,
 // candidate_mjcf in candidate_model.cpp): timestep, stack, friction, joint range, armature,
