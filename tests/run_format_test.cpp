@@ -1,12 +1,18 @@
 // The run directory's types (src/harness/run_format.hpp): each written then read back gives
 // what was written, and a directory of format 1 (docs/results) is still read.
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
 #include "harness/adapt.hpp"
+#include "harness/run_directory.hpp"
 #include "harness/run_format.hpp"
 
 namespace tres::harness {
@@ -29,6 +35,24 @@ class RunFormatTest : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+// Files written from several threads at once (a campaign) leave Ctrl-C and SIGTERM as they
+// were: each write defers them only while it lasts.
+TEST_F(RunFormatTest, WritesFromManyThreadsLeaveTheSignalsAsTheyWere) {
+  std::vector<std::thread> writers;
+  for (int t = 0; t < 4; ++t)
+    writers.emplace_back([this, t] {
+      for (int i = 0; i < 100; ++i)
+        write_atomically(dir_ / fmt::format("file-{}.txt", t), fmt::format("{}\n", i));
+    });
+  for (std::thread& w : writers) w.join();
+  for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction now {};
+    sigaction(signal, nullptr, &now);
+    EXPECT_EQ(now.sa_handler, SIG_DFL) << "signal " << signal;
+  }
+  EXPECT_EQ(std::ifstream(dir_ / "file-3.txt").get(), '9');
+}
 
 RunResult full_result() {
   RunResult r;

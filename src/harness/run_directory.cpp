@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cerrno>
 #include <csignal>
+#include <mutex>
 #include <stdexcept>
 
 #include "core/clock.hpp"
@@ -16,11 +17,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// While alive, SIGINT, SIGTERM and SIGHUP wait: a file being replaced is never left half
-// done by Ctrl-C. The signal is delivered (default action) when the guard ends.
+// While any guard is alive, SIGINT, SIGTERM and SIGHUP wait: a file being replaced is never
+// left half done by Ctrl-C. The signal is delivered (default action) when the last guard ends.
+// One count for the process: threads writing at once (a campaign) must not save each other's
+// deferring handler as "previous" and leave it installed, which swallowed SIGTERM for good.
 class DeferSignals {
  public:
   DeferSignals() {
+    const std::lock_guard lock(mutex_);
+    if (guards_++ > 0) return;
     pending_ = 0;
     struct sigaction deferring {};
     deferring.sa_handler = [](int signal) { pending_ = signal; };
@@ -29,17 +34,25 @@ class DeferSignals {
       sigaction(kSignals[i], &deferring, &previous_[i]);
   }
   ~DeferSignals() {
-    for (std::size_t i = 0; i < kSignals.size(); ++i)
-      sigaction(kSignals[i], &previous_[i], nullptr);
-    if (pending_) std::raise(pending_);
+    int signal = 0;
+    {
+      const std::lock_guard lock(mutex_);
+      if (--guards_ > 0) return;
+      for (std::size_t i = 0; i < kSignals.size(); ++i)
+        sigaction(kSignals[i], &previous_[i], nullptr);
+      signal = pending_;
+    }
+    if (signal) std::raise(signal);
   }
   DeferSignals(const DeferSignals&) = delete;
   DeferSignals& operator=(const DeferSignals&) = delete;
 
  private:
   static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
+  static inline std::mutex mutex_;
+  static inline int guards_ = 0;
   static inline volatile std::sig_atomic_t pending_ = 0;
-  std::array<struct sigaction, 3> previous_{};
+  static inline std::array<struct sigaction, 3> previous_{};
 };
 
 void sync_directory(const fs::path& directory) {
