@@ -3,6 +3,7 @@ add_library(tres_hexapod STATIC
   candidate_model.cpp
   controller.cpp
   damage.cpp
+  identification.cpp
   mujoco_self_model.cpp
   one_leg_action.cpp
   ode_robot.cpp

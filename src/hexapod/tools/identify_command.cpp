@@ -1,9 +1,5 @@
 // tres identify: how often self-modeling's chosen model has the robot's damage right, scored
-// by the harness from finished run directories (the damage is ground truth: the algorithm never
-// saw it). A damaged leg is right when the model has it as the robot does: gone for a lost leg,
-// present with the same motors off for an unpowered one; the model is right as a whole when,
-// besides, every undamaged leg is there with its motors on.
-#include <algorithm>
+// from finished run directories (hexapod/identification.hpp).
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,37 +10,12 @@
 #include "harness/run_format.hpp"
 #include "hexapod/candidate_model.hpp"
 #include "hexapod/damage.hpp"
+#include "hexapod/identification.hpp"
 #include "hexapod/tools/commands.hpp"
 
 namespace tres::hexapod::tools {
 
 namespace {
-
-struct LegScore {
-  bool damaged = false, scored = false, right = false;
-};
-
-LegScore score_leg(const LegDamage& truth, const LegModel& model) {
-  LegScore s;
-  s.damaged = !(truth == LegDamage{});
-  const bool unpowered_only = !truth.lost && truth.segment_scale == LegDamage{}.segment_scale &&
-                              std::find(truth.joints.begin(), truth.joints.end(),
-                                        JointCondition::blocked) == truth.joints.end();
-  if (!s.damaged) {
-    s.scored = true;
-    s.right = model.tibia_present() &&
-              std::count(model.motor_works.begin(), model.motor_works.end(), true) == kJointsPerLeg;
-  } else if (truth.lost) {
-    s.scored = true;
-    s.right = !model.femur_present();
-  } else if (unpowered_only) {
-    s.scored = true;
-    s.right = model.tibia_present();
-    for (int j = 0; j < kJointsPerLeg; ++j)
-      s.right = s.right && model.motor_works[j] == (truth.joints[j] == JointCondition::working);
-  }
-  return s;
-}
 
 std::string leg_text(const LegModel& l) {
   if (!l.femur_present()) return "gone";
@@ -64,29 +35,22 @@ void identify(const std::vector<std::string>& directories) {
       throw core::InputError(fmt::format("{}: result.json has no chosen model", directory));
     const CandidateParameters model =
         candidate_from_genome(r.details[harness::kChosenModelField].get<std::vector<int>>());
-    const Damage truth = parse_damage(r.damage);
-    bool damaged_ok = true, whole_ok = true, any_scored = false;
-    std::string legs;
-    for (int leg = 0; leg < kLegs; ++leg) {
-      const LegScore s = score_leg(truth.legs[leg], model.legs[leg]);
-      if (s.damaged) {
-        any_scored = any_scored || s.scored;
-        damaged_ok = damaged_ok && s.scored && s.right;
-        legs += fmt::format("  leg {} ({}): {}", leg, s.right ? "right" : "wrong",
-                            leg_text(model.legs[leg]));
-      }
-      whole_ok = whole_ok && s.scored && s.right;
-    }
-    if (!any_scored) {
+    const ModelScore score = score_model(parse_damage(r.damage), model);
+    if (!score.any_damaged_leg_scored) {
       fmt::print("{}  {}  not scored: only lost and unpowered legs are\n", directory, r.damage);
       continue;
     }
+    std::string legs;
+    for (int leg = 0; leg < kLegs; ++leg)
+      if (score.legs[leg].damaged)
+        legs += fmt::format("  leg {} ({}): {}", leg, score.legs[leg].right ? "right" : "wrong",
+                            leg_text(model.legs[leg]));
     ++runs;
-    damaged_right += damaged_ok;
-    whole_right += whole_ok;
+    damaged_right += score.damaged_legs_right;
+    whole_right += score.whole_model_right;
     fmt::print("{}  {}  budget {}  damaged leg {}  whole model {}{}\n", directory, r.damage,
-               r.budget.value_or("-"), damaged_ok ? "right" : "wrong", whole_ok ? "right" : "wrong",
-               legs);
+               r.budget.value_or("-"), score.damaged_legs_right ? "right" : "wrong",
+               score.whole_model_right ? "right" : "wrong", legs);
   }
   fmt::print("{} runs: damaged leg right in {}, whole model right in {}\n", runs, damaged_right,
              whole_right);
