@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/number_fields.hpp"
 #include "harness/ite_map_file.hpp"
 #include "harness/progress.hpp"
 #include "ite/mboa.hpp"
@@ -28,28 +29,28 @@ std::size_t ite_trials(const AdaptConfig& c) {
   return c.ite.max_trials;  // at most: M-BOA may stop earlier
 }
 
+// M-BOA's parameters as config.json's "params" records them (max_trials, a count, besides).
+constexpr core::NumberField<ite::MboaParams> kMboaFields[] = {
+    {"kappa", &ite::MboaParams::kappa},
+    {"stop_fraction", &ite::MboaParams::stop_fraction},
+    {"length_scale", &ite::MboaParams::length_scale},
+    {"signal_variance", &ite::MboaParams::signal_variance},
+    {"noise_variance", &ite::MboaParams::noise_variance}};
+
 ordered_json ite_head(const AdaptConfig& c) {
   ordered_json j;
   j["map"] = c.ite_map;
   j["map_fingerprint"] = c.ite_map_fingerprint;
-  j["params"] = {{"kappa", c.ite.kappa},
-                 {"stop_fraction", c.ite.stop_fraction},
-                 {"max_trials", c.ite.max_trials},
-                 {"length_scale", c.ite.length_scale},
-                 {"signal_variance", c.ite.signal_variance},
-                 {"noise_variance", c.ite.noise_variance}};
+  j["params"] = core::numbers_json(c.ite, kMboaFields);
+  j["params"]["max_trials"] = c.ite.max_trials;
   return j;
 }
 
 void read_ite(const core::FieldReader& r, AdaptConfig& c) {
   c.ite_map = r.get<std::string>("map");
   c.ite_map_fingerprint = r.get<std::string>("map_fingerprint");
-  c.ite.kappa = r.get<double>("params.kappa");
-  c.ite.stop_fraction = r.get<double>("params.stop_fraction");
+  c.ite = core::read_numbers(r, "params.", kMboaFields);
   c.ite.max_trials = r.get<std::size_t>("params.max_trials");
-  c.ite.length_scale = r.get<double>("params.length_scale");
-  c.ite.signal_variance = r.get<double>("params.signal_variance");
-  c.ite.noise_variance = r.get<double>("params.noise_variance");
   ite::validate(c.ite);
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/field_reader.hpp"
+#include "core/number_fields.hpp"
 #include "core/rng.hpp"
 #include "mjcf_robot/damage.hpp"
 #include "mjcf_robot/physics.hpp"
@@ -21,11 +22,9 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 
 // The fields of the robot's settings, by the names config.json and the server's hello give.
-template <class Spec>
-struct NumberField {
-  const char* name;
-  double Spec::*field;
-};
+using core::NumberField;
+using core::numbers_json;
+using core::read_numbers;
 constexpr NumberField<SensorSpec> kSensorFields[] = {
     {"noise_sd", &SensorSpec::noise_sd},
     {"relative_noise_sd", &SensorSpec::relative_noise_sd},
@@ -35,21 +34,6 @@ constexpr NumberField<RobotPhysics> kPhysicsFields[] = {
     {"servo_velocity_gain", &RobotPhysics::servo_velocity_gain},
     {"friction_scale", &RobotPhysics::friction_scale},
     {"mass_spread", &RobotPhysics::mass_spread}};
-
-template <class Spec, std::size_t N>
-ordered_json numbers_json(const Spec& spec, const NumberField<Spec> (&fields)[N]) {
-  ordered_json j = ordered_json::object();
-  for (const auto& f : fields) j[f.name] = spec.*f.field;
-  return j;
-}
-
-template <class Spec, std::size_t N>
-Spec read_numbers(const core::FieldReader& r, const std::string& object,
-                  const NumberField<Spec> (&fields)[N]) {
-  Spec spec;
-  for (const auto& f : fields) spec.*f.field = r.get<double>(object + f.name);
-  return spec;
-}
 
 ordered_json physics_json(const RobotPhysics& p) {
   ordered_json j = numbers_json(p, kPhysicsFields);

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/field_reader.hpp"
+#include "core/number_fields.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/mujoco_self_model.hpp"
@@ -26,13 +27,9 @@ using nlohmann::ordered_json;
 
 // The numbers of the robot's sensors and physics, by the names config.json and the simulated
 // server's hello give them (reset_time is placed by each file itself).
-template <class Spec>
-struct NumberField {
-  const char* name;
-  double Spec::*field;
-  // The value of runs made before the field was recorded; none: the field must be there.
-  std::optional<double> before_recorded = std::nullopt;
-};
+using core::NumberField;
+using core::numbers_json;
+using core::read_numbers;
 constexpr NumberField<SensorSpec> kSensorFields[] = {
     {"noise_sd", &SensorSpec::noise_sd},
     {"relative_noise_sd", &SensorSpec::relative_noise_sd},
@@ -45,23 +42,6 @@ constexpr NumberField<MujocoSettings> kSelfModelFields[] = {
     {"timestep", &MujocoSettings::timestep},
     {"servo_velocity_gain", &MujocoSettings::servo_velocity_gain},
     {"armature", &MujocoSettings::armature, 0.003}};
-
-template <class Spec, std::size_t N>
-ordered_json numbers_json(const Spec& spec, const NumberField<Spec> (&fields)[N]) {
-  ordered_json j = ordered_json::object();
-  for (const auto& f : fields) j[f.name] = spec.*f.field;
-  return j;
-}
-
-template <class Spec, std::size_t N>
-Spec read_numbers(const core::FieldReader& r, const std::string& object,
-                  const NumberField<Spec> (&fields)[N]) {
-  Spec spec;
-  for (const auto& f : fields)
-    spec.*f.field = f.before_recorded ? r.find<double>(object + f.name).value_or(*f.before_recorded)
-                                      : r.get<double>(object + f.name);
-  return spec;
-}
 
 // The robot's settings in hexapod types.
 struct RobotParts {
