@@ -20,6 +20,11 @@ add_test(NAME Campaign.SameResultsOverTwoMpiRanks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_campaign_test.sh $<TARGET_FILE:tres>)
 set_tests_properties(Campaign.SameResultsOverTwoMpiRanks PROPERTIES TIMEOUT 600)
 
+# Commands whose work is the command line's own (options, output files, refusals).
+add_test(NAME CommandLine.OptionsFilesAndRefusals
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/command_line_test.sh $<TARGET_FILE:tres>)
+set_tests_properties(CommandLine.OptionsFilesAndRefusals PROPERTIES TIMEOUT 300)
+
 # The rooms of src/ depend only downwards (README, "Where things are").
 add_test(NAME Layering.EveryIncludePointsDown
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR}/src)

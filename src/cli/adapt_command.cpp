@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/algorithm_option.hpp"
 #include "cli/commands.hpp"
 #include "cli/platform_option.hpp"
 #include "harness/adapt.hpp"
@@ -37,12 +38,8 @@ void add_algorithm_options(CLI::App& cmd, const std::shared_ptr<AdaptArguments>&
   for (const AlgorithmFlag& f : algorithm_flags()) {
     const std::string flag = f.option.flag;
     const std::string help = fmt::format("{}: {}", fmt::join(f.owners, ", "), f.option.help);
-    if (f.option.text)
-      cmd.add_option_function<std::string>(
-          flag, [a, flag](const std::string& value) { a->given.set(flag, value); }, help);
-    else
-      cmd.add_option_function<long long>(
-          flag, [a, flag](const long long& value) { a->given.set(flag, value); }, help);
+    add_algorithm_option(cmd, f.option, help,
+                         [a, flag](OptionValue value) { a->given.set(flag, std::move(value)); });
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/algorithm_option.hpp"
 #include "cli/commands.hpp"
 #include "cli/platform_option.hpp"
 #include "core/error.hpp"
@@ -44,10 +45,10 @@ void add_campaign_command(CLI::App& app) {
   for (const harness::AlgorithmFlag& f : harness::algorithm_flags()) {
     if (!f.option.campaign) continue;
     const std::string flag = f.option.flag;
-    cmd->add_option_function<long long>(
-        flag, [o, flag](const long long& value) { o->overrides.set(flag, value); },
-        fmt::format("{} runs only: {} (for smoke tests)", fmt::join(f.owners, ", "),
-                    f.option.help));
+    add_algorithm_option(
+        *cmd, f.option,
+        fmt::format("{} runs only: {} (for smoke tests)", fmt::join(f.owners, ", "), f.option.help),
+        [o, flag](harness::OptionValue value) { o->overrides.set(flag, std::move(value)); });
   }
   cmd->add_option("--threads", o->threads, "Worker threads per rank (0: all cores)")
       ->capture_default_str();

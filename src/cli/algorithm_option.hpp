@@ -1,0 +1,23 @@
+#pragma once
+// An algorithm's own option (harness::AlgorithmOption) on a command line, as its declaration
+// says: a text or a whole number. tres adapt and tres campaign both register them so.
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/adapt.hpp"
+
+namespace tres::cli {
+
+inline CLI::Option* add_algorithm_option(CLI::App& cmd, const harness::AlgorithmOption& option,
+                                         const std::string& help,
+                                         std::function<void(harness::OptionValue)> set) {
+  if (option.text)
+    return cmd.add_option_function<std::string>(
+        option.flag, [set](const std::string& value) { set(value); }, help);
+  return cmd.add_option_function<long long>(
+      option.flag, [set](const long long& value) { set(value); }, help);
+}
+
+}  // namespace tres::cli

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Commands as a user types them, where the command line itself does the work: an algorithm's
+# text option given to tres campaign reaches its runs; tres model writes a described robot's
+# compiled model and refuses standard output for it; tres summarize labels runs by preset.
+#   usage: command_line_test.sh TRES_BINARY
+set -euo pipefail
+tres=$1
+work=$(mktemp -d /tmp/tres-command-line.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAILED: $*"; exit 1; }
+
+"$tres" campaign --platform quadruped --cases short-shin --algorithms t-resilience \
+  --replicates 1 --preset quick --population 8 --generations 8 --transfer-every 4 \
+  --overlap on --threads 1 --out "$work/campaign" > "$work/campaign.log"
+grep -q '"overlap": true' "$work"/campaign/runs/*/config.json ||
+  fail "campaign --overlap on did not reach the run's config.json"
+
+"$tres" model --platform quadruped --damage short-shin --out "$work/q.mjb" 2> "$work/model.log"
+[ -s "$work/q.mjb" ] || fail "tres model wrote no .mjb"
+if "$tres" model --platform quadruped > /dev/null 2> "$work/refusal.log"; then
+  fail "tres model wrote a compiled model to standard output"
+fi
+grep -q "give --out FILE.mjb" "$work/refusal.log" || fail "no actionable refusal: $(cat "$work/refusal.log")"
+"$tres" model --damage C | grep -q '<mujoco model="hexapod">' || fail "no hexapod MJCF on stdout"
+
+"$tres" summarize "$work"/campaign/runs/*/ | grep -q "t-resilience quick" ||
+  fail "tres summarize does not label the run with its preset"
+echo "command line: campaign text option, model, summarize as expected"
