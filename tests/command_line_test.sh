@@ -21,8 +21,11 @@ if "$tres" model --platform quadruped > /dev/null 2> "$work/refusal.log"; then
   fail "tres model wrote a compiled model to standard output"
 fi
 grep -q "give --out FILE.mjb" "$work/refusal.log" || fail "no actionable refusal: $(cat "$work/refusal.log")"
-"$tres" model --damage C | grep -q '<mujoco model="hexapod">' || fail "no hexapod MJCF on stdout"
+# Output to files, not pipes: grep -q would close a pipe early, and pipefail see SIGPIPE.
+"$tres" model --damage C > "$work/hexapod.xml"
+grep -q '<mujoco model="hexapod">' "$work/hexapod.xml" || fail "no hexapod MJCF on stdout"
 
-"$tres" summarize "$work"/campaign/runs/*/ | grep -q "t-resilience quick" ||
+"$tres" summarize "$work"/campaign/runs/*/ > "$work/summary.txt"
+grep -q "t-resilience quick" "$work/summary.txt" ||
   fail "tres summarize does not label the run with its preset"
 echo "command line: campaign text option, model, summarize as expected"
