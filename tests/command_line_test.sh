@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Commands as a user types them, where the command line itself does the work: an algorithm's
 # text option given to tres campaign reaches its runs; tres model writes a described robot's
-# compiled model and refuses standard output for it; tres summarize labels runs by preset.
+# compiled model and refuses standard output for it; tres summarize labels runs by preset; tres
+# report reads runs of a shipped description made in another checkout.
 #   usage: command_line_test.sh TRES_BINARY
 set -euo pipefail
 tres=$1
@@ -28,4 +29,11 @@ grep -q '<mujoco model="hexapod">' "$work/hexapod.xml" || fail "no hexapod MJCF 
 "$tres" summarize "$work"/campaign/runs/*/ > "$work/summary.txt"
 grep -q "t-resilience quick" "$work/summary.txt" ||
   fail "tres summarize does not label the run with its preset"
-echo "command line: campaign text option, model, summarize as expected"
+# Results read in another checkout: the description's recorded path is not there.
+sed -i 's|"path": "[^"]*quadruped.json"|"path": "/elsewhere/robots/quadruped/quadruped.json"|' \
+  "$work"/campaign/runs/*/config.json
+grep -q '/elsewhere/' "$work"/campaign/runs/*/config.json || fail "the test did not move the path"
+"$tres" report "$work/campaign" --out "$work/moved/report.md" > "$work/report.log" 2>&1 ||
+  fail "tres report refused runs whose description moved: $(tail -3 "$work/report.log")"
+grep -q "short-shin" "$work/moved/report.md" || fail "the report lacks the case"
+echo "command line: campaign text option, model, summarize, report as expected"

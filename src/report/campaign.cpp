@@ -93,7 +93,11 @@ RunRecord read_run(const fs::path& directory) {
   std::string damage_given;
   if (fs::exists(directory / kConfigFile)) {
     const harness::RunLabels labels = harness::read_labels(directory);
-    platform = platforms::choose(labels.platform_file.value_or(labels.platform));
+    // The description file the run used while it is there; otherwise (results read in another
+    // checkout) the platform by name, as a shipped description is found again under robots/.
+    platform = platforms::choose(labels.platform_file && fs::is_regular_file(*labels.platform_file)
+                                     ? *labels.platform_file
+                                     : labels.platform);
     damage_given = labels.damage_given;
     run.preset = labels.preset;
     if (labels.params) {
