@@ -87,7 +87,7 @@ struct Description {
   std::vector<double> reference_controller;
   std::vector<NamedDamage> damage_cases;
   RealityGap reality_gap;
-  std::string fingerprint;  // of the description's bytes and the compiled model (a resume checks it)
+  std::string fingerprint;  // of the description and the compiled model (a resume checks it)
 
   std::size_t parameter_count() const { return 2 * controller.oscillators.size(); }
   int control_steps() const;
