@@ -141,7 +141,7 @@ def common_limits(panels, keys=("reference_true", "reference_estimate")):
     return min(values) - 0.08 * span, max(values) + 0.08 * span
 
 
-def figure_legend(fig, axes):
+def figure_legend(fig, axes, columns=None):
     handles, labels = [], []
     for ax in axes:
         for handle, label in zip(*ax.get_legend_handles_labels()):
@@ -149,8 +149,8 @@ def figure_legend(fig, axes):
                 handles.append(handle)
                 labels.append(label)
     if handles:
-        fig.legend(handles, labels, loc="lower center", ncol=len(handles), frameon=False,
-                   bbox_to_anchor=(0.5, -0.04))
+        fig.legend(handles, labels, loc="lower center", ncol=columns or len(handles),
+                   frameon=False, bbox_to_anchor=(0.5, -0.04))
 
 
 def fig10_distances(directory):
@@ -252,25 +252,34 @@ def trials_to_quality(directory):
     if not panels:
         return
     fig, axes = panel_grid(len(panels), width=4.0, height=3.3)
-    colors = plt.get_cmap("tab10")
+    # One colour per algorithm in every panel, and one legend for the figure: eight curves
+    # leave no room inside a panel.
+    labels = []
+    for panel in panels:
+        labels += [line["label"] for line in panel["lines"] if line["label"] not in labels]
+    tab10 = plt.get_cmap("tab10").colors
+    others = iter(tab10[:3] + tab10[4:])  # tab10's red is too near T-Resilience's
+    colors = {label: TRESILIENCE if label == "T-Resilience" else next(others)
+              for label in labels}
     for ax, panel in zip(axes, panels):
-        for i, line in enumerate(panel["lines"]):
+        for line in panel["lines"]:
             trials = list(range(1, len(line["median"]) + 1))
             paper = line["label"] == "T-Resilience"
-            color = TRESILIENCE if paper else colors(i % 10)
-            label = "%s (%d runs)" % (line["label"], line["runs"])
-            ax.plot(trials, line["median"], "-", color=color, linewidth=1.8 if paper else 1.1,
-                    label=label)
-            ax.fill_between(trials, line["q1"], line["q3"], color=color, alpha=0.15,
-                            linewidth=0)
-        ax.set_title(panel["title"])
+            color = colors[line["label"]]
+            ax.plot(trials, line["median"], "-", color=color, linewidth=2.2 if paper else 1.1,
+                    label=line["label"], zorder=3 if paper else 2)
+            ax.fill_between(trials, line["q1"], line["q3"], color=color,
+                            alpha=0.15 if paper else 0.06, linewidth=0)
+        runs = sorted({line["runs"] for line in panel["lines"]})
+        ax.set_title("%s, %s runs each" % (panel["title"], "-".join(map(str, runs))),
+                     fontsize=9)
         ax.set_xlabel("Robot trials used")
-        ax.set_ylabel("Ground-truth distance of the best measured (m)")
+        ax.set_ylabel("Ground truth of the best measured (m)")
         ax.set_xlim(1, len(panel["lines"][0]["median"]))
-        ax.legend(loc="lower right", frameon=False, fontsize=6)
     fig.suptitle("Ground truth of the best measured controller against robot trials "
                  "(median; band: quartiles)", y=1.0)
     fig.tight_layout()
+    figure_legend(fig, axes, columns=4)
     save(fig, directory, "trials_to_quality")
 
 

@@ -361,6 +361,29 @@ TEST_F(CampaignFixture, ARunFoundTwiceIsRefused) {
   EXPECT_NE(overlap.find("overlap"), std::string::npos) << overlap;
 }
 
+// A run whose every trial was lost (chosen transfers in case D do that) never fitted its
+// regression: its front has no predictions and no point to draw, but the run counts. A front
+// predicted in part is a damaged file, listed as unreadable.
+TEST_F(CampaignFixture, AFrontWithoutPredictionsIsARunWithoutFront) {
+  add_campaign();
+  const fs::path run = root_ / "runs" / "t-resilience-B-1";
+  json result = core::read_json_file((run / "result.json").string(), "result");
+  result["final_choice"]["predicted_discrepancy"] = nullptr;
+  write_json(run / "result.json", result);
+  json front = core::read_json_file((run / "pareto.json").string(), "pareto");
+  for (json& point : front) point["predicted_discrepancy"] = nullptr;
+  write_json(run / "pareto.json", front);
+  EXPECT_EQ(write_report({{root_}, root_ / "a" / "report.md", "/nonexistent/python3"}).runs, 21u);
+  EXPECT_EQ(read_text(root_ / "a" / "tables" / "unfinished.csv").find("t-resilience-B-1"),
+            std::string::npos);
+
+  front[0]["predicted_discrepancy"] = 0.3;
+  write_json(run / "pareto.json", front);
+  EXPECT_EQ(write_report({{root_}, root_ / "b" / "report.md", "/nonexistent/python3"}).runs, 20u);
+  EXPECT_NE(read_text(root_ / "b" / "tables" / "unfinished.csv").find("some points of the front"),
+            std::string::npos);
+}
+
 TEST(ReportGroups, CaseLettersFromWhatWasTypedOrTheCanonicalDamage) {
   EXPECT_EQ(case_group(hexapod::hexapod_platform(), "B", "unpower:4"), "B");
   EXPECT_EQ(case_group(hexapod::hexapod_platform(), "unpower:4", "unpower:4"), "B");

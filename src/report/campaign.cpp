@@ -60,6 +60,25 @@ GroundTruthRecord ground_truth_of(const harness::GroundTruthRecord& truth) {
           poses_of(truth.chosen.trajectory), poses_of(truth.reference.trajectory)};
 }
 
+// The final front, for the Pareto figure. A run whose every trial was lost never fitted its
+// regression, so no point has a prediction: it has no front to draw. Predictions on some
+// points only would be a damaged file.
+std::vector<ParetoPoint> pareto_of(const fs::path& directory) {
+  const std::vector<harness::ParetoPoint> points = harness::read_pareto(directory);
+  const auto predicted = std::count_if(points.begin(), points.end(), [](const auto& p) {
+    return p.predicted_discrepancy.has_value();
+  });
+  if (predicted == 0) return {};
+  if (predicted != static_cast<std::ptrdiff_t>(points.size()))
+    throw core::InputError(
+        fmt::format("{}: some points of the front have a predicted discrepancy and some none",
+                    (directory / kParetoFile).string()));
+  std::vector<ParetoPoint> front;
+  for (const harness::ParetoPoint& p : points)
+    front.push_back({p.self_performance, *p.predicted_discrepancy});
+  return front;
+}
+
 RunRecord read_run(const fs::path& directory) {
   const harness::RunResult result = harness::read_result(directory);
   RunRecord run;
@@ -110,13 +129,7 @@ RunRecord read_run(const fs::path& directory) {
   run.group = case_group(*platform, damage_given, run.damage);
   if (run.preset.empty() && result.settings.contains("preset"))
     run.preset = result.settings.at("preset").get<std::string>();
-  if (fs::exists(directory / kParetoFile))
-    for (const harness::ParetoPoint& p : harness::read_pareto(directory)) {
-      if (!p.predicted_discrepancy)
-        throw core::InputError(fmt::format("{}: a point of the front has no predicted discrepancy",
-                                           (directory / kParetoFile).string()));
-      run.pareto.push_back({p.self_performance, *p.predicted_discrepancy});
-    }
+  if (fs::exists(directory / kParetoFile)) run.pareto = pareto_of(directory);
   if (fs::exists(directory / kGroundTruthFile))
     run.ground_truth = ground_truth_of(harness::read_ground_truth(directory));
   return run;
