@@ -10,6 +10,7 @@ FIGURES_DIR/NAME.png and NAME.svg for each data file that has something to draw.
 `tres report` embeds this file and writes it as FIGURES_DIR/plot.py, so a report directory
 can be redrawn on its own (Debian: apt-get install python3-matplotlib).
 """
+import itertools
 import json
 import math
 import os
@@ -258,7 +259,7 @@ def trials_to_quality(directory):
     for panel in panels:
         labels += [line["label"] for line in panel["lines"] if line["label"] not in labels]
     tab10 = plt.get_cmap("tab10").colors
-    others = iter(tab10[:3] + tab10[4:])  # tab10's red is too near T-Resilience's
+    others = itertools.cycle(tab10[:3] + tab10[4:])  # tab10's red is too near T-Resilience's
     colors = {label: TRESILIENCE if label == "T-Resilience" else next(others)
               for label in labels}
     for ax, panel in zip(axes, panels):
