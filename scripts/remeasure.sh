@@ -30,9 +30,16 @@ start() {
 }
 
 # A campaign (continued when its directory already holds it), then its report.
+# tres campaign starts only in an empty directory, so a part's README.md waits beside it until
+# the campaign has stopped (finished or interrupted).
 campaign() {
   local dir=$1
   shift
+  if [ ! -f "$dir/campaign.json" ] && [ -f "$dir/README.md" ]; then
+    local notes="$dir.README.md.kept"
+    mv "$dir/README.md" "$notes"
+    trap "mv '$notes' '$dir/README.md'" EXIT  # expanded now: the locals are gone at exit
+  fi
   "$tres" campaign "$@" --out "$dir"
   "$tres" report "$dir" --out "$dir/report.md" >/dev/null
 }
