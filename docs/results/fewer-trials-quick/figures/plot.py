@@ -271,9 +271,9 @@ def trials_to_quality(directory):
                     label=line["label"], zorder=3 if paper else 2)
             ax.fill_between(trials, line["q1"], line["q3"], color=color,
                             alpha=0.15 if paper else 0.06, linewidth=0)
-        runs = sorted({line["runs"] for line in panel["lines"]})
-        ax.set_title("%s, %s runs each" % (panel["title"], "-".join(map(str, runs))),
-                     fontsize=9)
+        runs = [line["runs"] for line in panel["lines"]]
+        count = str(min(runs)) if min(runs) == max(runs) else "%d-%d" % (min(runs), max(runs))
+        ax.set_title("%s, %s runs each" % (panel["title"], count), fontsize=9)
         ax.set_xlabel("Robot trials used")
         ax.set_ylabel("Ground truth of the best measured (m)")
         ax.set_xlim(1, len(panel["lines"][0]["median"]))
