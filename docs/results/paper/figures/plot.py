@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Draws the figures of a `tres report` (Koos et al. 2013, Figs. 9-12, and the Pareto fronts).
+"""Draws the figures of a `tres report` (Koos et al. 2013, Figs. 9-12, the Pareto fronts,
+and the trials-to-quality curves of the algorithms after the paper).
 
 Usage: python3 plot.py FIGURES_DIR
 
@@ -9,6 +10,7 @@ FIGURES_DIR/NAME.png and NAME.svg for each data file that has something to draw.
 `tres report` embeds this file and writes it as FIGURES_DIR/plot.py, so a report directory
 can be redrawn on its own (Debian: apt-get install python3-matplotlib).
 """
+import itertools
 import json
 import math
 import os
@@ -140,7 +142,7 @@ def common_limits(panels, keys=("reference_true", "reference_estimate")):
     return min(values) - 0.08 * span, max(values) + 0.08 * span
 
 
-def figure_legend(fig, axes):
+def figure_legend(fig, axes, columns=None):
     handles, labels = [], []
     for ax in axes:
         for handle, label in zip(*ax.get_legend_handles_labels()):
@@ -148,8 +150,8 @@ def figure_legend(fig, axes):
                 handles.append(handle)
                 labels.append(label)
     if handles:
-        fig.legend(handles, labels, loc="lower center", ncol=len(handles), frameon=False,
-                   bbox_to_anchor=(0.5, -0.04))
+        fig.legend(handles, labels, loc="lower center", ncol=columns or len(handles),
+                   frameon=False, bbox_to_anchor=(0.5, -0.04))
 
 
 def fig10_distances(directory):
@@ -246,12 +248,48 @@ def pareto_fronts(directory):
     save(fig, directory, "pareto_fronts")
 
 
+def trials_to_quality(directory):
+    panels = load(directory, "trials_to_quality")
+    if not panels:
+        return
+    fig, axes = panel_grid(len(panels), width=4.0, height=3.3)
+    # One colour per algorithm in every panel, and one legend for the figure: eight curves
+    # leave no room inside a panel.
+    labels = []
+    for panel in panels:
+        labels += [line["label"] for line in panel["lines"] if line["label"] not in labels]
+    tab10 = plt.get_cmap("tab10").colors
+    others = itertools.cycle(tab10[:3] + tab10[4:])  # tab10's red is too near T-Resilience's
+    colors = {label: TRESILIENCE if label == "T-Resilience" else next(others)
+              for label in labels}
+    for ax, panel in zip(axes, panels):
+        for line in panel["lines"]:
+            trials = list(range(1, len(line["median"]) + 1))
+            paper = line["label"] == "T-Resilience"
+            color = colors[line["label"]]
+            ax.plot(trials, line["median"], "-", color=color, linewidth=2.2 if paper else 1.1,
+                    label=line["label"], zorder=3 if paper else 2)
+            ax.fill_between(trials, line["q1"], line["q3"], color=color,
+                            alpha=0.15 if paper else 0.06, linewidth=0)
+        runs = [line["runs"] for line in panel["lines"]]
+        count = str(min(runs)) if min(runs) == max(runs) else "%d-%d" % (min(runs), max(runs))
+        ax.set_title("%s, %s runs each" % (panel["title"], count), fontsize=9)
+        ax.set_xlabel("Robot trials used")
+        ax.set_ylabel("Ground truth of the best measured (m)")
+        ax.set_xlim(1, len(panel["lines"][0]["median"]))
+    fig.suptitle("Ground truth of the best measured controller against robot trials "
+                 "(median; band: quartiles)", y=1.0)
+    fig.tight_layout()
+    figure_legend(fig, axes, columns=4)
+    save(fig, directory, "trials_to_quality")
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: python3 plot.py FIGURES_DIR")
     directory = sys.argv[1]
     for draw in (fig9_trajectories, fig10_distances, fig11_predefined, fig12_time,
-                 pareto_fronts):
+                 pareto_fronts, trials_to_quality):
         draw(directory)
 
 
