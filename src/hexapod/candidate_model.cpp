@@ -216,7 +216,7 @@ std::string candidate_mjcf(const RobotDescription& robot, const CandidateParamet
       R"(<mujoco model="hexapod-candidate">
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="{dt}" integrator="Euler" jacobian="sparse" cone="pyramidal"/>
-  <size nstack="{nstack}"/>
+  <size nstack="{nstack}" nconmax="{nconmax}" njmax="{njmax}"/>
   <default>
     <geom contype="0" conaffinity="0" condim="3" friction="{mu} 0.005 0.0001"/>
     <joint type="hinge" limited="true" range="{lo} {hi}" armature="{armature}"/>
