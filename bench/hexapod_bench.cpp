@@ -1,8 +1,13 @@
-// Cost of one 3 s trial in each engine (ms per trial is the "Time" column), and of the
-// settings the defaults replaced, measured in the same run for a ratio that the machine's load
-// does not distort much (run with --benchmark_enable_random_interleaving=true and repetitions).
+// Cost of one 3 s trial in each engine (ms per trial is the "Time" column) and of the settings
+// the defaults replaced, measured in the same run for a ratio that the machine's load does not
+// distort much (run with --benchmark_enable_random_interleaving=true and repetitions); and of a
+// candidate model's predictions, self-modeling's unit of work.
 #include <benchmark/benchmark.h>
 
+#include <numeric>
+#include <vector>
+
+#include "hexapod/candidate_model.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/ode_robot.hpp"
 
@@ -37,10 +42,21 @@ void BM_RobotTrialBefore(benchmark::State& state) {
   trial(state, OdeHexapod(paper_hexapod(), {}, before));
 }
 
+// Self-modeling's unit of work: a candidate model edited from the template, then its
+// predictions of all 36 one-leg actions (one settling, then each action from it).
+void BM_CandidatePredictions(benchmark::State& state) {
+  const CandidateModels models(paper_hexapod());
+  std::vector<int> actions(kActions);
+  std::iota(actions.begin(), actions.end(), 0);
+  for (auto _ : state) benchmark::DoNotOptimize(models.edit({}).predict(actions));
+  state.SetItemsProcessed(state.iterations() * kActions);
+}
+
 BENCHMARK(BM_SelfModelTrial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfModelTrialBefore)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotTrial)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotTrialBefore)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CandidatePredictions)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tres::hexapod

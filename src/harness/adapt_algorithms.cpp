@@ -570,10 +570,12 @@ self_modeling::Budget budget_of(const AdaptConfig& c) {
   return c.budget == "time" ? self_modeling::Budget::time : self_modeling::Budget::tests;
 }
 
-// "quick": the same robot budget (25 or 11 actions, one gait trial), far less computing.
+// "quick": the same robot budget (25 or 11 actions, one gait trial), far less computing. 8
+// models and 2 generations per action (12 and 4 until issue 18) keep the quick campaign within
+// 15 minutes; in 11 paired runs the two sizes were within noise (docs/results/README.md).
 void shrink_for_quick(self_modeling::Params& p) {
-  p.model_population = 12;
-  p.generations_per_action = 4;
+  p.model_population = 8;
+  p.generations_per_action = 2;
   p.controller_population = 20;
   p.controller_generations = 40;
 }
