@@ -43,7 +43,9 @@ inline constexpr int kMujocoStackNumbers = 100000;
 // needs far less: its body's box touches the floor at 4 points at most (MuJoCo keeps the lowest
 // 4 corners), each foot's capsule at 2; a contact is 4 rows (pyramidal, condim 3) and each joint
 // limit 1. Room for twice that; overflowing it would fail the trial (MujocoPhysics::failure),
-// never change it silently. Their size changes no result.
+// never change it silently. Self-modeling's candidate models (candidate_model.cpp) use the same
+// room with femurs touching too: 28 contacts and 130 rows at most (27 and 109 measured). Their
+// size changes no result.
 inline constexpr int kMujocoMaxContacts = 2 * (4 + 2 * kLegs);
 inline constexpr int kMujocoMaxConstraintRows = 4 * kMujocoMaxContacts + kJoints;
 
