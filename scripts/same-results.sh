@@ -15,23 +15,38 @@ recorded=tests/data/same-results
 [ "$mode" = check ] || [ "$mode" = record ] || { echo "same-results: check or record, not '$mode'" >&2; exit 2; }
 [ -x "$tres" ] || { echo "same-results: no $tres: build first (cmake --build build)" >&2; exit 2; }
 
-damages="C F lose:2+unpower:4.j1"
-algorithms="t-resilience local-search policy-gradient self-modeling reference predefined"
+# Every algorithm the program offers (its --help names them), on the hexapod's three damages;
+# on a described robot, every algorithm but those a description cannot give: self-modeling
+# (one-leg actions), predefined (the built-in controllers are the hexapod's) and ite (no map is
+# shipped for it).
+algorithms=$("$tres" adapt --help | sed -n 's/^ *--algorithm TEXT *\([^[]*\)\[.*/\1/p' | tr -d '|')
+[ -n "$algorithms" ] || { echo "same-results: no algorithm list in tres adapt --help" >&2; exit 2; }
+described_only_not="self-modeling predefined ite"
+# The algorithms that have a quick preset (the --preset line of --help names them).
+quick=$("$tres" adapt --help | sed -n 's/^ *--preset TEXT *\([^:]*\):.*/\1/p' | tr -d ',')
 out=$work/current
 mkdir -p "$work/runs" "$out/results" "$out/tables"
 
-for damage in $damages; do
-  for algorithm in $algorithms; do
-    name=$(printf '%s-%s' "$damage" "$algorithm" | tr ':+.' '__-')
-    dir=$work/runs/$name
-    [ -f "$dir/result.json" ] && continue
-    rm -rf "$dir"
-    preset=()
-    case $algorithm in t-resilience | self-modeling) preset=(--preset quick) ;; esac
-    echo "same-results: $algorithm on $damage" >&2
-    "$tres" adapt --algorithm "$algorithm" --damage "$damage" --seed 7 "${preset[@]}" \
-      --out "$dir" >"$dir.log" 2>&1 || { cat "$dir.log" >&2; exit 1; }
-  done
+# run PLATFORM DAMAGE ALGORITHM: one run with seed 7, kept when finished.
+run() {
+  local platform=$1 damage=$2 algorithm=$3 name dir preset=()
+  name=$(printf '%s-%s' "$damage" "$algorithm" | tr ':+.' '__-')
+  [ "$platform" = hexapod ] || name="$platform-$name"
+  dir=$work/runs/$name
+  [ -f "$dir/result.json" ] && return 0
+  rm -rf "$dir"
+  case " $quick " in *" $algorithm "*) preset=(--preset quick) ;; esac
+  echo "same-results: $algorithm on $platform, $damage" >&2
+  "$tres" adapt --platform "$platform" --algorithm "$algorithm" --damage "$damage" --seed 7 \
+    "${preset[@]}" --out "$dir" >"$dir.log" 2>&1 || { cat "$dir.log" >&2; exit 1; }
+}
+
+for damage in C F lose:2+unpower:4.j1; do
+  for algorithm in $algorithms; do run hexapod "$damage" "$algorithm"; done
+done
+for algorithm in $algorithms; do
+  case " $described_only_not " in *" $algorithm "*) continue ;; esac
+  run quadruped short-shin "$algorithm"
 done
 
 # result.json without the fields that depend on timing (harness::kTimingFields), and without
