@@ -32,6 +32,9 @@ class Robot {
 struct Prediction {
   double performance = 0;          // e.g. forward displacement in simulation (F_self)
   std::vector<double> descriptor;  // behaviour descriptor (e.g. the foot-contact matrix)
+  // Whether the robot's own sensors would keep track of this behaviour, as far as the model can
+  // tell (its robot's tracking conditions applied to the simulation); true when it cannot.
+  bool tracked = true;
 };
 
 class SelfModel {

@@ -37,7 +37,10 @@ const std::vector<std::string> kCampaignAlgorithms = {"t-resilience",
                                                       "t-resilience-gp",
                                                       "t-resilience-chosen",
                                                       "t-resilience-lost",
-                                                      "t-resilience-stop"};
+                                                      "t-resilience-stop",
+                                                      "t-resilience-loss",
+                                                      "t-resilience-update",
+                                                      "t-resilience-loss-update"};
 constexpr std::size_t kPaperAlgorithms = 6;
 
 namespace {

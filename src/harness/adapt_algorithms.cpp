@@ -221,6 +221,19 @@ class Harness final : public resilience::Observer {
     std::fflush(out_);
   }
 
+  void on_model_update(const resilience::ModelUpdate& u) override {
+    if (!out_) return;
+    const std::string text = fmt::format(
+        "after trial {}, gen {}: the self-model becomes the robot with damage {} (posterior "
+        "{:.3f})",
+        u.after_trial, u.generation, resilience::damage_text(u.items), u.posterior);
+    if (tty_ && drawn_)
+      fmt::print(out_, "\r{}\x1b[K\n", text);
+    else
+      fmt::print(out_, "{}\n", text);
+    std::fflush(out_);
+  }
+
   // Ends the progress line on a terminal.
   void finish_line() {
     if (out_ && tty_ && drawn_) fmt::print(out_, "\n");
@@ -272,6 +285,29 @@ std::vector<ParetoPoint> pareto_of(const resilience::Result& result) {
   return front;
 }
 
+// The candidate models of a self-model update: the platform's self-model with the damage of the
+// model in use and one more of the platform's candidate items (those that combine with it).
+resilience::CandidateSource candidate_models(const AdaptConfig& config) {
+  const platform::Platform& platform = platform_of(config);
+  const nlohmann::json settings = config.self_model;
+  return [&platform, settings](const std::vector<std::string>& items) {
+    std::vector<resilience::CandidateModel> candidates;
+    for (const std::string& item : platform.candidate_damage_items()) {
+      if (std::find(items.begin(), items.end(), item) != items.end()) continue;
+      std::vector<std::string> extended = items;
+      extended.push_back(item);
+      std::optional<platform::Damage> damage;
+      try {
+        damage = platform.parse_damage(resilience::damage_text(extended));
+      } catch (const core::InputError&) {
+        continue;  // does not combine with the items already there (e.g. a lost leg's joint)
+      }
+      candidates.push_back({extended, platform.self_model(settings, damage)});
+    }
+    return candidates;
+  };
+}
+
 AlgorithmOutcome run_t_resilience(RunContext& run) {
   const AdaptConfig& config = run.config;
   const std::unique_ptr<adaptation::SelfModel> self_model =
@@ -283,7 +319,10 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
   resilience::Result result;
   try {
     result = variant ? resilience::run_variant(config.params, config.variant, *self_model,
-                                               run.robot, transferability, config.seed, &harness)
+                                               run.robot, transferability, config.seed, &harness,
+                                               config.variant.self_model_update
+                                                   ? candidate_models(config)
+                                                   : resilience::CandidateSource{})
                      : resilience::run(config.params, *self_model, run.robot, regression,
                                        config.seed, &harness);
   } catch (...) {
@@ -313,6 +352,18 @@ AlgorithmOutcome run_t_resilience(RunContext& run) {
         final_transfer.trial_id, final_transfer.parameters, final_transfer.self_performance,
         final_transfer.predicted_discrepancy, final_transfer.measurement.performance};
   if (variant) outcome.details["stopped_early"] = result.stopped_early;
+  if (config.variant.self_model_update) {
+    ordered_json updates = ordered_json::array();
+    for (const resilience::ModelUpdate& u : result.model_updates)
+      updates.push_back({{"after_trial", u.after_trial},
+                         {"generation", u.generation},
+                         {"damage", resilience::damage_text(u.items)},
+                         {"posterior", u.posterior}});
+    outcome.details["model_updates"] = updates;
+    outcome.details[kInferredDamageField] =
+        result.model_updates.empty() ? "none"
+                                     : resilience::damage_text(result.model_updates.back().items);
+  }
   outcome.details["pareto_size"] = result.pareto.size();
   outcome.details["evaluations"] = result.evaluations;
   outcome.details["cache_hits"] = result.cache_hits;

@@ -87,6 +87,10 @@ struct RunResult {
 };
 // The field of RunResult::details where self-modeling records its chosen model's genome.
 inline constexpr const char* kChosenModelField = "model";
+// The field where a self-model update records the damage of the model in use at the end (the
+// damage text of the platform, "none" when it never moved): the harness scores it against the
+// run's damage, which the algorithm never saw.
+inline constexpr const char* kInferredDamageField = "inferred_damage";
 nlohmann::ordered_json result_json(const RunResult& result);
 // core::InputError naming `what` (the file) and the field.
 RunResult result_from_json(const nlohmann::ordered_json& json, const std::string& what);

@@ -34,6 +34,10 @@ const NamedVariant* find_t_resilience_variant(const std::string& algorithm);
 // trial then lowers every prediction alike, and the early stop fires at the first trial).
 regression::GpParams transferability_gp();
 
+// The self-model update's settings (resilience/damage_inference.hpp), measured on the undamaged
+// robot with its own, right model (docs/algorithms.md, "The self-model updated").
+resilience::InferenceParams self_model_update_params();
+
 // config.json's "regression" and "variant" of a variant's run, and their reader
 // (core::InputError naming the field).
 nlohmann::ordered_json variant_config_json(const resilience::Variant& variant,

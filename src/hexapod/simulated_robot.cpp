@@ -62,6 +62,14 @@ OnboardReading SimulatedRobot::run(const Controller& controller, std::uint64_t t
   return reading;
 }
 
+std::optional<std::string> tracking_lost(const Rollout& r, const SensorSpec& sensors) {
+  if (r.body_touched_ground) return "tracking lost: the body touched the floor";
+  if (r.max_tilt > sensors.lost_tilt)
+    return fmt::format("tracking lost: the body tilted {:.0f} degrees",
+                       r.max_tilt * 180 / std::numbers::pi);
+  return std::nullopt;
+}
+
 OnboardReading read_sensors(const RolloutOutcome& outcome, const SensorSpec& sensors,
                             std::uint64_t noise_seed) {
   OnboardReading reading;
@@ -72,13 +80,8 @@ OnboardReading read_sensors(const RolloutOutcome& outcome, const SensorSpec& sen
     return reading;
   }
   const Rollout& r = std::get<Rollout>(outcome);
-  if (r.body_touched_ground) {
-    reading.lost_reason = "tracking lost: the body touched the floor";
-    return reading;
-  }
-  if (r.max_tilt > sensors.lost_tilt) {
-    reading.lost_reason = fmt::format("tracking lost: the body tilted {:.0f} degrees",
-                                      r.max_tilt * 180 / std::numbers::pi);
+  if (std::optional<std::string> lost = tracking_lost(r, sensors)) {
+    reading.lost_reason = std::move(*lost);
     return reading;
   }
   core::Rng rng(noise_seed);

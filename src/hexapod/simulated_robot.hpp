@@ -104,6 +104,10 @@ class SimulatedRobot {
 BodyOrientation read_accelerometer(const AccelerometerTrace& trace, const AccelerometerSpec& spec,
                                    const Vec3& offset, std::uint64_t noise_seed);
 
+// Why the robot's sensors lose track of a rollout (the body touched the floor or tilted past
+// the threshold), or nothing when they keep it.
+std::optional<std::string> tracking_lost(const Rollout& rollout, const SensorSpec& sensors);
+
 // The on-board reading a rollout gives: noisy estimate, or lost when the body tilted past
 // the threshold or touched the floor. Pure: the same arguments give the same reading.
 OnboardReading read_sensors(const RolloutOutcome& outcome, const SensorSpec& sensors,

@@ -56,8 +56,17 @@ struct RobotParts {
   RobotPhysics physics;
 };
 
-// The on-board reading of a trial: a noisy estimate, or lost when the body tilted past the
-// threshold or touched the floor (as the hexapod's robot, src/hexapod/simulated_robot.hpp).
+// Why the robot's sensors lose track of a trial (the body touched the floor or tilted past the
+// threshold, as the hexapod's robot, src/hexapod/simulated_robot.hpp), or nothing.
+std::optional<std::string> tracking_lost(const Trial& r, const SensorSpec& sensors) {
+  if (r.body_touched_ground) return "tracking lost: the body touched the floor";
+  if (r.max_tilt > sensors.lost_tilt)
+    return fmt::format("tracking lost: the body tilted {:.0f} degrees",
+                       r.max_tilt * 180 / std::numbers::pi);
+  return std::nullopt;
+}
+
+// The on-board reading of a trial: a noisy estimate, or lost (tracking_lost).
 adaptation::Measurement read_sensors(const Outcome& outcome, const SensorSpec& sensors,
                                      double duration, std::uint64_t noise_seed) {
   adaptation::Measurement m;
@@ -68,13 +77,8 @@ adaptation::Measurement read_sensors(const Outcome& outcome, const SensorSpec& s
     return m;
   }
   const Trial& r = std::get<Trial>(outcome);
-  if (r.body_touched_ground) {
-    m.lost_reason = "tracking lost: the body touched the floor";
-    return m;
-  }
-  if (r.max_tilt > sensors.lost_tilt) {
-    m.lost_reason = fmt::format("tracking lost: the body tilted {:.0f} degrees",
-                                r.max_tilt * 180 / std::numbers::pi);
+  if (std::optional<std::string> lost = tracking_lost(r, sensors)) {
+    m.lost_reason = std::move(*lost);
     return m;
   }
   core::Rng rng(noise_seed);
@@ -100,7 +104,8 @@ class FileSelfModel final : public adaptation::SelfModel {
     const Outcome outcome = run_trial(machine_, *robot_, parameters);
     const auto* trial = std::get_if<Trial>(&outcome);
     if (!trial) return std::nullopt;  // diverged: no performance, not a performance of 0
-    return adaptation::Prediction{trial->displacement, descriptor_of(*trial)};
+    return adaptation::Prediction{trial->displacement, descriptor_of(*trial),
+                                  !tracking_lost(*trial, robot_->trial.sensors)};
   }
 
  private:
@@ -183,6 +188,14 @@ class Platform final : public FilePlatform, public platform::Renderer {
     return platform_damage(mjcf_robot::damage_from_json(j, targets_));
   }
   std::vector<platform::NamedCase> named_cases() const override { return cases_; }
+  std::vector<std::string> candidate_damage_items() const override {
+    std::vector<std::string> items;
+    for (const std::string& leg : leg_bodies(robot_, *model_)) items.push_back("lose:" + leg);
+    for (const std::string& joint : targets_.joints)
+      for (const char* kind : {"unpower", "block"})
+        items.push_back(fmt::format("{}:{}", kind, joint));
+    return items;
+  }
 
   ordered_json self_model_settings() const override {
     return {{"engine", "mujoco"},

@@ -390,6 +390,19 @@ DamageTargets damage_targets(const Description& robot, const mjModel_& model) {
   return t;
 }
 
+std::vector<std::string> leg_bodies(const Description& robot, const mjModel_& model) {
+  const mjModel& m = model;
+  const Layout l = Layout::of(robot, model);
+  std::vector<std::string> legs;
+  for (int foot : l.feet) {
+    int b = m.geom_bodyid[foot];
+    while (b > 0 && m.body_parentid[b] != l.root_body) b = m.body_parentid[b];
+    const char* name = b > 0 ? mj_id2name(&m, mjOBJ_BODY, b) : nullptr;
+    if (name && std::find(legs.begin(), legs.end(), name) == legs.end()) legs.emplace_back(name);
+  }
+  return legs;
+}
+
 Machine self_model_machine(const Description& robot, const mjModel_& model, double timestep,
                            double velocity_gain) {
   physics_steps_per_control_step(timestep, robot.controller.control_step, "the self-model");

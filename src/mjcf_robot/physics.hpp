@@ -52,6 +52,8 @@ struct Layout {
 };
 
 DamageTargets damage_targets(const Description& robot, const mjModel_& model);
+// The legs: for each foot in turn, the body below the root that carries it (named, once).
+std::vector<std::string> leg_bodies(const Description& robot, const mjModel_& model);
 
 enum class JointCondition { working, unpowered, blocked, lost };
 

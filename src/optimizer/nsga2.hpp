@@ -134,6 +134,17 @@ class Nsga2 {
     sort_population();
   }
 
+  // Evaluates the current population's genomes again, e.g. after the problem's model changed;
+  // the generation count is kept.
+  void reevaluate() {
+    std::vector<Genome> genomes;
+    for (const auto& individual : population_) genomes.push_back(individual.genome);
+    Population population = evaluate(std::move(genomes));
+    add_population_objectives(population);
+    population_ = std::move(population);
+    sort_population();
+  }
+
   // The current population, sorted: rank and crowding are up to date.
   const Population& population() const { return population_; }
 

@@ -132,6 +132,10 @@ class Platform {
   virtual Damage parse_damage(const std::string& text) const = 0;
   virtual Damage damage_from_json(const nlohmann::json& json) const = 0;
   virtual std::vector<NamedCase> named_cases() const = 0;
+  // The single damage items a self-model update may infer, as parse_damage texts: every damage
+  // the platform's vocabulary names without a number (a leg lost, a leg or joint unpowered or
+  // blocked), not shortening, whose factor is continuous. Empty: none.
+  virtual std::vector<std::string> candidate_damage_items() const { return {}; }
 
   // The undamaged self-model, its settings as config.json's "self_model" records them.
   virtual nlohmann::ordered_json self_model_settings() const = 0;  // the defaults

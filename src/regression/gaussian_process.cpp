@@ -9,36 +9,14 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "regression/matern.hpp"
 
 namespace tres::regression {
 
 namespace {
 
-double distance(std::span<const double> a, std::span<const double> b) {
-  double sum = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(sum);
-}
-
-double matern52(double r, double length, double signal) {
-  const double s = std::sqrt(5.0) * r / length;
-  return signal * (1 + s + s * s / 3) * std::exp(-s);
-}
-
 void refuse(const std::string& what) {
   throw core::InputError("Gaussian process: " + what);
-}
-
-// The median of the distances between distinct rows; empty when all rows are equal.
-std::optional<double> median_distance(const std::vector<Row>& rows) {
-  std::vector<double> distances;
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = i + 1; j < rows.size(); ++j)
-      if (const double d = distance(rows[i], rows[j]); d > 0) distances.push_back(d);
-  if (distances.empty()) return std::nullopt;
-  const auto middle = distances.begin() + distances.size() / 2;
-  std::nth_element(distances.begin(), middle, distances.end());
-  return *middle;
 }
 
 }  // namespace
@@ -103,14 +81,9 @@ void GaussianProcess::fit(const std::vector<Row>& rows, std::span<const double> 
   if (rows.empty()) refuse("no rows to fit");
   if (rows.size() != targets.size())
     refuse(fmt::format("{} rows but {} targets", rows.size(), targets.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].size() != rows[0].size() || rows[i].empty())
-      refuse(fmt::format("row {} has {} values, row 1 has {}; all must have the same, at least 1",
-                         i + 1, rows[i].size(), rows[0].size()));
-    for (double v : rows[i])
-      if (!std::isfinite(v)) refuse(fmt::format("row {} has a value that is not finite", i + 1));
+  check_rows(rows, "Gaussian process");
+  for (std::size_t i = 0; i < rows.size(); ++i)
     if (!std::isfinite(targets[i])) refuse(fmt::format("target {} is not finite", i + 1));
-  }
   Eigen::VectorXd residuals(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i)
     residuals[static_cast<Eigen::Index>(i)] = targets[i] - prior(rows[i]);
@@ -121,8 +94,7 @@ void GaussianProcess::fit(const std::vector<Row>& rows, std::span<const double> 
   if (params_.length_scale) {
     lengths = {*params_.length_scale};
   } else {
-    const double base =
-        median_distance(rows).value_or(0.5 * std::sqrt(static_cast<double>(rows[0].size())));
+    const double base = base_length_scale(rows);
     for (double f : params_.length_scale_factors) lengths.push_back(f * base);
   }
   std::optional<Fit> best;

@@ -15,7 +15,9 @@ std::optional<std::size_t> best_transfer(std::span<const TransferCandidate> cand
   double best_bound = 0;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     if (candidates[i].tried) continue;
-    const double bound = upper_confidence_bound(candidates[i], kappa);
+    // A lost trial measures no progress: its expected performance is p * bound + (1 - p) * 0.
+    const double bound =
+        candidates[i].tracked_probability * upper_confidence_bound(candidates[i], kappa);
     if (!best || bound > best_bound) {
       best = i;
       best_bound = bound;

@@ -21,12 +21,15 @@ struct TransferCandidate {
   double self_performance = 0;
   std::optional<regression::Posterior> discrepancy;  // empty before any measurement
   bool tried = false;  // already tried on the robot: trying it again teaches little
+  // The probability that the robot's sensors keep track of it (a loss model's; 1 without one):
+  // the bound is weighted by it, a lost trial counting as no progress.
+  double tracked_probability = 1;
 };
 
 double upper_confidence_bound(const TransferCandidate& candidate, double kappa);
 
-// The untried candidate of largest bound (ties: the lowest index); empty when every one has
-// been tried.
+// The untried candidate of largest tracked_probability x bound (ties: the lowest index); empty when
+// every one has been tried.
 std::optional<std::size_t> best_transfer(std::span<const TransferCandidate> candidates,
                                          double kappa);
 

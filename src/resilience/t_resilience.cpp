@@ -9,6 +9,8 @@
 #include <set>
 #include <string>
 
+#include <tbb/parallel_for.h>
+
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -18,6 +20,7 @@
 #include "optimizer/nsga2.hpp"
 #include "optimizer/pareto.hpp"
 #include "optimizer/variation.hpp"
+#include "regression/gp_classifier.hpp"
 #include "resilience/acquisition.hpp"
 
 namespace tres::resilience {
@@ -60,11 +63,12 @@ class TResilience {
   TResilience(const Params& params, const Variant& variant, const adaptation::SelfModel& self_model,
               adaptation::Robot& robot, regression::Regressor& regression,
               const regression::UncertainRegressor* uncertain, std::uint64_t seed,
-              Observer* observer)
+              Observer* observer, const CandidateSource& candidates)
       : params_(params),
         variant_(variant),
         uncertain_(uncertain),
-        self_model_(self_model),
+        self_model_(&self_model),
+        candidate_source_(candidates),
         robot_(robot),
         regression_(regression),
         observer_(observer),
@@ -73,6 +77,7 @@ class TResilience {
         pick_(core::derive_seed(seed, 1)) {}
 
   Result run() {
+    if (variant_.self_model_update) use_candidates(candidate_source_({}));
     optimizer_.initialize([this](core::Rng& rng) { return variation_.random(rng); });
     keep_only_population_in_cache();
     for (std::size_t generation = 0; generation < params_.generations; ++generation) {
@@ -114,7 +119,7 @@ class TResilience {
   std::optional<adaptation::Prediction> predict(const DiscreteGenome& genome) {
     return cache_->get_or_compute(genome, [this](const DiscreteGenome& key) {
       simulations_.fetch_add(1, std::memory_order_relaxed);
-      return self_model_.predict(variation_.to_unit_interval(key));
+      return self_model_->predict(variation_.to_unit_interval(key));
     });
   }
 
@@ -163,6 +168,8 @@ class TResilience {
       if (uncertain_->fitted())
         c.discrepancy = uncertain_->posterior(predict(population[i].genome)->descriptor);
       c.tried = tried_.contains(population[i].genome);
+      if (variant_.loss_model && tracking_.fitted())
+        c.tracked_probability = tracking_.probability(predict(population[i].genome)->descriptor);
       candidates.push_back(c);
     }
     const std::optional<std::size_t> best = best_transfer(candidates, variant_.kappa);
@@ -211,11 +218,12 @@ class TResilience {
     robot_wait_ +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - waiting).count();
     t.learned_at = optimizer_.generation();
-    if (t.measurement.performance) {
+    if (t.measurement.performance)
       t.discrepancy = std::abs(t.self_performance - *t.measurement.performance);
-      if (!t.final_choice) learn(p.prediction.descriptor, *t.discrepancy);
-    } else if (variant_.learn_lost_trials && !t.final_choice) {
-      learn(p.prediction.descriptor, std::abs(t.self_performance));
+    if (!t.final_choice) {
+      observations_.push_back({t.parameters, t.measurement.performance});
+      learn(p.prediction, t.measurement.performance);
+      if (variant_.self_model_update) weigh_evidence(p.prediction, t.trial_id);
     }
     if (!t.final_choice && variant_.stop_fraction && t.measurement.performance &&
         *t.measurement.performance >= *variant_.stop_fraction * best_predicted_robot_performance())
@@ -224,13 +232,92 @@ class TResilience {
     if (observer_) observer_->on_transfer(t);
   }
 
-  void learn(const std::vector<double>& descriptor, double discrepancy) {
-    rows_.push_back(descriptor);
-    targets_.push_back(discrepancy);
+  // Learns one trial's discrepancy (a lost trial's only in a variant that learns them) and, with
+  // a loss model, whether it was tracked; then re-predicts the population.
+  void learn(const adaptation::Prediction& prediction, const std::optional<double>& measured) {
+    if (variant_.loss_model) {
+      tracking_rows_.push_back(prediction.descriptor);
+      tracked_.push_back(measured.has_value());
+      tracking_.fit(tracking_rows_, tracked_);
+    }
+    if (!measured && !variant_.learn_lost_trials) return;
+    rows_.push_back(prediction.descriptor);
+    // A lost trial: the robot measured no progress.
+    targets_.push_back(std::abs(prediction.performance - measured.value_or(0.0)));
     regression_.fit(rows_, targets_);
     optimizer_.rescore([this](const DiscreteGenome& genome, std::span<double> objectives) {
       objectives[kNegatedDiscrepancy] = -predicted_discrepancy(*predict(genome)).value_or(0.0);
     });
+  }
+
+  // ---- the self-model update (damage_inference.hpp)
+
+  // The candidates beyond the model in use, with their evidence from the trials made so far.
+  void use_candidates(std::vector<CandidateModel> candidates) {
+    candidates_ = std::move(candidates);
+    evidence_.assign(candidates_.size(), {});
+    tbb::parallel_for(std::size_t{0}, candidates_.size(), [this](std::size_t k) {
+      for (const Observation& o : observations_) add_evidence(k, o);
+    });
+  }
+
+  void add_evidence(std::size_t k, const Observation& o) {
+    Evidence& e = evidence_[k];
+    e.predictions.push_back(candidates_[k].model->predict(o.parameters));
+    e.log_likelihood += trial_log_likelihood(e.predictions.back(), o, *variant_.self_model_update);
+  }
+
+  // Adds the last trial (predicted as `prediction` by the model in use) to the evidence, and
+  // moves to a candidate when it is clear.
+  void weigh_evidence(const adaptation::Prediction& prediction, std::uint64_t trial_id) {
+    const InferenceParams& inference = *variant_.self_model_update;
+    const Observation& o = observations_.back();
+    current_log_likelihood_ += trial_log_likelihood(prediction, o, inference);
+    tbb::parallel_for(std::size_t{0}, candidates_.size(),
+                      [&](std::size_t k) { add_evidence(k, o); });
+    std::vector<double> log_likelihoods = {current_log_likelihood_};
+    for (const Evidence& e : evidence_) log_likelihoods.push_back(e.log_likelihood);
+    const std::vector<double> p = posterior(log_likelihoods, inference);
+    if (const std::optional<std::size_t> k = candidate_to_move_to(p, inference))
+      move_to(*k, trial_id, p[*k + 1]);
+  }
+
+  // The candidate becomes the model in use: the population, the discrepancies and the loss
+  // model are computed again in it, from the trials already made.
+  void move_to(std::size_t k, std::uint64_t trial_id, double probability) {
+    CandidateModel chosen = std::move(candidates_[k]);
+    Evidence evidence = std::move(evidence_[k]);
+    model_in_use_ = chosen.model;
+    self_model_ = model_in_use_.get();
+    current_log_likelihood_ = evidence.log_likelihood;
+    cache_ = std::make_unique<Cache>();
+    rows_.clear();
+    targets_.clear();
+    tracking_rows_.clear();
+    tracked_.clear();
+    for (std::size_t i = 0; i < observations_.size(); ++i) {
+      const std::optional<adaptation::Prediction>& prediction = evidence.predictions[i];
+      if (!prediction) continue;  // the new model cannot simulate it: nothing to learn
+      if (variant_.loss_model) {
+        tracking_rows_.push_back(prediction->descriptor);
+        tracked_.push_back(observations_[i].measured.has_value());
+      }
+      if (!observations_[i].measured && !variant_.learn_lost_trials) continue;
+      rows_.push_back(prediction->descriptor);
+      targets_.push_back(
+          std::abs(prediction->performance - observations_[i].measured.value_or(0.0)));
+    }
+    if (!rows_.empty()) regression_.fit(rows_, targets_);
+    if (!tracking_rows_.empty()) tracking_.fit(tracking_rows_, tracked_);
+    optimizer_.reevaluate();
+    keep_only_population_in_cache();
+    const ModelUpdate update{trial_id, optimizer_.generation(), chosen.items, probability};
+    model_updates_.push_back(update);
+    if (observer_) observer_->on_model_update(update);
+    if (model_updates_.size() < variant_.self_model_update->max_moves)
+      use_candidates(candidate_source_(chosen.items));
+    else
+      use_candidates({});
   }
 
   void report_generation() {
@@ -305,6 +392,7 @@ class TResilience {
     }
     if (!stopped_early_) start_transfer(optimizer_.population()[final_choice(front)], true);
     result.stopped_early = stopped_early_;
+    result.model_updates = model_updates_;
     result.transfers = transfers_;
     for (const Transfer& t : transfers_) {
       result.robot_time += t.measurement.duration;
@@ -328,7 +416,8 @@ class TResilience {
   const Params& params_;
   const Variant& variant_;
   const regression::UncertainRegressor* uncertain_;
-  const adaptation::SelfModel& self_model_;
+  const adaptation::SelfModel* self_model_;  // the model in use
+  CandidateSource candidate_source_;
   adaptation::Robot& robot_;
   regression::Regressor& regression_;
   Observer* observer_;
@@ -350,6 +439,21 @@ class TResilience {
   std::optional<Pending> pending_;
   std::set<DiscreteGenome> tried_;  // controllers already tried (or under way) on the robot
   bool stopped_early_ = false;
+  std::vector<Observation> observations_;  // the trials learned from (not the final choice)
+  // The loss model and its data.
+  regression::GpClassifier tracking_;
+  std::vector<std::vector<double>> tracking_rows_;
+  std::vector<bool> tracked_;
+  // The self-model update: the candidates beyond the model in use and their evidence.
+  struct Evidence {
+    std::vector<std::optional<adaptation::Prediction>> predictions;  // per observation
+    double log_likelihood = 0;
+  };
+  std::shared_ptr<const adaptation::SelfModel> model_in_use_;  // once a candidate was moved to
+  std::vector<CandidateModel> candidates_;
+  std::vector<Evidence> evidence_;
+  double current_log_likelihood_ = 0;
+  std::vector<ModelUpdate> model_updates_;
 };
 
 }  // namespace
@@ -359,19 +463,22 @@ Result run(const Params& params, const adaptation::SelfModel& self_model, adapta
   validate(params);
   if (self_model.parameter_count() == 0)
     throw core::InputError("T-Resilience: the self-model has no parameters");
-  return TResilience(params, Variant{}, self_model, robot, regression, nullptr, seed, observer)
+  return TResilience(params, Variant{}, self_model, robot, regression, nullptr, seed, observer, {})
       .run();
 }
 
 Result run_variant(const Params& params, const Variant& variant,
                    const adaptation::SelfModel& self_model, adaptation::Robot& robot,
                    regression::UncertainRegressor& regression, std::uint64_t seed,
-                   Observer* observer) {
+                   Observer* observer, const CandidateSource& candidates) {
   validate(params);
   validate(variant);
   if (self_model.parameter_count() == 0)
     throw core::InputError("T-Resilience: the self-model has no parameters");
-  return TResilience(params, variant, self_model, robot, regression, &regression, seed, observer)
+  if (variant.self_model_update && !candidates)
+    throw std::invalid_argument("T-Resilience: a self-model update needs candidate models");
+  return TResilience(params, variant, self_model, robot, regression, &regression, seed, observer,
+                     candidates)
       .run();
 }
 

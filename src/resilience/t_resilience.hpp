@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "adaptation/robot.hpp"
@@ -62,11 +63,20 @@ struct GenerationReport {
   std::size_t cache_hits = 0;                        // evaluations answered from the cache
 };
 
+// The self-model in use replaced by a candidate (a variant's self-model update).
+struct ModelUpdate {
+  std::uint64_t after_trial = 0;  // the trial whose measurement made the evidence clear
+  std::size_t generation = 0;
+  std::vector<std::string> items;  // the damage of the new model (damage_inference.hpp)
+  double posterior = 0;            // its posterior probability when chosen
+};
+
 class Observer {
  public:
   virtual ~Observer() = default;
   virtual void on_generation(const GenerationReport&) {}
   virtual void on_transfer(const Transfer&) {}
+  virtual void on_model_update(const ModelUpdate&) {}
 };
 
 struct ParetoEntry {
@@ -86,7 +96,8 @@ struct Result {
   // Wall time the run spent waiting for the robot [s]: all of its trials' time, less what
   // overlapping trials spent while evolution went on.
   double robot_wait = 0;
-  bool stopped_early = false;  // a variant's stop rule ended the run (no final choice)
+  bool stopped_early = false;              // a variant's stop rule ended the run (no final choice)
+  std::vector<ModelUpdate> model_updates;  // a variant's self-model updates, in order
 };
 
 // `regression` is refitted after every trial that gave a measurement. The seed fixes the
@@ -95,11 +106,12 @@ struct Result {
 Result run(const Params& params, const adaptation::SelfModel& self_model, adaptation::Robot& robot,
            regression::Regressor& regression, std::uint64_t seed, Observer* observer = nullptr);
 
-// A named variant (variants.hpp), with a regressor that also gives a predictive variance.
-// run() above is the paper's algorithm and stays as it is: Variant{} here behaves like it.
+// A named variant (variants.hpp), with a regressor that also gives a predictive variance, and
+// (for a self-model update) the candidate models of the robot. run() above is the paper's
+// algorithm and stays as it is: Variant{} here behaves like it.
 Result run_variant(const Params& params, const Variant& variant,
                    const adaptation::SelfModel& self_model, adaptation::Robot& robot,
                    regression::UncertainRegressor& regression, std::uint64_t seed,
-                   Observer* observer = nullptr);
+                   Observer* observer = nullptr, const CandidateSource& candidates = {});
 
 }  // namespace tres::resilience

@@ -15,6 +15,10 @@ void validate(const Variant& v) {
   if (v.stop_fraction && !(*v.stop_fraction > 0 && *v.stop_fraction <= 1))
     throw core::InputError(fmt::format(
         "T-Resilience variant: the stop fraction is {}; it must be in (0, 1]", *v.stop_fraction));
+  if (v.loss_model && !v.chosen_transfers)
+    throw core::InputError(
+        "T-Resilience variant: a loss model weights chosen transfers; it needs chosen transfers");
+  if (v.self_model_update) validate(*v.self_model_update);
 }
 
 }  // namespace tres::resilience

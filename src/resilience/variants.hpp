@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "resilience/damage_inference.hpp"
+
 namespace tres::resilience {
 
 struct Variant {
@@ -18,6 +20,13 @@ struct Variant {
   // Stop (without the final choice) once a measured performance reaches this fraction of the
   // best predicted robot performance in the population, max(F_self - predicted discrepancy).
   std::optional<double> stop_fraction;
+  // A loss model: a Gaussian-process classifier (regression/gp_classifier.hpp) learns from the
+  // trials made whether the robot's sensors keep track of a behaviour descriptor, and chosen
+  // transfers weight each candidate's bound by that probability (acquisition.hpp).
+  bool loss_model = false;
+  // The self-model updated when the evidence for a damage is clear (damage_inference.hpp);
+  // needs the candidate models of the robot.
+  std::optional<InferenceParams> self_model_update;
 };
 
 // core::InputError naming the bad field.

@@ -32,7 +32,8 @@ std::optional<adaptation::Prediction> HexapodSelfModel::predict(
   const hexapod::RolloutOutcome outcome = model_->simulate(to_controller(parameters));
   const auto* rollout = std::get_if<hexapod::Rollout>(&outcome);
   if (!rollout) return std::nullopt;  // Divergence: no performance, not a performance of 0
-  return adaptation::Prediction{rollout->x_displacement, contact_descriptor(rollout->contacts)};
+  return adaptation::Prediction{rollout->x_displacement, contact_descriptor(rollout->contacts),
+                                !hexapod::tracking_lost(*rollout, hexapod::SensorSpec{})};
 }
 
 adaptation::Measurement HexapodRobot::trial(std::span<const double> parameters,

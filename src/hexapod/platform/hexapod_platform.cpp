@@ -178,6 +178,18 @@ class HexapodPlatform final : public platform::Platform,
   platform::Damage damage_from_json(const json& j) const override {
     return platform_damage(hexapod::damage_from_json(j));
   }
+  std::vector<std::string> candidate_damage_items() const override {
+    std::vector<std::string> items;
+    for (int leg = 0; leg < kLegs; ++leg) {
+      items.push_back(fmt::format("lose:{}", leg));
+      for (const char* kind : {"unpower", "block"}) {
+        items.push_back(fmt::format("{}:{}", kind, leg));
+        for (int joint = 0; joint < kJointsPerLeg; ++joint)
+          items.push_back(fmt::format("{}:{}.j{}", kind, leg, joint));
+      }
+    }
+    return items;
+  }
   std::vector<platform::NamedCase> named_cases() const override {
     std::vector<platform::NamedCase> cases;
     for (const char* name = kNamedCases; *name != '\0'; ++name)

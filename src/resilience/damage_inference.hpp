@@ -1,0 +1,77 @@
+#pragma once
+// The self-model updated when the damage is strong (the paper's discussion, section 6): a
+// variant of T-Resilience keeps candidate self-models of the damaged robot, each the model in
+// use with one more damage item (a leg lost, a joint unpowered, a joint blocked: whatever the
+// platform's description allows), scores them against the trials already made, and moves the
+// search to the most likely one once the evidence is clear. It never reads the damage: the
+// candidates come from the description, the evidence from the robot's own sensors.
+//
+// Evidence of one trial under a model that predicts displacement F and whether the robot's
+// sensors would keep track:
+//   tracked, measured m:  P(tracked | prediction) N(m; F, gap_sd^2)
+//   lost:                 P(lost | prediction)
+// with P(lost | predicted lost) = lost_if_predicted_lost and P(lost | predicted tracked) =
+// lost_if_predicted_tracked. A prediction that diverged counts as predicted lost, with no F
+// (a tracked trial then has the density of a displacement of 0). The model in use has prior
+// mass `current_prior`, the candidates share the rest equally; a candidate whose posterior
+// reaches `move_posterior` becomes the model in use.
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "adaptation/robot.hpp"
+
+namespace tres::resilience {
+
+// The defaults were measured on the undamaged hexapod with its own, right self-model (200
+// random controllers, scripts/calibrate-inference.sh): measured - predicted displacement of
+// the tracked trials has an rms of 0.059 m; 7 of the 9 trials the model predicted lost were
+// lost, 2 of the 191 it predicted tracked (Laplace's rule: 8/11 and 3/193).
+struct InferenceParams {
+  double gap_sd = 0.06;                      // [m]
+  double lost_if_predicted_lost = 0.73;      // in (0, 1)
+  double lost_if_predicted_tracked = 0.016;  // in (0, 1)
+  double current_prior = 0.5;                // in (0, 1): a damage is not yet evidence
+  double move_posterior = 0.95;              // in (0, 1)
+  std::size_t max_moves = 2;                 // damage items at most in the model in use
+};
+// core::InputError naming the bad field.
+void validate(const InferenceParams& params);
+
+// A self-model of the robot with a damage: the items of its damage (the platform's text of
+// each, e.g. "lose:2") and the model.
+struct CandidateModel {
+  std::vector<std::string> items;
+  std::shared_ptr<const adaptation::SelfModel> model;
+};
+std::string damage_text(const std::vector<std::string>& items);  // "lose:2+block:4", or "none"
+
+// The candidate models one item beyond `items` (the damage of the model in use; empty: the
+// undamaged self-model). Deterministic; may be called from any thread, never concurrently.
+using CandidateSource =
+    std::function<std::vector<CandidateModel>(const std::vector<std::string>& items)>;
+
+// One trial as the robot reported it.
+struct Observation {
+  adaptation::Parameters parameters;
+  std::optional<double> measured;  // empty when the robot's sensors lost track
+};
+
+double trial_log_likelihood(const std::optional<adaptation::Prediction>& prediction,
+                            const Observation& observed, const InferenceParams& params);
+
+// The posterior probability of each model: [0] the model in use, then the candidates, from
+// each model's summed log-likelihood of the same trials.
+std::vector<double> posterior(std::span<const double> log_likelihoods,
+                              const InferenceParams& params);
+
+// The index (into the candidates) of the candidate to move to, if one's posterior reaches
+// move_posterior.
+std::optional<std::size_t> candidate_to_move_to(std::span<const double> posterior,
+                                                const InferenceParams& params);
+
+}  // namespace tres::resilience
