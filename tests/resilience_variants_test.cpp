@@ -5,6 +5,7 @@
 // uninterrupted result.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <numeric>
 #include <set>
@@ -130,12 +131,15 @@ class CrashingRobot final : public adaptation::Robot {
   std::size_t limit_, calls_ = 0;
 };
 
-TEST(TResilienceVariants, AVariantRunResumesToTheUninterruptedResult) {
+class VariantResume : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(VariantResume, ARunResumesToTheUninterruptedResult) {
   namespace fs = std::filesystem;
-  const fs::path root = fs::temp_directory_path() / fmt::format("tres-variant-{}", ::getpid());
+  const fs::path root =
+      fs::temp_directory_path() / fmt::format("tres-variant-{}-{}", GetParam(), ::getpid());
   fs::remove_all(root);
   harness::AdaptOptions o;
-  o.algorithm = "t-resilience-lost";
+  o.algorithm = GetParam();
   o.damage = "D";
   o.seed = 4;
   o.set("--population", 8);
@@ -160,12 +164,23 @@ TEST(TResilienceVariants, AVariantRunResumesToTheUninterruptedResult) {
   nlohmann::json a = whole.result, b = resumed.result;
   for (const char* field : harness::kTimingFields) a.erase(field), b.erase(field);
   EXPECT_EQ(a, b);
-  const nlohmann::json config = harness::config_json(harness::config_from_json(
-      nlohmann::json::parse(harness::config_json(harness::new_run_config(o)).dump()), "config"));
+  // config.json's variant survives a round trip.
+  const nlohmann::json written = harness::config_json(harness::new_run_config(o));
+  const nlohmann::json config = harness::config_json(
+      harness::config_from_json(nlohmann::json::parse(written.dump()), "config"));
+  EXPECT_EQ(config, written);
   EXPECT_EQ(config["variant"]["learn_lost_trials"], true);
   EXPECT_EQ(config["regression"]["type"], "gaussian-process");
   fs::remove_all(root);
 }
+
+INSTANTIATE_TEST_SUITE_P(TResilienceVariants, VariantResume,
+                         ::testing::Values("t-resilience-lost", "t-resilience-loss-update"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace tres::resilience
