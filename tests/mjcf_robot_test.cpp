@@ -16,6 +16,7 @@
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
+#include "adaptation/robot.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "harness/adapt.hpp"
@@ -146,6 +147,96 @@ TEST_F(MjcfRobotTest, BadDescriptionsAreRefusedNamingTheField) {
   says(bad_case, "fr_thigh");
   const std::string taken_name = refusal(edited([](json& d) { d["name"] = "hexapod"; }));
   says(taken_name, "built-in platform");
+}
+
+TEST_F(MjcfRobotTest, MalformedTrackingConditionsAreRefusedEachNamingTheField) {
+  auto refused = [&](const json& lost_when, const std::string& field, const std::string& part) {
+    const std::string message =
+        refusal(edited([&](json& d) { d["trial"]["sensors"]["lost_when"] = lost_when; }));
+    EXPECT_NE(message.find("trial.sensors.lost_when" + field), std::string::npos) << message;
+    EXPECT_NE(message.find(part), std::string::npos) << message << "\nshould say: " << part;
+  };
+  refused(0.52, "'", "an object of the conditions");
+  refused({{"tilt_above", 0}}, ".tilt_above", "radians in (0, pi)");
+  refused({{"tilt_above", 3.5}}, ".tilt_above", "radians in (0, pi)");
+  refused({{"tilt_above", "30 degrees"}}, ".tilt_above", "radians in (0, pi)");
+  refused({{"upside_down", 1}}, ".upside_down", "true or false");
+  refused({{"turn_rate_above", -2}}, ".turn_rate_above", "radians per second > 0");
+  refused({{"floor_contact", "torso"}}, ".floor_contact", "a list of the parts");
+  refused({{"floor_contact", {{{"limb", "torso"}}}}}, ".floor_contact[0]", "{\"body\": NAME}");
+  refused({{"floor_contact", {"torso", "belly"}}}, ".floor_contact[1]", "rl_foot");     // its geoms
+  refused({{"floor_contact", {{{"body", "tail"}}}}}, ".floor_contact[0]", "fr_thigh");  // bodies
+  refused({{"floor_contact", {"floor"}}}, ".floor_contact[0]", "is not on the robot");
+  refused({{"shaking", 5}}, ".shaking", "is no tracking condition");
+  const std::string missing =
+      refusal(edited([](json& d) { d["trial"]["sensors"].erase("lost_when"); }));
+  EXPECT_NE(missing.find("field 'trial.sensors.lost_when' is missing"), std::string::npos)
+      << missing;
+  const std::string old_field =
+      refusal(edited([](json& d) { d["trial"]["sensors"]["lost_tilt"] = 0.52; }));
+  EXPECT_NE(old_field.find("'trial.sensors.lost_tilt'"), std::string::npos) << old_field;
+  EXPECT_NE(old_field.find("lost_when"), std::string::npos) << old_field;
+}
+
+// The on-board reading of one trial on the robot a description's tracking conditions make.
+adaptation::Measurement reading_of(const std::string& description, const std::string& damage,
+                                   const platform::RobotSettings* settings = nullptr) {
+  const platforms::Choice p = platforms::choose(description);
+  const platform::RobotSpec spec{p->parse_damage(damage), 1,
+                                 settings ? *settings : p->robot_settings()};
+  return p->simulated_robot(spec).robot->trial(p->reference_controller(), 0);
+}
+
+TEST_F(MjcfRobotTest, TrackingIsLostByTheConditionsTheDescriptionGives) {
+  auto with = [&](const json& lost_when, const std::string& model = "") {
+    return edited([&](json& d) { d["trial"]["sensors"]["lost_when"] = lost_when; }, model);
+  };
+  // On three legs the reference trot drags the torso: lost when the torso's floor contact
+  // loses tracking, named by body or by geom, and not when no contact does.
+  const auto by_body = reading_of(with({{"floor_contact", {{{"body", "torso"}}}}}), "lost-leg");
+  EXPECT_EQ(by_body.lost_reason, "tracking lost: body 'torso' touched the floor");
+  const auto by_geom = reading_of(with({{"floor_contact", {"fr_hip", "torso"}}}), "lost-leg");
+  EXPECT_EQ(by_geom.lost_reason, "tracking lost: geom 'torso' touched the floor");
+  const auto no_contact = reading_of(with(json::object()), "lost-leg");
+  EXPECT_TRUE(no_contact.performance) << no_contact.lost_reason;
+  // Tilt and shaking, with thresholds any walking body passes.
+  const auto tilted = reading_of(with({{"tilt_above", 0.001}}), "none");
+  EXPECT_TRUE(tilted.lost_reason.starts_with("tracking lost: the body tilted"))
+      << tilted.lost_reason;
+  const auto shaken = reading_of(with({{"turn_rate_above", 0.001}}), "none");
+  EXPECT_TRUE(shaken.lost_reason.starts_with("tracking lost: the body shook"))
+      << shaken.lost_reason;
+  // A robot that starts upside down (its torso turned half a turn about x).
+  std::string model = read_text(kRobots / "quadruped" / "quadruped.xml");
+  const std::string torso = "<body name=\"torso\" pos=\"0 0 0.2\">";
+  ASSERT_NE(model.find(torso), std::string::npos);
+  model.replace(model.find(torso), torso.size(),
+                "<body name=\"torso\" pos=\"0 0 0.2\" quat=\"0 1 0 0\">");
+  const auto flipped = reading_of(with({{"upside_down", true}}, model), "none");
+  EXPECT_TRUE(flipped.lost_reason.starts_with("tracking lost: the body turned upside down"))
+      << flipped.lost_reason;
+  EXPECT_TRUE(reading_of(with({{"upside_down", false}}, model), "none").performance);
+}
+
+// A config.json written before the tracking conditions were described ("lost_tilt") means what
+// it meant then: the tilt, and the root body's floor contact.
+TEST(MjcfRobot, AnOldConfigsSensorsMeanTheOldTrackingConditions) {
+  const platforms::Choice q = platforms::choose("quadruped");
+  const json old_robot = {
+      {"engine", "mujoco"},
+      {"reset_time", 10.0},
+      {"sensors", {{"noise_sd", 0.02}, {"relative_noise_sd", 0.05}, {"lost_tilt", 0.52}}},
+      {"physics", q->robot_settings().fields["physics"]}};
+  const platform::RobotSettings old = q->read_robot_settings(old_robot, "config.json");
+  EXPECT_EQ(json(old.fields["sensors"]["lost_when"]), json({{"tilt_above", 0.52},
+                                                      {"upside_down", false},
+                                                      {"floor_contact", {{{"body", "torso"}}}}}));
+  EXPECT_EQ(reading_of("quadruped", "lost-leg", &old).lost_reason,
+            "tracking lost: body 'torso' touched the floor");
+  // What a run records now reads back as itself.
+  const platform::RobotSettings now = q->robot_settings();
+  EXPECT_EQ(q->read_robot_settings(json(q->robot_settings_json(now)), "config.json").fields,
+            now.fields);
 }
 
 TEST(MjcfRobot, BadDamageNamesAreRefusedWithTheNamesThatAre) {

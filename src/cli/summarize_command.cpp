@@ -26,9 +26,19 @@ struct RunSummary {
   int trials = 0;
 };
 
+// A described robot's run is grouped by the name of its damage case, as its description and
+// `tres campaign` call it; the hexapod's, and a damage given item by item, by the damage.
+std::string damage_label(const harness::RunResult& r, const harness::RunLabels& labels) {
+  const std::string& given = labels.damage_given;
+  const bool case_name =
+      !given.empty() && given.find(':') == std::string::npos && !given.ends_with(".json");
+  return labels.platform_file && case_name ? given : r.damage;
+}
+
 RunSummary read_run(const std::filesystem::path& directory) {
   const harness::RunResult r = harness::read_result(directory);
-  const std::string preset = harness::read_labels(directory).preset;
+  const harness::RunLabels labels = harness::read_labels(directory);
+  const std::string& preset = labels.preset;
   if (!r.true_displacement || !r.reference_true_displacement)
     throw core::InputError(fmt::format(
         "{}: the run has no ground truth (a real robot's, or the physics diverged): tres "
@@ -37,7 +47,7 @@ RunSummary read_run(const std::filesystem::path& directory) {
   // The preset is part of the label: quick and paper runs of one algorithm are not one group.
   return {directory.string(),
           preset.empty() ? r.algorithm : fmt::format("{} {}", r.algorithm, preset),
-          r.damage,
+          damage_label(r, labels),
           r.seed,
           *r.true_displacement,
           *r.reference_true_displacement,
@@ -52,17 +62,23 @@ void summarize(const std::vector<std::string>& directories) {
   std::sort(runs.begin(), runs.end(), [](const RunSummary& a, const RunSummary& b) {
     return std::tie(a.damage, a.algorithm, a.seed) < std::tie(b.damage, b.algorithm, b.seed);
   });
-  fmt::print("{:<22} {:<20} {:>6} {:>10} {:>10} {:>7} {:>9} {:>9}\n", "damage", "algorithm", "seed",
-             "distance", "reference", "trials", "robot s", "compute s");
+  // Columns as wide as their longest entry, so that long damages keep the table aligned.
+  std::size_t d = 22, a = 20;
+  for (const RunSummary& r : runs) {
+    d = std::max(d, r.damage.size() + 1);
+    a = std::max(a, r.algorithm.size());
+  }
+  fmt::print("{:<{}} {:<{}} {:>6} {:>10} {:>10} {:>7} {:>9} {:>9}\n", "damage", d, "algorithm", a,
+             "seed", "distance", "reference", "trials", "robot s", "compute s");
   std::map<std::pair<std::string, std::string>, std::vector<const RunSummary*>> groups;
   for (const RunSummary& r : runs) {
-    fmt::print("{:<22} {:<20} {:>6} {:>+10.3f} {:>+10.3f} {:>7} {:>9.0f} {:>9.0f}\n", r.damage,
-               r.algorithm, r.seed, r.true_displacement, r.reference, r.trials, r.robot_time,
+    fmt::print("{:<{}} {:<{}} {:>6} {:>+10.3f} {:>+10.3f} {:>7} {:>9.0f} {:>9.0f}\n", r.damage, d,
+               r.algorithm, a, r.seed, r.true_displacement, r.reference, r.trials, r.robot_time,
                r.compute_time);
     groups[{r.damage, r.algorithm}].push_back(&r);
   }
-  fmt::print("\nmedians (ground truth, m in 3 s)\n{:<22} {:<20} {:>5} {:>10} {:>10} {:>8}\n",
-             "damage", "algorithm", "runs", "distance", "reference", "better");
+  fmt::print("\nmedians (ground truth, m in 3 s)\n{:<{}} {:<{}} {:>5} {:>10} {:>10} {:>8}\n",
+             "damage", d, "algorithm", a, "runs", "distance", "reference", "better");
   for (const auto& [key, members] : groups) {
     std::vector<double> distance, reference;
     int better = 0;
@@ -71,7 +87,7 @@ void summarize(const std::vector<std::string>& directories) {
       reference.push_back(r->reference);
       better += r->true_displacement > r->reference;
     }
-    fmt::print("{:<22} {:<20} {:>5} {:>+10.3f} {:>+10.3f} {:>5}/{}\n", key.first, key.second,
+    fmt::print("{:<{}} {:<{}} {:>5} {:>+10.3f} {:>+10.3f} {:>5}/{}\n", key.first, d, key.second, a,
                members.size(), stats::median(distance), stats::median(reference), better,
                members.size());
   }

@@ -1,5 +1,7 @@
 #include "harness/platform_tools.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -59,6 +61,14 @@ std::string distance(const std::optional<double>& d) {
   return d ? fmt::format("{:+.3f} m", *d) : "none (the simulation diverged)";
 }
 
+// Which way a trial went, so that a description's forward axis can be checked on its
+// reference gait.
+std::string direction(double displacement) {
+  return displacement >= 0 ? "forward (along the platform's forward axis)"
+                           : "backward (against the platform's forward axis: if the robot walked "
+                             "the way it faces, that axis has the other sign)";
+}
+
 void print_table(const platform::Platform& platform, const PlatformEvalOptions& o, std::FILE* out) {
   const adaptation::Parameters gait = platform.reference_controller();
   const json settings = platform.self_model_settings();
@@ -68,10 +78,11 @@ void print_table(const platform::Platform& platform, const PlatformEvalOptions& 
   json rows = json::array();
   if (!o.json)
     fmt::print(out,
-               "Reference controller of {}: the self-model of each damaged robot (exact) and the "
-               "simulated robot (ground truth), one trial each.\n{:<16} {:<28} {:>11} {:>13} "
-               "{:>10}\n",
-               platform.name(), "case", "damage", "self-model", "ground truth", "estimate");
+               "Reference controller of {}, one trial each: the self-model with each case's "
+               "damage put in (the exact model the harness compares with; the algorithms' "
+               "self-model stays undamaged) and the damaged simulated robot (ground truth and "
+               "on-board estimate).\n{:<16} {:<28} {:>13} {:>13} {:>10}\n",
+               platform.name(), "case", "damage", "damaged model", "ground truth", "estimate");
   for (const auto& [name, damage] : cases) {
     const auto prediction = platform.self_model(settings, damage)->predict(gait);
     const platform::TrueTrial truth =
@@ -83,7 +94,7 @@ void print_table(const platform::Platform& platform, const PlatformEvalOptions& 
          {"true_displacement", truth.displacement ? json(*truth.displacement) : json()},
          {"displacement", truth.estimate ? json(*truth.estimate) : json()}});
     if (!o.json)
-      fmt::print(out, "{:<16} {:<28} {:>11} {:>13} {:>10}\n", name, damage.text.substr(0, 28),
+      fmt::print(out, "{:<16} {:<28} {:>13} {:>13} {:>10}\n", name, damage.text.substr(0, 28),
                  prediction ? fmt::format("{:+.3f}", prediction->performance) : "diverged",
                  truth.displacement ? fmt::format("{:+.3f}", *truth.displacement) : "diverged",
                  truth.estimate ? fmt::format("{:+.3f}", *truth.estimate) : "lost");
@@ -140,8 +151,9 @@ void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {
   if (o.on == "self-model") {
     if (damage.text != "none")
       throw core::InputError(
-          "--damage applies to the robot only: the self-model is always the undamaged robot "
-          "(use --on robot)");
+          "--damage applies to the robot only: the self-model the algorithms use is always the "
+          "undamaged robot (use --on robot; --table gives the reference controller on the "
+          "self-model with each damage case put in)");
     const auto prediction = platform.self_model(platform.self_model_settings())->predict(p);
     if (!prediction)
       throw std::runtime_error("the self-model's simulation diverged; there is no displacement");
@@ -157,8 +169,8 @@ void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {
     }
     fmt::print(out, "self-model of {} (undamaged), controller {}\n", platform.name(),
                platform.controller_text(p));
-    fmt::print(out, "  displacement    {:+.3f} m in {} s\n", prediction->performance,
-               platform.trial_duration());
+    fmt::print(out, "  displacement    {:+.3f} m in {} s, {}\n", prediction->performance,
+               platform.trial_duration(), direction(prediction->performance));
     fmt::print(out, "  descriptor      {}, {:.2f} of them 1\n", platform.descriptor_text(),
                stats::mean(prediction->descriptor));
     return;
@@ -188,7 +200,8 @@ void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {
     fmt::print(out, "  estimate        {:+.3f} m (on-board)\n", *reading.performance);
   else
     fmt::print(out, "  estimate        lost ({})\n", reading.lost_reason);
-  fmt::print(out, "  ground truth    {}\n", distance(truth.displacement));
+  fmt::print(out, "  ground truth    {}{}\n", distance(truth.displacement),
+             truth.displacement ? ", " + direction(*truth.displacement) : "");
   if (!truth.trajectory.empty())
     fmt::print(out, "  final pose      x {:+.3f} m  y {:+.3f} m  yaw {:.0f} deg\n",
                truth.trajectory.back().x, truth.trajectory.back().y,
@@ -202,11 +215,50 @@ void render_on_platform(const PlatformEvalOptions& o, const std::string& directo
   const platform::Renderer* renderer = platform.renderer();
   if (!renderer)
     throw core::InputError(fmt::format("the {} platform draws no trials", platform.name()));
+  namespace fs = std::filesystem;
+  const fs::path target(directory);
+  std::string extension = target.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  // FILE.mp4 or FILE.png: that one file; anything else is a directory for both.
+  const bool one_file = extension == ".mp4" || extension == ".png";
+  if (!one_file && !extension.empty() && !fs::is_directory(target))
+    throw core::InputError(fmt::format(
+        "--out '{}': give FILE.mp4 (the two trials side by side), FILE.png (a strip of frames of "
+        "each) or a directory for both",
+        directory));
   const adaptation::Parameters p = platform_controller(platform, o.controller);
   const platform::RobotSpec spec = spec_of(platform, damage_of(platform, o.damage), o.seed);
-  std::filesystem::create_directories(directory);
-  for (const std::filesystem::path& file : renderer->render_comparison(directory, spec, p))
-    fmt::print(out, "wrote {}\n", file.string());
+  if (!one_file) {
+    fs::create_directories(target);
+    for (const fs::path& file : renderer->render_comparison(target, spec, p))
+      fmt::print(out, "wrote {}\n", file.string());
+    return;
+  }
+  // The platform draws both into a directory: a scratch one beside the file, then the one kept.
+  const fs::path parent = fs::absolute(target).parent_path();
+  if (!fs::is_directory(parent))
+    throw core::InputError(
+        fmt::format("--out '{}': directory '{}' does not exist", directory, parent.string()));
+  const fs::path scratch = parent / fmt::format(".{}.partial", target.filename().string());
+  fs::remove_all(scratch);
+  fs::create_directories(scratch);
+  bool kept = false;
+  try {
+    for (const fs::path& file : renderer->render_comparison(scratch, spec, p))
+      if (file.extension() == extension) {
+        fs::rename(file, target);
+        kept = true;
+      }
+  } catch (...) {
+    fs::remove_all(scratch);
+    throw;
+  }
+  fs::remove_all(scratch);
+  if (!kept)
+    throw std::runtime_error(
+        fmt::format("the {} platform drew no {} file", platform.name(), extension));
+  fmt::print(out, "wrote {}\n", target.string());
 }
 
 void reality_gap_on_platform(const RealityGapOptions& o, std::FILE* out) {

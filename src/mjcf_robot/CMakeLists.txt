@@ -5,6 +5,7 @@ add_library(tres_mjcf_robot STATIC
   file_platform.cpp
   physics.cpp
   render.cpp
+  tracking.cpp
 )
 target_include_directories(tres_mjcf_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tres_mjcf_robot

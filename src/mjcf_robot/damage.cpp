@@ -1,6 +1,7 @@
 #include "mjcf_robot/damage.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -42,7 +43,39 @@ const char* what_names(DamageType type) {
                                        : "joints the oscillators drive";
 }
 
+bool among(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::string listed(const std::vector<std::string>& names) {
+  return names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "));
+}
+
+const char* lose_field(LoseBy by) {
+  return by == LoseBy::body ? "body" : by == LoseBy::joint ? "joint" : "geom";
+}
+
+// A lost part by its body's name, else by a joint's, else by a geom's on it.
+void check_lost(DamageItem& item, const DamageTargets& targets, const std::string& label,
+                std::optional<LoseBy> by) {
+  const std::pair<LoseBy, const std::vector<std::string>*> kinds[] = {
+      {LoseBy::body, &targets.bodies},
+      {LoseBy::joint, &targets.body_joints},
+      {LoseBy::geom, &targets.body_geoms}};
+  for (const auto& [kind, names] : kinds)
+    if ((!by || *by == kind) && among(*names, item.name)) {
+      item.by = kind;
+      return;
+    }
+  throw InputError(fmt::format(
+      "damage '{}': '{}' cannot be lost; name one of the bodies below the root ({}), or a joint "
+      "or a geom on one, which loses the body it is on (joints: {}; geoms: {})",
+      label, item.name, listed(targets.bodies), listed(targets.body_joints),
+      listed(targets.body_geoms)));
+}
+
 void check_item(const DamageItem& item, const DamageTargets& targets, const std::string& label) {
+  if (item.type == DamageType::lose) return;  // check_lost
   const std::vector<std::string>& names = allowed(targets, item.type);
   if (std::find(names.begin(), names.end(), item.name) == names.end())
     throw InputError(fmt::format(
@@ -90,6 +123,7 @@ DamageItem parse_item(const std::string& item, const DamageTargets& targets) {
     d.factor = *factor;
     d.name = d.name.substr(0, last);
   }
+  if (d.type == DamageType::lose) check_lost(d, targets, item, std::nullopt);
   check_item(d, targets, item);
   return d;
 }
@@ -140,7 +174,16 @@ Damage damage_from_json(const json& j, const DamageTargets& targets) {
       throw InputError(fmt::format(
           "the damage: items[{}].type '{}' is not a damage; use lose, shorten, unpower or block", i,
           type));
-    DamageItem item{found->type, r.get<std::string>(found->field), 1.0};
+    DamageItem item{found->type, "", 1.0};
+    if (item.type == DamageType::lose) {
+      std::optional<LoseBy> by;
+      for (LoseBy kind : {LoseBy::body, LoseBy::joint, LoseBy::geom})
+        if (node.contains(lose_field(kind))) by = kind;
+      item.name = r.get<std::string>(lose_field(by.value_or(LoseBy::body)));
+      check_lost(item, targets, node.dump(), by.value_or(LoseBy::body));
+    } else {
+      item.name = r.get<std::string>(found->field);
+    }
     if (item.type == DamageType::shorten) item.factor = r.get<double>("factor");
     check_item(item, targets, node.dump());
     damage.items.push_back(item);
@@ -163,7 +206,9 @@ std::string to_string(const Damage& damage) {
 ordered_json to_json(const Damage& damage) {
   ordered_json items = ordered_json::array();
   for (const DamageItem& item : damage.items) {
-    ordered_json j = {{"type", type_of(item.type).text}, {type_of(item.type).field, item.name}};
+    const char* field =
+        item.type == DamageType::lose ? lose_field(item.by) : type_of(item.type).field;
+    ordered_json j = {{"type", type_of(item.type).text}, {field, item.name}};
     if (item.type == DamageType::shorten) j["factor"] = item.factor;
     items.push_back(j);
   }

@@ -2,13 +2,15 @@
 // Damage by name on any model: items joined by '+', each one of
 //   NAME             a damage case of the description
 //   none
-//   lose:BODY        the body and everything that hangs on it are gone
+//   lose:BODY        the body and everything that hangs on it are gone (BODY may also be a
+//                    joint or a geom on that body: a model's bodies may be unnamed)
 //   shorten:GEOM:F   a capsule or cylinder geom (its body's only geom) scaled by
 //                    kMinShortenFactor <= F < 1 in length, its body's mass too
 //   unpower:JOINT    the joint's servo gives no torque
 //   block:JOINT      held where it was when the trial started
-// or a JSON file {"items": [{"type": "lose", "body": B}, {"type": "shorten", "geom": G,
-// "factor": F}, {"type": "unpower", "joint": J}, {"type": "block", "joint": J}]}.
+// or a JSON file {"items": [{"type": "lose", "body": B (or "joint": J, "geom": G)}, {"type":
+// "shorten", "geom": G, "factor": F}, {"type": "unpower", "joint": J}, {"type": "block", "joint":
+// J}]}.
 #include <string>
 #include <vector>
 
@@ -22,10 +24,14 @@ inline constexpr double kMinShortenFactor = 0.05;  // as the hexapod's (src/hexa
 
 enum class DamageType { lose, shorten, unpower, block };
 
+// What a lost part's name is: its body's, or a joint's or geom's on that body.
+enum class LoseBy { body, joint, geom };
+
 struct DamageItem {
   DamageType type = DamageType::lose;
-  std::string name;     // body (lose), geom (shorten) or joint (unpower, block)
-  double factor = 1.0;  // shorten
+  std::string name;          // body (lose), geom (shorten) or joint (unpower, block)
+  double factor = 1.0;       // shorten
+  LoseBy by = LoseBy::body;  // lose
   bool operator==(const DamageItem&) const = default;
 };
 
@@ -38,6 +44,7 @@ struct Damage {
 // are their body's only geom, and the joints the oscillators drive.
 struct DamageTargets {
   std::vector<std::string> bodies, geoms, joints;
+  std::vector<std::string> body_joints, body_geoms;  // named, on the bodies below the root (lose)
 };
 
 // The text syntax above (or FILE.json); core::InputError naming the item and listing the names

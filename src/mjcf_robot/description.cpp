@@ -12,6 +12,7 @@
 #include "core/field_reader.hpp"
 #include "core/json_input.hpp"
 #include "mjcf_robot/physics.hpp"
+#include "mjcf_robot/tracking.hpp"
 
 namespace tres::mjcf_robot {
 namespace {
@@ -106,6 +107,14 @@ ControllerSpec read_controller(const Reader& r) {
     }
     c.oscillators.push_back(std::move(osc));
   }
+  if (r.object_at("controller").contains("neutral")) {
+    const json& neutral = r.object_at("controller.neutral");
+    if (!neutral.is_object())
+      r.refuse("controller.neutral", neutral.dump(),
+               "an object of driven joints' neutral targets, {\"JOINT\": RADIANS, ...}");
+    for (const auto& [joint, angle] : neutral.items())
+      c.neutral[joint] = r.get<double>("controller.neutral." + joint);
+  }
   return c;
 }
 
@@ -136,14 +145,28 @@ TrialSpec read_trial(const Reader& r) {
   t.reset_time = r.non_negative("trial.reset_time");
   t.sensors.noise_sd = r.non_negative("trial.sensors.noise_sd");
   t.sensors.relative_noise_sd = r.non_negative("trial.sensors.relative_noise_sd");
-  t.sensors.lost_tilt = r.positive("trial.sensors.lost_tilt");
+  if (r.object_at("trial.sensors").contains("lost_tilt"))
+    r.refuse("trial.sensors.lost_tilt", r.object_at("trial.sensors.lost_tilt").dump(),
+             "gone: the conditions that lose tracking are \"lost_when\": {\"tilt_above\": "
+             "RADIANS, \"upside_down\": true, \"floor_contact\": [PARTS]} "
+             "(docs/bring-your-own-robot.md, \"Tracking\")");
+  t.sensors.lost_when =
+      read_tracking(r.object_at("trial.sensors.lost_when"), r.what(), "trial.sensors.lost_when");
   return t;
 }
 
-RealityGap read_gap(const Reader& r) {
+// The servo's velocity gain applies only to the velocity servo: with the model's own actuators
+// it would be a number that changes nothing.
+RealityGap read_gap(const Reader& r, ServoKind servo) {
   RealityGap g;
   g.timestep = r.positive("reality_gap.timestep");
-  g.servo_velocity_gain = r.positive("reality_gap.servo_velocity_gain");
+  if (servo == ServoKind::velocity)
+    g.servo_velocity_gain = r.positive("reality_gap.servo_velocity_gain");
+  else if (r.object_at("reality_gap").contains("servo_velocity_gain"))
+    r.refuse("reality_gap.servo_velocity_gain",
+             r.object_at("reality_gap.servo_velocity_gain").dump(),
+             "left out with servo.type \"actuators\": the model's own actuators have no "
+             "velocity loop for it to change");
   g.friction_scale = r.positive("reality_gap.friction_scale");
   g.mass_spread = r.non_negative("reality_gap.mass_spread");
   if (g.mass_spread >= 0.5)
@@ -192,13 +215,15 @@ std::string fingerprint_of(const std::string& bytes) {
 }
 
 Description read_description(const fs::path& path) {
-  const std::string what = fmt::format("robot description '{}'", path.string());
-  const std::string text = read_bytes(path, "robot description");
+  // Every message names the description by one path, absolute, whatever the user typed.
+  const fs::path file = fs::absolute(path).lexically_normal();
+  const std::string what = fmt::format("robot description '{}'", file.string());
+  const std::string text = read_bytes(file, "robot description");
   const json j = core::parse_json(text, what);
   if (!j.is_object()) throw InputError(what + " is not a JSON object");
   const Reader r(j, what);
   Description d;
-  d.file = fs::absolute(path).lexically_normal();
+  d.file = file;
   d.name = r.get<std::string>("name");
   if (d.name.empty() || d.name.find_first_of("/\\ ") != std::string::npos)
     r.refuse("name", d.name, "a name without spaces or slashes (it names runs)");
@@ -214,13 +239,12 @@ Description read_description(const fs::path& path) {
   read_axis(r, d);
   const json& feet = r.list("feet");
   for (std::size_t i = 0; i < feet.size(); ++i) {
-    if (!feet[i].is_string()) r.refuse(fmt::format("feet[{}]", i), feet[i].dump(), "a geom's name");
-    d.feet.push_back(feet[i].get<std::string>());
+    d.feet.push_back(read_part(feet[i], what, fmt::format("feet[{}]", i)));
   }
   d.controller = read_controller(r);
   d.servo = read_servo(r);
   d.trial = read_trial(r);
-  d.reality_gap = read_gap(r);
+  d.reality_gap = read_gap(r, d.servo.kind);
   d.reference_controller = r.get<std::vector<double>>("reference_controller");
   if (d.reference_controller.size() != d.parameter_count())
     r.refuse("reference_controller", fmt::format("{} numbers", d.reference_controller.size()),

@@ -5,6 +5,7 @@
 // description fails with the field and what is allowed, before any trial.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct ControllerSpec {
   double period = 1.0;         // of the oscillators [s]
   double control_step = 0.03;  // targets are sent this often [s]
   std::vector<Oscillator> oscillators;
+  // Driven joints' targets when every oscillator is 0 (the pose they swing around) [rad];
+  // joints not named: 0.
+  std::map<std::string, double> neutral;
 };
 
 // How the driven joints follow their targets.
@@ -47,10 +51,30 @@ struct ServoSpec {
   double blocked_torque = 50;   // a blocked joint is held by a torque no servo could overcome
 };
 
+// A part of the robot named by the description: one geom, or every geom of one body (a model's
+// geoms are often unnamed, its bodies rarely).
+struct Part {
+  enum class Kind { geom, body };
+  Kind kind = Kind::geom;
+  std::string name;
+  bool operator==(const Part&) const = default;
+};
+
+// What makes the on-board odometry lose track during a trial (docs/bring-your-own-robot.md,
+// "Tracking"). Each condition the description gives is checked; with none, only a simulation
+// that diverged is lost.
+struct TrackingLoss {
+  std::optional<double> tilt_above;       // the body's up axis this far from vertical [rad]
+  bool upside_down = false;               // the body's up axis below the horizon
+  std::optional<double> turn_rate_above;  // the body turning this fast over a control step [rad/s]
+  std::vector<Part> floor_contact;        // any of these touching the floor
+  bool operator==(const TrackingLoss&) const = default;
+};
+
 struct SensorSpec {
   double noise_sd = 0.02;           // additive noise of the displacement estimate [m]
   double relative_noise_sd = 0.05;  // noise proportional to the displacement
-  double lost_tilt = 0.52;          // tilt beyond which tracking is lost [rad]
+  TrackingLoss lost_when;
 };
 
 struct TrialSpec {
@@ -78,9 +102,9 @@ struct Description {
   std::filesystem::path model;  // the MJCF, absolute
   std::string name, title;
   std::string root_body, floor_geom;
-  int forward_axis = 0;           // 0 x, 1 y: the world axis (and the root body's at rest)
-  double forward_sign = 1;        // +1 or -1
-  std::vector<std::string> feet;  // geoms whose floor contacts make the descriptor
+  int forward_axis = 0;     // 0 x, 1 y: the world axis (and the root body's at rest)
+  double forward_sign = 1;  // +1 or -1
+  std::vector<Part> feet;   // whose floor contacts make the descriptor
   ControllerSpec controller;
   ServoSpec servo;
   TrialSpec trial;

@@ -14,6 +14,7 @@
 #include "mjcf_robot/damage.hpp"
 #include "mjcf_robot/physics.hpp"
 #include "mjcf_robot/render.hpp"
+#include "mjcf_robot/tracking.hpp"
 
 namespace tres::mjcf_robot {
 namespace {
@@ -26,9 +27,7 @@ using core::NumberField;
 using core::numbers_json;
 using core::read_numbers;
 constexpr NumberField<SensorSpec> kSensorFields[] = {
-    {"noise_sd", &SensorSpec::noise_sd},
-    {"relative_noise_sd", &SensorSpec::relative_noise_sd},
-    {"lost_tilt", &SensorSpec::lost_tilt}};
+    {"noise_sd", &SensorSpec::noise_sd}, {"relative_noise_sd", &SensorSpec::relative_noise_sd}};
 constexpr NumberField<RobotPhysics> kPhysicsFields[] = {
     {"timestep", &RobotPhysics::timestep},
     {"servo_velocity_gain", &RobotPhysics::servo_velocity_gain},
@@ -41,10 +40,50 @@ ordered_json physics_json(const RobotPhysics& p) {
   return j;
 }
 
+ordered_json sensors_json(const SensorSpec& s) {
+  ordered_json j = numbers_json(s, kSensorFields);
+  j["lost_when"] = tracking_json(s.lost_when);
+  return j;
+}
+
+// A config.json made before tracking conditions were described has "lost_tilt" and meant the
+// root body's floor contact too.
+SensorSpec read_sensor_spec(const core::FieldReader& r, const std::string& object,
+                            const Description& robot) {
+  SensorSpec s = read_numbers(r, object, kSensorFields);
+  if (const auto lost_when = r.find<json>(object + "lost_when"))
+    s.lost_when = read_tracking(*lost_when, r.what(), object + "lost_when");
+  else
+    s.lost_when = tracking_before_described(r.get<double>(object + "lost_tilt"), robot.root_body);
+  return s;
+}
+
 RobotPhysics read_physics(const core::FieldReader& r, const std::string& object) {
   RobotPhysics p = read_numbers(r, object, kPhysicsFields);
   p.mass_seed = r.get<std::uint64_t>(object + "mass_seed");
   return p;
+}
+
+// The sensors with the parts their floor contact conditions name, as geoms of the model.
+struct Sensors {
+  SensorSpec spec;
+  std::vector<std::pair<int, Part>> watched;  // (geom, the part it is of)
+};
+
+Sensors resolve(const SensorSpec& spec, const Layout& layout, const mjModel_& model,
+                const std::string& what) {
+  Sensors s{spec, {}};
+  const std::vector<Part>& parts = spec.lost_when.floor_contact;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    try {
+      for (int g : part_geoms(model, parts[i], layout.root_body,
+                              fmt::format("sensors.lost_when.floor_contact[{}]", i)))
+        s.watched.push_back({g, parts[i]});
+    } catch (const core::InputError& e) {
+      throw core::InputError(fmt::format("{}: {}", what, e.what()));
+    }
+  }
+  return s;
 }
 
 // The robot's settings in this room's types.
@@ -52,22 +91,34 @@ struct RobotParts {
   Damage damage;
   std::uint64_t sensor_seed = 0;
   double reset_time = 0;
-  SensorSpec sensors;
+  Sensors sensors;
   RobotPhysics physics;
 };
 
-// Why the robot's sensors lose track of a trial (the body touched the floor or tilted past the
-// threshold, as the hexapod's robot, src/hexapod/simulated_robot.hpp), or nothing.
-std::optional<std::string> tracking_lost(const Trial& r, const SensorSpec& sensors) {
-  if (r.body_touched_ground) return "tracking lost: the body touched the floor";
-  if (r.max_tilt > sensors.lost_tilt)
-    return fmt::format("tracking lost: the body tilted {:.0f} degrees",
-                       r.max_tilt * 180 / std::numbers::pi);
+double degrees(double radians) {
+  return radians * 180 / std::numbers::pi;
+}
+
+// Why the odometry lost track of this trial, if it did (TrackingLoss).
+std::optional<std::string> tracking_lost(const Trial& r, const Sensors& sensors) {
+  const TrackingLoss& when = sensors.spec.lost_when;
+  for (const auto& [geom, part] : sensors.watched)
+    if (r.touched_floor.at(geom))
+      return fmt::format("tracking lost: {} touched the floor", part_text(part));
+  if (when.upside_down && r.max_tilt > std::numbers::pi / 2)
+    return fmt::format("tracking lost: the body turned upside down (tilted {:.0f} degrees)",
+                       degrees(r.max_tilt));
+  if (when.tilt_above && r.max_tilt > *when.tilt_above)
+    return fmt::format("tracking lost: the body tilted {:.0f} degrees", degrees(r.max_tilt));
+  if (when.turn_rate_above && r.max_turn_rate > *when.turn_rate_above)
+    return fmt::format("tracking lost: the body shook, turning {:.0f} degrees/s",
+                       degrees(r.max_turn_rate));
   return std::nullopt;
 }
 
-// The on-board reading of a trial: a noisy estimate, or lost (tracking_lost).
-adaptation::Measurement read_sensors(const Outcome& outcome, const SensorSpec& sensors,
+// The on-board reading of a trial: a noisy estimate, or lost as the description's tracking
+// conditions say.
+adaptation::Measurement read_sensors(const Outcome& outcome, const Sensors& sensors,
                                      double duration, std::uint64_t noise_seed) {
   adaptation::Measurement m;
   m.duration = duration;
@@ -77,13 +128,14 @@ adaptation::Measurement read_sensors(const Outcome& outcome, const SensorSpec& s
     return m;
   }
   const Trial& r = std::get<Trial>(outcome);
-  if (std::optional<std::string> lost = tracking_lost(r, sensors)) {
-    m.lost_reason = std::move(*lost);
+  if (const auto lost = tracking_lost(r, sensors)) {
+    m.lost_reason = *lost;
     return m;
   }
+  const SensorSpec& spec = sensors.spec;
   core::Rng rng(noise_seed);
-  const double relative = rng.normal(0.0, sensors.relative_noise_sd);
-  const double absolute = rng.normal(0.0, sensors.noise_sd);
+  const double relative = rng.normal(0.0, spec.relative_noise_sd);
+  const double absolute = rng.normal(0.0, spec.noise_sd);
   m.performance = r.displacement * (1.0 + relative) + absolute;
   return m;
 }
@@ -97,19 +149,21 @@ std::vector<double> descriptor_of(const Trial& trial) {
 
 class FileSelfModel final : public adaptation::SelfModel {
  public:
-  FileSelfModel(const Description& robot, Machine machine)
-      : robot_(&robot), machine_(std::move(machine)) {}
+  // `sensors`: the description's, which the self-model predicts tracking by.
+  FileSelfModel(const Description& robot, const Sensors& sensors, Machine machine)
+      : robot_(&robot), sensors_(&sensors), machine_(std::move(machine)) {}
   std::size_t parameter_count() const override { return robot_->parameter_count(); }
   std::optional<adaptation::Prediction> predict(std::span<const double> parameters) const override {
     const Outcome outcome = run_trial(machine_, *robot_, parameters);
     const auto* trial = std::get_if<Trial>(&outcome);
     if (!trial) return std::nullopt;  // diverged: no performance, not a performance of 0
     return adaptation::Prediction{trial->displacement, descriptor_of(*trial),
-                                  !tracking_lost(*trial, robot_->trial.sensors)};
+                                  !tracking_lost(*trial, *sensors_)};
   }
 
  private:
   const Description* robot_;
+  const Sensors* sensors_;
   Machine machine_;
 };
 
@@ -143,6 +197,9 @@ class Platform final : public FilePlatform, public platform::Renderer {
   explicit Platform(Description robot)
       : robot_(std::move(robot)),
         model_(load_model(robot_.model)),
+        layout_(Layout::of(robot_, *model_)),
+        sensors_(resolve(robot_.trial.sensors, layout_, *model_,
+                         fmt::format("robot description '{}'", robot_.file.string()))),
         targets_(damage_targets(robot_, *model_)) {
     for (const NamedDamage& c : robot_.damage_cases) {
       try {
@@ -213,8 +270,9 @@ class Platform final : public FilePlatform, public platform::Renderer {
     const RobotPhysics exact = exact_physics(settings);
     if (!damage)
       return std::make_unique<FileSelfModel>(
-          robot_, self_model_machine(robot_, *model_, exact.timestep, exact.servo_velocity_gain));
-    return std::make_unique<FileSelfModel>(robot_,
+          robot_, sensors_,
+          self_model_machine(robot_, *model_, exact.timestep, exact.servo_velocity_gain));
+    return std::make_unique<FileSelfModel>(robot_, sensors_,
                                            damaged_machine(robot_, *model_, of(*damage), exact));
   }
   std::optional<std::size_t> contact_feet() const override { return robot_.feet.size(); }
@@ -224,7 +282,7 @@ class Platform final : public FilePlatform, public platform::Renderer {
 
   platform::RobotSettings robot_settings() const override {
     return {robot_.trial.reset_time,
-            {{"sensors", numbers_json(robot_.trial.sensors, kSensorFields)},
+            {{"sensors", sensors_json(robot_.trial.sensors)},
              {"physics", physics_json(robot_physics(robot_.reality_gap))}}};
   }
   ordered_json robot_settings_json(const platform::RobotSettings& s) const override {
@@ -236,7 +294,7 @@ class Platform final : public FilePlatform, public platform::Renderer {
                                               const std::string& what) const override {
     const core::FieldReader r(j, what, "robot.");
     return {r.get<double>("reset_time"),
-            {{"sensors", numbers_json(read_numbers(r, "sensors.", kSensorFields), kSensorFields)},
+            {{"sensors", sensors_json(read_sensor_spec(r, "sensors.", robot_))},
              {"physics", physics_json(read_physics(r, "physics."))}}};
   }
   platform::SimulatedRobot simulated_robot(const platform::RobotSpec& spec) const override {
@@ -290,9 +348,8 @@ class Platform final : public FilePlatform, public platform::Renderer {
     spec.damage = damage_from_json(r.get<json>("damage_json"));
     spec.sensor_seed = r.get<std::uint64_t>("sensor_seed");
     spec.settings.reset_time = r.get<double>("sensors.reset_time");
-    spec.settings.fields = {
-        {"sensors", numbers_json(read_numbers(r, "sensors.", kSensorFields), kSensorFields)},
-        {"physics", physics_json(read_physics(r, "physics."))}};
+    spec.settings.fields = {{"sensors", sensors_json(read_sensor_spec(r, "sensors.", robot_))},
+                            {"physics", physics_json(read_physics(r, "physics."))}};
     return spec;
   }
   const platform::Renderer* renderer() const override { return this; }
@@ -344,12 +401,15 @@ class Platform final : public FilePlatform, public platform::Renderer {
     const json fields = spec.settings.fields;
     const core::FieldReader r(fields, "the robot's settings");
     RobotParts parts{of(spec.damage), spec.sensor_seed, spec.settings.reset_time,
-                     read_numbers(r, "sensors.", kSensorFields), read_physics(r, "physics.")};
+                     resolve(read_sensor_spec(r, "sensors.", robot_), layout_, *model_, r.what()),
+                     read_physics(r, "physics.")};
     return parts;
   }
 
   Description robot_;
   ModelPtr model_;
+  Layout layout_;
+  Sensors sensors_;  // the description's
   DamageTargets targets_;
   std::vector<platform::NamedCase> cases_;
 };

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -19,6 +20,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "mjcf_robot/tracking.hpp"
 
 namespace tres::mjcf_robot {
 namespace {
@@ -69,22 +71,68 @@ void check_servo(const Description& robot, const mjModel& m, const ServoJoint& j
                  const std::string& field) {
   if (j.actuator < 0)
     throw InputError(
-        fmt::format("{}: field '{}': joint '{}' has no servo: the model has no actuator on it (add "
+        fmt::format("robot description '{}': field '{}': joint '{}' has no servo: the model has no "
+                    "actuator on it (add "
                     "<motor joint=\"{}\"/> for the velocity servo, <position joint=\"{}\"/> for "
                     "\"actuators\")",
                     robot.file.string(), field, j.name, j.name, j.name));
   const bool motor = m.actuator_gaintype[j.actuator] == mjGAIN_FIXED &&
                      m.actuator_biastype[j.actuator] == mjBIAS_NONE;
   if (robot.servo.kind == ServoKind::velocity && !motor)
-    throw InputError(fmt::format(
-        "{}: field '{}': joint '{}' has an actuator that is not a <motor>; the velocity servo "
-        "needs a motor (torque = ctrl x gear), or set servo.type to \"actuators\"",
-        robot.file.string(), field, j.name));
+    throw InputError(
+        fmt::format("robot description '{}': field '{}': joint '{}' has an actuator that is not a "
+                    "<motor>; the velocity servo "
+                    "needs a motor (torque = ctrl x gear), or set servo.type to \"actuators\"",
+                    robot.file.string(), field, j.name));
   if (robot.servo.kind == ServoKind::actuators && motor)
-    throw InputError(fmt::format(
-        "{}: field '{}': joint '{}' has a <motor>, which takes torque, not a target angle; "
-        "\"actuators\" needs position actuators, or set servo.type to \"velocity\"",
-        robot.file.string(), field, j.name));
+    throw InputError(
+        fmt::format("robot description '{}': field '{}': joint '{}' has a <motor>, which takes "
+                    "torque, not a target angle; "
+                    "\"actuators\" needs position actuators, or set servo.type to \"velocity\"",
+                    robot.file.string(), field, j.name));
+  if (robot.servo.kind == ServoKind::velocity && m.actuator_ctrllimited[j.actuator]) {
+    // MuJoCo clips ctrl to its range: a larger bound would be clipped without a word.
+    const double* range = m.actuator_ctrlrange + 2 * j.actuator;
+    const double gear = std::abs(m.actuator_gear[6 * j.actuator]);
+    const double most = std::min(std::abs(range[0]), std::abs(range[1])) * gear;
+    for (const auto& [name, torque] :
+         {std::pair{"servo.max_torque", robot.servo.max_torque},
+          std::pair{"servo.blocked_torque", robot.servo.blocked_torque}})
+      if (torque > most)
+        throw InputError(fmt::format(
+            "robot description '{}': field '{}' is {} N.m, more than joint '{}''s motor can give: "
+            "ctrlrange [{}, {}] x "
+            "gear {} = {} N.m; lower '{}' to at most {} or widen the motor's ctrlrange",
+            robot.file.string(), name, torque, j.name, range[0], range[1], gear, most, name, most));
+  }
+}
+
+// Each driven joint's neutral target, which the controller names and the joint's range holds.
+void check_neutral(const Description& robot, const mjModel& m, Layout& l) {
+  const std::string file = robot.file.string();
+  for (const auto& [joint, angle] : robot.controller.neutral) {
+    const auto found = std::find_if(l.joints.begin(), l.joints.end(),
+                                    [&](const ServoJoint& s) { return s.name == joint; });
+    if (found == l.joints.end()) {
+      std::vector<std::string> driven;
+      for (const ServoJoint& s : l.joints) driven.push_back(s.name);
+      throw InputError(fmt::format(
+          "robot description '{}': field 'controller.neutral.{}': '{}' is not a driven joint; "
+          "the driven joints are: {}",
+          file, joint, joint, listed(driven)));
+    }
+    found->neutral = angle;
+  }
+  for (const ServoJoint& s : l.joints) {
+    const int j = mj_name2id(&m, mjOBJ_JOINT, s.name.c_str());
+    const double* range = m.jnt_range + 2 * j;
+    if (m.jnt_limited[j] && !(s.neutral >= range[0] && s.neutral <= range[1]))
+      throw InputError(fmt::format(
+          "robot description '{}': joint '{}' has the range [{}, {}], which excludes its neutral "
+          "target {}: give field 'controller.neutral.{}', an angle in the range (the pose its "
+          "oscillators swing around)",
+          file, s.name, range[0], range[1], s.neutral, s.name));
+  }
 }
 
 // Each body of `root`'s subtree in turn.
@@ -203,6 +251,7 @@ class Simulation {
       : m_(machine.model.get()), d_(mj_makeData(m_)), machine_(machine) {
     if (!d_) throw std::runtime_error("MuJoCo: cannot allocate simulation data");
     foot_contact_.assign(machine.layout.feet.size(), 0);
+    floor_contact_.assign(m_->ngeom, 0);
     mj_forward(m_, d_);
   }
   ~Simulation() { mj_deleteData(d_); }
@@ -220,14 +269,14 @@ class Simulation {
     mj_step(m_, d_);
     const Layout& l = machine_.layout;
     std::fill(foot_contact_.begin(), foot_contact_.end(), 0);
-    body_contact_ = false;
+    std::fill(floor_contact_.begin(), floor_contact_.end(), 0);
     for (int c = 0; c < d_->ncon; ++c) {
       const mjContact& contact = d_->contact[c];
       if (contact.geom1 != l.floor_geom && contact.geom2 != l.floor_geom) continue;
       const int other = contact.geom1 == l.floor_geom ? contact.geom2 : contact.geom1;
-      if (m_->geom_bodyid[other] == l.root_body) body_contact_ = true;
+      floor_contact_[other] = 1;
       for (std::size_t f = 0; f < l.feet.size(); ++f)
-        if (other == l.feet[f]) foot_contact_[f] = 1;
+        if (std::ranges::find(l.feet[f], other) != l.feet[f].end()) foot_contact_[f] = 1;
     }
   }
   BodyState body() const {
@@ -248,7 +297,12 @@ class Simulation {
   }
   std::vector<double> qpos() const { return {d_->qpos, d_->qpos + m_->nq}; }
   const std::vector<std::uint8_t>& feet() const { return foot_contact_; }
-  bool body_touches_floor() const { return body_contact_; }
+  const std::vector<std::uint8_t>& floor_contacts() const { return floor_contact_; }  // [geom]
+  // The body's orientation (a unit quaternion).
+  std::array<double, 4> orientation() const {
+    const mjtNum* q = d_->xquat + 4 * machine_.layout.root_body;
+    return {q[0], q[1], q[2], q[3]};
+  }
   double timestep() const { return m_->opt.timestep; }
   const char* failure() const {
     if (d_->warning[mjWARN_BADQACC].number) return "MuJoCo: unstable acceleration";
@@ -262,8 +316,14 @@ class Simulation {
   mjData* d_;
   const Machine& machine_;
   std::vector<std::uint8_t> foot_contact_;
-  bool body_contact_ = false;
+  std::vector<std::uint8_t> floor_contact_;
 };
+
+// The angle between two orientations [rad].
+double turn_between(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  return 2 * std::acos(std::min(1.0, std::abs(dot)));
+}
 
 double gamma(double t, double period, double amplitude, double phase) {
   return amplitude * std::tanh(4.0 * std::sin(2.0 * std::numbers::pi * (t / period + phase)));
@@ -335,16 +395,15 @@ Layout Layout::of(const Description& robot, const mjModel_& model) {
   l.root_dof = m.jnt_dofadr[free];
   l.floor_geom = in_file(
       [&] { return find_id(m, mjOBJ_GEOM, robot.floor_geom, "floor_geom", "geom", m.ngeom); });
-  for (std::size_t f = 0; f < robot.feet.size(); ++f) {
-    const std::string field = fmt::format("feet[{}]", f);
-    const int g =
-        in_file([&] { return find_id(m, mjOBJ_GEOM, robot.feet[f], field, "geom", m.ngeom); });
-    if (!in_subtree(m, m.geom_bodyid[g], l.root_body))
-      throw InputError(
-          fmt::format("robot description '{}': field '{}': geom '{}' is not on the robot", file,
-                      field, robot.feet[f]));
-    l.feet.push_back(g);
-  }
+  for (std::size_t f = 0; f < robot.feet.size(); ++f)
+    l.feet.push_back(in_file(
+        [&] { return part_geoms(m, robot.feet[f], l.root_body, fmt::format("feet[{}]", f)); }));
+  const std::vector<Part>& watched = robot.trial.sensors.lost_when.floor_contact;
+  for (std::size_t i = 0; i < watched.size(); ++i)
+    in_file([&] {
+      return part_geoms(m, watched[i], l.root_body,
+                        fmt::format("trial.sensors.lost_when.floor_contact[{}]", i));
+    });
   for (std::size_t o = 0; o < robot.controller.oscillators.size(); ++o) {
     std::vector<std::pair<std::size_t, double>> drives;
     const Oscillator& osc = robot.controller.oscillators[o];
@@ -370,7 +429,26 @@ Layout Layout::of(const Description& robot, const mjModel_& model) {
     }
     l.drives.push_back(std::move(drives));
   }
+  check_neutral(robot, m, l);
   return l;
+}
+
+std::vector<int> part_geoms(const mjModel_& model, const Part& part, int root_body,
+                            const std::string& field) {
+  const mjModel& m = model;
+  std::vector<int> geoms;
+  if (part.kind == Part::Kind::geom) {
+    geoms.push_back(find_id(m, mjOBJ_GEOM, part.name, field, "geom", m.ngeom));
+  } else {
+    const int b = find_id(m, mjOBJ_BODY, part.name, field, "body", m.nbody);
+    for (int g = m.body_geomadr[b]; g >= 0 && g < m.body_geomadr[b] + m.body_geomnum[b]; ++g)
+      geoms.push_back(g);
+    if (geoms.empty())
+      throw InputError(fmt::format("field '{}': body '{}' has no geoms", field, part.name));
+  }
+  if (!in_subtree(m, m.geom_bodyid[geoms.front()], root_body))
+    throw InputError(fmt::format("field '{}': {} is not on the robot", field, part_text(part)));
+  return geoms;
 }
 
 DamageTargets damage_targets(const Description& robot, const mjModel_& model) {
@@ -387,6 +465,12 @@ DamageTargets damage_targets(const Description& robot, const mjModel_& model) {
       if (const char* name = mj_id2name(&m, mjOBJ_GEOM, g)) t.geoms.emplace_back(name);
   }
   for (const ServoJoint& j : l.joints) t.joints.push_back(j.name);
+  for (int j = 0; j < m.njnt; ++j)
+    if (m.jnt_bodyid[j] != l.root_body && in_subtree(m, m.jnt_bodyid[j], l.root_body))
+      if (const char* name = mj_id2name(&m, mjOBJ_JOINT, j)) t.body_joints.emplace_back(name);
+  for (int g = 0; g < m.ngeom; ++g)
+    if (m.geom_bodyid[g] != l.root_body && in_subtree(m, m.geom_bodyid[g], l.root_body))
+      if (const char* name = mj_id2name(&m, mjOBJ_GEOM, g)) t.body_geoms.emplace_back(name);
   return t;
 }
 
@@ -394,8 +478,8 @@ std::vector<std::string> leg_bodies(const Description& robot, const mjModel_& mo
   const mjModel& m = model;
   const Layout l = Layout::of(robot, model);
   std::vector<std::string> legs;
-  for (int foot : l.feet) {
-    int b = m.geom_bodyid[foot];
+  for (const std::vector<int>& foot : l.feet) {
+    int b = m.geom_bodyid[foot.front()];
     while (b > 0 && m.body_parentid[b] != l.root_body) b = m.body_parentid[b];
     const char* name = b > 0 ? mj_id2name(&m, mjOBJ_BODY, b) : nullptr;
     if (name && std::find(legs.begin(), legs.end(), name) == legs.end()) legs.emplace_back(name);
@@ -426,7 +510,11 @@ Machine damaged_machine(const Description& robot, const mjModel_& model, const D
   mjModel& m = *machine.model;
   for (const DamageItem& item : damage.items) {
     if (item.type == DamageType::lose) {
-      lose(m, mj_name2id(&m, mjOBJ_BODY, item.name.c_str()), machine.conditions, machine.layout);
+      const int body = item.by == LoseBy::body ? mj_name2id(&m, mjOBJ_BODY, item.name.c_str())
+                       : item.by == LoseBy::joint
+                           ? m.jnt_bodyid[mj_name2id(&m, mjOBJ_JOINT, item.name.c_str())]
+                           : m.geom_bodyid[mj_name2id(&m, mjOBJ_GEOM, item.name.c_str())];
+      lose(m, body, machine.conditions, machine.layout);
     } else if (item.type == DamageType::shorten) {
       shorten(m, mj_name2id(&m, mjOBJ_GEOM, item.name.c_str()), item.factor);
     } else {
@@ -448,7 +536,8 @@ Machine damaged_machine(const Description& robot, const mjModel_& model, const D
 
 std::vector<double> joint_targets(const Description& robot, const Layout& layout,
                                   std::span<const double> parameters, double t) {
-  std::vector<double> targets(layout.joints.size(), 0.0);
+  std::vector<double> targets;
+  for (const ServoJoint& j : layout.joints) targets.push_back(j.neutral);
   for (std::size_t o = 0; o < layout.drives.size(); ++o) {
     const double g = gamma(t, robot.controller.period, parameters[2 * o], parameters[2 * o + 1]);
     for (const auto& [joint, gain] : layout.drives[o]) targets[joint] += gain * g;
@@ -518,6 +607,8 @@ Outcome run_trial(const Machine& machine, const Description& robot,
   for (std::size_t i = 0; i < l.joints.size(); ++i) hold[i] = sim.angle(l.joints[i]);
   const int steps = robot.control_steps();
   r.contacts.assign(l.feet.size(), std::vector<std::uint8_t>(steps, 0));
+  r.touched_floor.assign(sim.floor_contacts().size(), 0);
+  std::array<double, 4> last_orientation = sim.orientation();
   const int a = robot.forward_axis, side = 1 - a;
   const double s = robot.forward_sign, side_sign = a == 0 ? s : -s;  // left = up x forward
   const int frames =
@@ -535,17 +626,20 @@ Outcome run_trial(const Machine& machine, const Description& robot,
       drive_all(targets, true);
       sim.step();
       r.max_tilt = std::max(r.max_tilt, std::acos(std::clamp(sim.body().up_z, -1.0, 1.0)));
-      r.body_touched_ground = r.body_touched_ground || sim.body_touches_floor();
+      for (std::size_t g = 0; g < r.touched_floor.size(); ++g)
+        r.touched_floor[g] |= sim.floor_contacts()[g];
       record(step * substeps + k + 1);
     }
     if (const char* why = diverged()) return Divergence{(step + 1) * control_step, why};
     const BodyState b = sim.body();
+    r.max_turn_rate =
+        std::max(r.max_turn_rate, turn_between(last_orientation, sim.orientation()) / control_step);
+    last_orientation = sim.orientation();
     r.trajectory.push_back(
         {s * (b.p[a] - start.p[a]), side_sign * (b.p[side] - start.p[side]), sim.yaw(robot)});
     for (std::size_t f = 0; f < l.feet.size(); ++f) r.contacts[f][step] = sim.feet()[f];
   }
   r.displacement = r.trajectory.back().x;
-  r.tipped_over = r.max_tilt > std::numbers::pi / 3;
   return r;
 }
 

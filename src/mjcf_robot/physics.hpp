@@ -37,19 +37,25 @@ int physics_steps_per_control_step(double timestep, double control_step, const s
 struct ServoJoint {
   std::string name;
   int qpos = -1, dof = -1, actuator = -1;
-  double gear = 1;  // torque = ctrl * gear (velocity servo)
+  double gear = 1;     // torque = ctrl * gear (velocity servo)
+  double neutral = 0;  // the target when every oscillator is 0 [rad]
 };
 
 // What the description names, as indices of the compiled model (checked: core::InputError
 // naming the field and the names the model has).
 struct Layout {
   int root_body = -1, root_qpos = -1, root_dof = -1, floor_geom = -1;
-  std::vector<int> feet;           // geoms
-  std::vector<ServoJoint> joints;  // every driven joint, once, in the order first driven
+  std::vector<std::vector<int>> feet;  // the geoms of each foot
+  std::vector<ServoJoint> joints;      // every driven joint, once, in the order first driven
   // drives[o]: (index into `joints`, sign * scale) of oscillator o's joints.
   std::vector<std::vector<std::pair<std::size_t, double>>> drives;
   static Layout of(const Description& robot, const mjModel_& model);
 };
+
+// The geoms of `part` (one geom, or every geom of a body), which must be on the robot;
+// core::InputError naming `field` and the names the model has.
+std::vector<int> part_geoms(const mjModel_& model, const Part& part, int root_body,
+                            const std::string& field);
 
 DamageTargets damage_targets(const Description& robot, const mjModel_& model);
 // The legs: for each foot in turn, the body below the root that carries it (named, once).
@@ -91,13 +97,12 @@ struct Trial {
   std::vector<Pose> trajectory;                     // at the end of each control step
   std::vector<std::vector<std::uint8_t>> contacts;  // [foot][control step]: 1 when touching
   double displacement = 0;                          // along the forward axis [m]
-  double max_tilt = 0;                              // [rad]
-  bool body_touched_ground = false;                 // a geom of the root body met the floor
-  bool tipped_over = false;                         // max_tilt beyond pi / 3
+  double max_tilt = 0;                              // of the body's up axis from vertical [rad]
+  double max_turn_rate = 0;  // the body's largest turn over one control step, per second [rad/s]
+  std::vector<std::uint8_t> touched_floor;  // [geom of the model]: 1 when it met the floor
   // The generalized coordinates at run_trial's frame rate from the trial's start, for drawing;
   // empty unless asked for.
   std::vector<std::vector<double>> frames;
-  bool fell() const { return body_touched_ground || tipped_over; }
 };
 
 struct Divergence {

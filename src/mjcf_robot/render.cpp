@@ -1,6 +1,7 @@
 #include "mjcf_robot/render.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,9 @@ namespace fs = std::filesystem;
 
 constexpr int kWidth = 640, kHeight = 480, kStripFrames = 6;
 constexpr double kFps = 30;
+// The camera's distance and the height it looks at, in robot radii (the quadruped's 0.29 m
+// gives the 1 m and 5 cm its pictures were first drawn with).
+constexpr double kDistanceRadii = 3.5, kLookAtRadii = 0.17;
 
 struct Panel {
   std::string title;
@@ -49,7 +53,8 @@ class Painter {
           fmt::format("the OpenGL context has no {}x{} offscreen buffer", kWidth, kHeight));
     }
     camera_.type = mjCAMERA_FREE;
-    camera_.distance = 1.0;
+    radius_ = robot_radius(machine);
+    camera_.distance = kDistanceRadii * radius_;
     camera_.azimuth = 60;
     camera_.elevation = -25;
     root_ = machine.layout.root_body;
@@ -66,7 +71,7 @@ class Painter {
     if (k == 0) std::copy(p, p + 3, start_);
     camera_.lookat[0] = p[0];
     camera_.lookat[1] = p[1];
-    camera_.lookat[2] = 0.05;
+    camera_.lookat[2] = kLookAtRadii * radius_;
     mjv_updateScene(model_.get(), data_, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
     const mjrRect viewport{0, 0, kWidth, kHeight};
     mjr_render(viewport, &scene_, &context_);
@@ -98,6 +103,7 @@ class Painter {
   mjvOption option_;
   mjrContext context_;
   int root_ = 0;
+  double radius_ = 0;
   mjtNum start_[3] = {0, 0, 0};
 };
 
@@ -118,6 +124,27 @@ Panel panel_of(const std::string& title, const Machine& machine, const Descripti
 }
 
 }  // namespace
+
+double robot_radius(const Machine& machine) {
+  const mjModel* m = machine.model.get();
+  mjData* d = mj_makeData(m);
+  if (!d) throw std::runtime_error("MuJoCo: cannot allocate simulation data");
+  mj_forward(m, d);
+  const int root = machine.layout.root_body;
+  const mjtNum* centre = d->xpos + 3 * root;
+  double radius = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != root) b = m->body_parentid[b];
+    if (b != root || m->geom_rgba[4 * g + 3] == 0) continue;  // not the robot's, or invisible
+    double distance = 0;
+    for (int k = 0; k < 3; ++k)
+      distance += (d->geom_xpos[3 * g + k] - centre[k]) * (d->geom_xpos[3 * g + k] - centre[k]);
+    radius = std::max(radius, std::sqrt(distance) + m->geom_rbound[g]);
+  }
+  mj_deleteData(d);
+  return radius;
+}
 
 std::vector<fs::path> render_comparison(const fs::path& directory, const Description& robot,
                                         const Machine& machine, std::span<const double> chosen,

@@ -15,6 +15,10 @@ namespace tres::mjcf_robot {
 // (6 frames of each, one row per trial); returns the files written. Throws
 // render::OffscreenUnavailable without offscreen OpenGL, std::runtime_error when a trial
 // diverged or ffmpeg failed.
+// The radius of the sphere around the root body that holds the robot's geoms at rest [m]: the
+// camera stands a few of them away, so that a robot 1 m across is framed as whole as a small one.
+double robot_radius(const Machine& machine);
+
 std::vector<std::filesystem::path> render_comparison(const std::filesystem::path& directory,
                                                      const Description& robot,
                                                      const Machine& machine,

@@ -42,7 +42,7 @@ Choice from_file(const fs::path& path) {
       throw core::InputError(fmt::format(
           "robot description '{}': field 'name' is '{}', the name of a built-in platform; give "
           "it another",
-          path.string(), name));
+          p->robot().file.string(), name));
   DescriptionFile file{p->robot().file.string(), p->robot().fingerprint};
   return {std::move(p), std::move(file)};
 }

@@ -91,8 +91,9 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--platform", o->platform,
                   "Another platform (a robot description: FILE.json or a shipped name): the "
-                  "controller next to the reference controller on its damaged simulated robot, "
-                  "render.mp4 and render.png in the directory --out; the other options are the "
+                  "controller next to the reference controller on its damaged simulated robot: "
+                  "--out FILE.mp4 (side by side), FILE.png (a strip of frames of each) or a "
+                  "directory for both (render.mp4, render.png); the other options are the "
                   "hexapod's")
       ->capture_default_str();
   cmd->callback([o] { run_render(*o); });

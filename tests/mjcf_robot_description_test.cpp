@@ -1,0 +1,343 @@
+// Writing a description for a model not made for tres (src/mjcf_robot): neutral targets for
+// joints whose range excludes 0, servo bounds the motor cannot give, fields that apply only to
+// one servo type, unpowered position actuators, parts named by body, joint or geom, a floor
+// from a scene file, one form of path in errors, the camera framed by the robot's size, and
+// what `tres eval` and `tres render` say and write.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <regex>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "harness/platform_tools.hpp"
+#include "mjcf_robot/damage.hpp"
+#include "mjcf_robot/description.hpp"
+#include "mjcf_robot/physics.hpp"
+#include "mjcf_robot/render.hpp"
+#include "platforms/platforms.hpp"
+#include "render/offscreen_context.hpp"
+
+namespace tres {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kRobots = fs::path(TRES_SOURCE_DIR) / "robots";
+
+std::string read_text(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) ADD_FAILURE() << "no '" << from << "' to replace";
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+void says(const std::string& message, const std::string& part) {
+  EXPECT_NE(message.find(part), std::string::npos) << message << "\nshould say: " << part;
+}
+
+class DescribedRobotTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ =
+        fs::temp_directory_path() /
+        fmt::format("tres-described-{}-{}",
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // The shipped quadruped changed by `edit`, next to its model changed by `model`.
+  std::string edited(const std::function<void(json&)>& edit,
+                     const std::function<std::string(std::string)>& model = nullptr) {
+    json d = json::parse(read_text(kRobots / "quadruped" / "quadruped.json"));
+    edit(d);
+    std::ofstream(root_ / "robot.json") << d.dump(2);
+    const std::string xml = read_text(kRobots / "quadruped" / "quadruped.xml");
+    std::ofstream(root_ / "quadruped.xml") << (model ? model(xml) : xml);
+    return (root_ / "robot.json").string();
+  }
+  static std::string refusal(const std::string& path) {
+    try {
+      platforms::choose(path);
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << path << " was accepted";
+    return "";
+  }
+  // The quadruped with position actuators (kp 5) instead of motors, servo.type "actuators".
+  std::string with_position_actuators(const std::function<void(json&)>& edit = nullptr) {
+    return edited(
+        [&](json& d) {
+          d["servo"] = {{"type", "actuators"}};
+          d["reality_gap"].erase("servo_velocity_gain");
+          if (edit) edit(d);
+        },
+        [](std::string xml) {
+          return std::regex_replace(xml, std::regex(R"re(<motor name="(\w+)" joint="(\w+)"/>)re"),
+                                    R"re(<position name="$1" joint="$2" kp="5"/>)re");
+        });
+  }
+
+  fs::path root_;
+};
+
+// The quadruped's knees bent at rest: range [-2.0, -0.2] excludes 0.
+std::string bent_knees(std::string xml) {
+  for (const char* leg : {"fr", "fl", "rr", "rl"})
+    xml =
+        replaced(xml, fmt::format("<joint name=\"{}_knee\" axis=\"0 1 0\"/>", leg),
+                 fmt::format("<joint name=\"{}_knee\" axis=\"0 1 0\" range=\"-2.0 -0.2\"/>", leg));
+  return xml;
+}
+
+TEST_F(DescribedRobotTest, AJointWhoseRangeExcludesZeroNeedsANeutralTargetInItsRange) {
+  const std::string refused = refusal(edited([](json&) {}, bent_knees));
+  says(refused, "joint 'fr_knee' has the range [-2, -0.2], which excludes its neutral target 0");
+  says(refused, "controller.neutral.fr_knee");
+  const json neutral = {{"fr_knee", -1.0}, {"fl_knee", -1.0}, {"rr_knee", -1.0}, {"rl_knee", -1.0}};
+  const std::string path =
+      edited([&](json& d) { d["controller"]["neutral"] = neutral; }, bent_knees);
+  const mjcf_robot::Description robot = mjcf_robot::read_description(path);
+  EXPECT_EQ(robot.controller.neutral.at("rl_knee"), -1.0);
+  // The targets swing around the neutral pose: at t = 0 with amplitude 0, exactly it.
+  const mjcf_robot::ModelPtr model = mjcf_robot::load_model(robot.model);
+  const mjcf_robot::Layout layout = mjcf_robot::Layout::of(robot, *model);
+  const std::vector<double> still(robot.parameter_count(), 0.0);
+  const std::vector<double> targets = mjcf_robot::joint_targets(robot, layout, still, 0.0);
+  for (std::size_t i = 0; i < layout.joints.size(); ++i)
+    EXPECT_EQ(targets[i], layout.joints[i].name.ends_with("_knee") ? -1.0 : 0.0)
+        << layout.joints[i].name;
+  // Moving: the knee's target is the neutral plus its drives.
+  const std::vector<double> swing(robot.parameter_count(), 1.0);
+  const std::vector<double> moving = mjcf_robot::joint_targets(robot, layout, swing, 0.1);
+  const mjcf_robot::Description shipped =
+      mjcf_robot::read_description(kRobots / "quadruped" / "quadruped.json");
+  const mjcf_robot::ModelPtr shipped_model = mjcf_robot::load_model(shipped.model);
+  const std::vector<double> around_zero = mjcf_robot::joint_targets(
+      shipped, mjcf_robot::Layout::of(shipped, *shipped_model), swing, 0.1);
+  for (std::size_t i = 0; i < layout.joints.size(); ++i)
+    EXPECT_DOUBLE_EQ(moving[i] - around_zero[i], layout.joints[i].neutral);
+  // Outside the range, or a joint that is not driven.
+  says(refusal(edited(
+           [&](json& d) {
+             d["controller"]["neutral"] = neutral;
+             d["controller"]["neutral"]["fl_knee"] = 0.5;
+           },
+           bent_knees)),
+       "joint 'fl_knee' has the range [-2, -0.2], which excludes its neutral target 0.5");
+  const std::string undriven = refusal(edited([](json& d) {
+    d["controller"]["neutral"] = {{"tail", 0.1}};
+  }));
+  says(undriven, "controller.neutral.tail");
+  says(undriven, "fr_knee");  // the driven joints
+  says(refusal(edited([](json& d) {
+         d["controller"]["neutral"] = {{"fr_knee", "bent"}};
+       })),
+       "controller.neutral.fr_knee");
+}
+
+TEST_F(DescribedRobotTest, AServoBoundAboveWhatTheMotorCanGiveIsRefusedWithBothNumbers) {
+  auto limited = [](const std::string& range) {
+    return [range](std::string xml) {
+      return replaced(
+          xml, "<motor ctrllimited=\"false\"/>",
+          fmt::format("<motor ctrllimited=\"true\" ctrlrange=\"{}\" gear=\"2\"/>", range));
+    };
+  };
+  const std::string weak = refusal(edited([](json&) {}, limited("-0.5 0.5")));
+  says(weak, "field 'servo.max_torque' is 1.5 N.m");
+  says(weak, "ctrlrange [-0.5, 0.5] x gear 2 = 1 N.m");
+  const std::string block = refusal(edited([](json&) {}, limited("-1 1")));
+  says(block, "field 'servo.blocked_torque' is 50 N.m");
+  says(block, "= 2 N.m");
+  // Within the motor's reach: accepted.
+  EXPECT_NO_THROW(platforms::choose(
+      edited([](json& d) { d["servo"]["blocked_torque"] = 2.0; }, limited("-1 1"))));
+}
+
+TEST_F(DescribedRobotTest, TheServoVelocityGainIsRequiredOnlyWhereItApplies) {
+  EXPECT_NO_THROW(platforms::choose(with_position_actuators()));
+  says(refusal(
+           with_position_actuators([](json& d) { d["reality_gap"]["servo_velocity_gain"] = 1; })),
+       "field 'reality_gap.servo_velocity_gain' is 1; it must be left out with servo.type");
+  says(refusal(edited([](json& d) { d["reality_gap"].erase("servo_velocity_gain"); })),
+       "field 'reality_gap.servo_velocity_gain' is missing");
+}
+
+// Unpowered means no torque for every servo type: a position actuator keeps no gain to hold
+// its joint with.
+TEST_F(DescribedRobotTest, AnUnpoweredPositionActuatorGivesNoTorque) {
+  const mjcf_robot::Description robot = mjcf_robot::read_description(with_position_actuators());
+  const mjcf_robot::ModelPtr model = mjcf_robot::load_model(robot.model);
+  const mjcf_robot::DamageTargets targets = mjcf_robot::damage_targets(robot, *model);
+  const mjcf_robot::Machine machine = mjcf_robot::damaged_machine(
+      robot, *model, mjcf_robot::parse_damage("unpower:fr_knee", robot, targets),
+      mjcf_robot::robot_physics(robot.reality_gap));
+  mjData* d = mj_makeData(machine.model.get());
+  for (int a = 0; a < machine.model->nu; ++a) d->ctrl[a] = 0.7;  // every target 0.7 rad away
+  mj_forward(machine.model.get(), d);
+  for (const mjcf_robot::ServoJoint& j : machine.layout.joints) {
+    if (j.name == "fr_knee")
+      EXPECT_EQ(d->actuator_force[j.actuator], 0.0);
+    else
+      EXPECT_NEAR(d->actuator_force[j.actuator], 5 * 0.7, 1e-9) << j.name;  // kp (target - 0)
+  }
+  mj_deleteData(d);
+}
+
+TEST(DescribedRobot, ALostPartMayBeNamedByAJointOrAGeomOnIt) {
+  const platforms::Choice q = platforms::choose("quadruped");
+  const json settings = q->self_model_settings();
+  const auto by_body =
+      q->self_model(settings, q->parse_damage("lose:fr_shin"))->predict(q->reference_controller());
+  for (const std::string other : {"lose:fr_knee", "lose:fr_foot"}) {
+    const platform::Damage d = q->parse_damage(other);
+    EXPECT_EQ(q->damage_from_json(d.json), d) << other;
+    EXPECT_EQ(q->parse_damage(d.text), d) << other;
+    const auto prediction = q->self_model(settings, d)->predict(q->reference_controller());
+    ASSERT_TRUE(prediction && by_body);
+    EXPECT_EQ(prediction->performance, by_body->performance) << other;
+    EXPECT_EQ(prediction->descriptor, by_body->descriptor) << other;
+  }
+  EXPECT_EQ(q->parse_damage("lose:fr_knee").json["items"][0]["joint"], "fr_knee");
+  try {
+    q->parse_damage("lose:tail");
+    ADD_FAILURE() << "lose:tail was accepted";
+  } catch (const core::InputError& e) {
+    says(e.what(), "or a joint or a geom on one");
+    says(e.what(), "joints: fr_hip_roll");
+  }
+}
+
+TEST_F(DescribedRobotTest, FeetMayBeNamedByBody) {
+  const std::string path = edited([](json& d) {
+    d["feet"] = {{{"body", "fr_shin"}}, {{"geom", "fl_foot"}}, {{"body", "rr_shin"}}, "rl_foot"};
+  });
+  const platforms::Choice by_body = platforms::choose(path);
+  const platforms::Choice shipped = platforms::choose("quadruped");
+  const auto a =
+      by_body->self_model(by_body->self_model_settings())->predict(shipped->reference_controller());
+  const auto b =
+      shipped->self_model(shipped->self_model_settings())->predict(shipped->reference_controller());
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->descriptor, b->descriptor);  // each shin body's only geom is its foot
+  says(refusal(edited([](json& d) { d["feet"][0] = {{"body", "paw"}}; })), "field 'feet[0]'");
+  says(refusal(edited([](json& d) { d["feet"][0] = {{"bone", "fr_shin"}}; })), "{\"body\": NAME}");
+}
+
+// A robot file without a floor, and a scene file that includes it and adds one.
+TEST_F(DescribedRobotTest, TheFloorMayComeFromASceneFile) {
+  const std::string floor =
+      "<geom name=\"floor\" type=\"plane\" size=\"5 5 0.1\" contype=\"0\" conaffinity=\"1\" "
+      "rgba=\"0.85 0.85 0.85 1\"/>";
+  const std::string path = edited([](json& d) { d["model"] = "scene.xml"; },
+                                  [&](std::string xml) { return replaced(xml, floor, ""); });
+  std::ofstream(root_ / "scene.xml") << "<mujoco><include file=\"quadruped.xml\"/><worldbody>"
+                                     << floor << "</worldbody></mujoco>\n";
+  const platforms::Choice scene = platforms::choose(path);
+  const auto walked =
+      scene->self_model(scene->self_model_settings())->predict(scene->reference_controller());
+  ASSERT_TRUE(walked);
+  EXPECT_GT(walked->performance, 0.3);
+  // The robot's file alone has no floor: refused, naming the field.
+  const std::string alone =
+      refusal(edited([](json&) {}, [&](std::string xml) { return replaced(xml, floor, ""); }));
+  says(alone, "field 'floor_geom'");
+}
+
+TEST_F(DescribedRobotTest, DescriptionErrorsNameTheFileByOneAbsolutePath) {
+  edited([](json& d) { d["controller"]["levels"] = 1; });
+  const fs::path here = fs::current_path();
+  fs::current_path(root_);
+  const std::string in_json = refusal("robot.json");
+  edited([](json& d) { d["feet"][0] = "paw"; });
+  const std::string in_model = refusal("./robot.json");
+  fs::current_path(here);
+  const std::string absolute =
+      fmt::format("robot description '{}'", (root_ / "robot.json").string());
+  says(in_json, absolute);
+  says(in_model, absolute);
+}
+
+TEST(DescribedRobot, TheCameraStandsAwayByTheRobotsSize) {
+  auto radius = [](const std::string& name) {
+    const mjcf_robot::Description robot =
+        mjcf_robot::read_description(kRobots / name / (name + ".json"));
+    const mjcf_robot::ModelPtr model = mjcf_robot::load_model(robot.model);
+    return mjcf_robot::robot_radius(
+        mjcf_robot::self_model_machine(robot, *model, mjcf_robot::model_timestep(*model), 0.5));
+  };
+  // The quadruped's torso 0.30 x 0.16 m with its legs below; the hexapod 0.5 m across its legs.
+  const double quadruped = radius("quadruped");
+  EXPECT_GT(quadruped, 0.25);
+  EXPECT_LT(quadruped, 0.35);
+  EXPECT_GT(radius("hexapod-mjcf"), quadruped);
+}
+
+std::string printed(const std::function<void(std::FILE*)>& print) {
+  std::FILE* file = std::tmpfile();
+  print(file);
+  std::rewind(file);
+  std::string text;
+  for (int c; (c = std::fgetc(file)) != EOF;) text.push_back(static_cast<char>(c));
+  std::fclose(file);
+  return text;
+}
+
+TEST_F(DescribedRobotTest, EvalSaysWhichWayTheGaitWentAndWhatTheTableCompares) {
+  harness::PlatformEvalOptions o;
+  o.platform = "quadruped";
+  says(printed([&](std::FILE* out) { harness::eval_on_platform(o, out); }),
+       "forward (along the platform's forward axis)");
+  o.platform = edited([](json& d) { d["forward_axis"] = "-x"; });
+  says(printed([&](std::FILE* out) { harness::eval_on_platform(o, out); }),
+       "backward (against the platform's forward axis");
+  o.platform = "quadruped";
+  o.table = true;
+  const std::string table = printed([&](std::FILE* out) { harness::eval_on_platform(o, out); });
+  says(table, "the algorithms' self-model stays undamaged");
+  says(table, "damaged model");
+  o.table = false;
+  o.damage = "lost-leg";
+  try {
+    harness::eval_on_platform(o);
+    ADD_FAILURE() << "--damage on the self-model was accepted";
+  } catch (const core::InputError& e) {
+    says(e.what(), "--table gives the reference controller on the self-model with each damage");
+  }
+}
+
+TEST_F(DescribedRobotTest, RenderWritesTheFileItIsGiven) {
+  try {
+    const render::OffscreenContext probe;
+  } catch (const render::OffscreenUnavailable& e) {
+    GTEST_SKIP() << "no offscreen OpenGL context on this machine: " << e.what();
+  }
+  harness::PlatformEvalOptions o;
+  o.platform = "quadruped";
+  const fs::path png = root_ / "x.png";
+  printed([&](std::FILE* out) { harness::render_on_platform(o, png.string(), out); });
+  EXPECT_TRUE(fs::is_regular_file(png));
+  EXPECT_EQ(std::distance(fs::directory_iterator(root_), fs::directory_iterator()), 1);
+  EXPECT_THROW(harness::render_on_platform(o, (root_ / "x.gif").string()), core::InputError);
+}
+
+}  // namespace
+}  // namespace tres
