@@ -29,6 +29,17 @@ grep -q '<mujoco model="hexapod">' "$work/hexapod.xml" || fail "no hexapod MJCF 
 "$tres" summarize "$work"/campaign/runs/*/ > "$work/summary.txt"
 grep -q "t-resilience quick" "$work/summary.txt" ||
   fail "tres summarize does not label the run with its preset"
+grep -q "^short-shin " "$work/summary.txt" ||
+  fail "tres summarize does not group a described robot's run by its case name"
+# A damage longer than the column: every row keeps the header's columns.
+"$tres" adapt --platform quadruped --damage "shorten:fr_foot:0.5+unpower:fl_knee+block:rr_hip_pitch" \
+  --population 8 --generations 8 --transfer-every 4 --out "$work/long" > /dev/null
+"$tres" summarize "$work"/campaign/runs/*/ "$work/long" > "$work/summary-long.txt"
+# The runs' table (up to the blank line): each seed ends where the header's "seed" ends.
+awk 'NR == 1 { end = index($0, "seed") + 3; next } /^$/ { exit }
+     substr($0, end, 1) !~ /[0-9]/ || substr($0, end + 1, 1) != " " { print "misaligned: " $0; bad = 1 }
+     END { exit bad }' "$work/summary-long.txt" ||
+  fail "tres summarize's columns go out of line for a long damage"
 # Results read in another checkout: the description's recorded path is not there.
 sed -i 's|"path": "[^"]*quadruped.json"|"path": "/elsewhere/robots/quadruped/quadruped.json"|' \
   "$work"/campaign/runs/*/config.json

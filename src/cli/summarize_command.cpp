@@ -63,17 +63,18 @@ void summarize(const std::vector<std::string>& directories) {
     return std::tie(a.damage, a.algorithm, a.seed) < std::tie(b.damage, b.algorithm, b.seed);
   });
   // Columns as wide as their longest entry, so that long damages keep the table aligned.
-  std::size_t d = 22, a = 20;
+  std::size_t d = 22, a = 20, n = 6;
   for (const RunSummary& r : runs) {
     d = std::max(d, r.damage.size() + 1);
     a = std::max(a, r.algorithm.size());
+    n = std::max(n, fmt::formatted_size("{}", r.seed));  // a campaign's seeds are long
   }
-  fmt::print("{:<{}} {:<{}} {:>6} {:>10} {:>10} {:>7} {:>9} {:>9}\n", "damage", d, "algorithm", a,
-             "seed", "distance", "reference", "trials", "robot s", "compute s");
+  fmt::print("{:<{}} {:<{}} {:>{}} {:>10} {:>10} {:>7} {:>9} {:>9}\n", "damage", d, "algorithm", a,
+             "seed", n, "distance", "reference", "trials", "robot s", "compute s");
   std::map<std::pair<std::string, std::string>, std::vector<const RunSummary*>> groups;
   for (const RunSummary& r : runs) {
-    fmt::print("{:<{}} {:<{}} {:>6} {:>+10.3f} {:>+10.3f} {:>7} {:>9.0f} {:>9.0f}\n", r.damage, d,
-               r.algorithm, a, r.seed, r.true_displacement, r.reference, r.trials, r.robot_time,
+    fmt::print("{:<{}} {:<{}} {:>{}} {:>+10.3f} {:>+10.3f} {:>7} {:>9.0f} {:>9.0f}\n", r.damage, d,
+               r.algorithm, a, r.seed, n, r.true_displacement, r.reference, r.trials, r.robot_time,
                r.compute_time);
     groups[{r.damage, r.algorithm}].push_back(&r);
   }
