@@ -341,3 +341,30 @@ TEST_F(DescribedRobotTest, RenderWritesTheFileItIsGiven) {
 
 }  // namespace
 }  // namespace tres
+
+namespace tres {
+namespace {
+
+// MuJoCo Menagerie's Unitree A1 as shipped: its own files, two visual meshes stood in for, the
+// floor from its scene file, feet named by body, knees driven around its standing pose.
+TEST(DescribedRobot, TheUnitreeA1LoadsWithItsTwoStandInMeshes) {
+  const fs::path a1 = kRobots / "unitree-a1";
+  for (const char* mesh : {"trunk.obj", "calf.obj"})
+    EXPECT_TRUE(read_text(a1 / "assets" / mesh).starts_with("# A stand-in for Unitree's")) << mesh;
+  EXPECT_NE(read_text(a1 / "LICENSE").find("BSD 3-Clause License"), std::string::npos);
+  const platforms::Choice p = platforms::choose("unitree-a1");
+  EXPECT_EQ(p->parameter_count(), 24u);
+  EXPECT_EQ(p->descriptor_text(), "foot contacts, 4 x 100");
+  EXPECT_EQ(p->named_cases().size(), 3u);
+  const auto walked = p->self_model(p->self_model_settings())->predict(p->reference_controller());
+  ASSERT_TRUE(walked);
+  EXPECT_GT(walked->performance, 0.3);  // forward, m in 3 s
+  const mjcf_robot::Description robot = mjcf_robot::read_description(a1 / "unitree-a1.json");
+  const mjcf_robot::ModelPtr model = mjcf_robot::load_model(robot.model);
+  const double radius = mjcf_robot::robot_radius(
+      mjcf_robot::self_model_machine(robot, *model, mjcf_robot::model_timestep(*model), 0.5));
+  EXPECT_GT(radius, 0.4);  // 0.6 m long with its legs: the camera stands back
+}
+
+}  // namespace
+}  // namespace tres
