@@ -23,6 +23,7 @@
 #include "experiments/predefined.hpp"
 #include "harness/adapt.hpp"
 #include "harness/adapt_algorithms.hpp"
+#include "harness/algorithms/controllers.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/simulated_robot.hpp"

@@ -23,6 +23,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "harness/adapt_algorithms.hpp"
+#include "harness/algorithms/t_resilience.hpp"
 #include "hexapod/platform/bindings.hpp"
 #include "resilience/t_resilience.hpp"
 
@@ -255,7 +256,7 @@ TEST_F(AdaptTest, TrialBudgetIsExactAndEveryFileIsWritten) {
   EXPECT_EQ(config["format"], kRunFormat);
   EXPECT_EQ(config["damage"], "shorten:0.tibia:0.5");
   EXPECT_EQ(config["params"]["population"], 8);
-  EXPECT_EQ(config_from_json(config, "config.json").params.generations, 12u);
+  EXPECT_EQ(t_resilience_settings(config_from_json(config, "config.json")).params.generations, 12u);
 
   for (const char* field :
        {"algorithm", "damage", "seed", "trials", "robot_time_s", "compute_time_s", "controller",
@@ -372,12 +373,12 @@ TEST_F(AdaptTest, AnOverlappingRunResumesToTheUninterruptedResult) {
 // built-in one.
 TEST_F(AdaptTest, OverlapIsTheDefaultForARemoteRobotOnly) {
   AdaptOptions built_in = tiny("built-in");
-  EXPECT_FALSE(new_run_config(built_in).params.overlap);
+  EXPECT_FALSE(t_resilience_settings(new_run_config(built_in)).params.overlap);
   AdaptOptions remote = tiny("remote");
   remote.robot = "tcp://127.0.0.1:5555";
-  EXPECT_TRUE(new_run_config(remote).params.overlap);
+  EXPECT_TRUE(t_resilience_settings(new_run_config(remote)).params.overlap);
   remote.set("--overlap", std::string("off"));
-  EXPECT_FALSE(new_run_config(remote).params.overlap);
+  EXPECT_FALSE(t_resilience_settings(new_run_config(remote)).params.overlap);
 }
 
 // Issue "Hostile input", item 7: a journal with one trial more than the run plans is refused,

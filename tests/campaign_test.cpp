@@ -17,6 +17,7 @@
 
 #include "core/error.hpp"
 #include "core/parse.hpp"
+#include "harness/adapt_algorithms.hpp"
 #include "report_expectations.hpp"
 
 namespace tres::experiments {
@@ -47,6 +48,58 @@ TEST(CampaignPlan, IsThePapersDesign) {
   EXPECT_EQ(names.size(), runs.size());
   EXPECT_TRUE(names.contains("C-local-search-time-r2"));
   EXPECT_TRUE(names.contains("G-predefined-r5"));
+}
+
+// The campaign runs every algorithm of the registry, each at its seed stream; the streams of
+// the algorithms campaigns have run are fixed (their run directories, docs/results among them,
+// resume with these seeds), and "all" is the paper's six.
+TEST(CampaignPlan, ItsAlgorithmsAreTheRegistrysAtTheirFixedSeedStreams) {
+  const std::vector<std::string> run_before = {"t-resilience",
+                                               "local-search",
+                                               "policy-gradient",
+                                               "self-modeling",
+                                               "reference",
+                                               "predefined",
+                                               "ite",
+                                               "t-resilience-gp",
+                                               "t-resilience-chosen",
+                                               "t-resilience-lost",
+                                               "t-resilience-stop"};
+  const std::vector<std::string>& campaign = campaign_algorithms();
+  ASSERT_GE(campaign.size(), run_before.size());
+  EXPECT_TRUE(std::equal(run_before.begin(), run_before.end(), campaign.begin()));
+  std::vector<std::string> registry;
+  for (const Algorithm& a : algorithms()) {
+    registry.push_back(a.name);
+    ASSERT_LT(a.campaign.seed_stream, campaign.size()) << a.name;
+    EXPECT_EQ(campaign[a.campaign.seed_stream], a.name);
+    const bool paper =
+        std::find(run_before.begin(), run_before.begin() + 6, a.name) != run_before.begin() + 6;
+    EXPECT_EQ(a.campaign.paper, paper) << a.name;
+  }
+  std::vector<std::string> sorted = campaign;
+  std::sort(sorted.begin(), sorted.end());
+  std::sort(registry.begin(), registry.end());
+  EXPECT_EQ(sorted, registry);
+}
+
+// The committed campaigns, planned again from their options, are the same plans to the seed:
+// between them they run every algorithm of run_before above.
+TEST(CampaignPlan, TheCommittedCampaignsAreThePlansOfTheirOptions) {
+  for (const char* name : {"campaign-quick-B", "fewer-trials-quick", "campaign-paper"}) {
+    SCOPED_TRACE(name);
+    const fs::path file = fs::path(TRES_SOURCE_DIR) / "docs/results" / name / "campaign.json";
+    const nlohmann::json committed = core::read_json_file(file.string(), "campaign plan");
+    CampaignOptions o;
+    o.platform = committed.at("platform").get<std::string>();
+    o.seed = committed.at("seed").get<std::uint64_t>();
+    o.preset = committed.at("preset").get<std::string>();
+    o.cases = committed.at("cases").get<std::string>();
+    o.algorithms = committed.at("algorithms").get<std::string>();
+    o.replicates = committed.at("replicates").get<int>();
+    ASSERT_TRUE(committed.at("overrides").empty());
+    EXPECT_EQ(nlohmann::json::parse(campaign_json(o, plan_campaign(o)).dump()), committed);
+  }
 }
 
 TEST(CampaignPlan, SeedsComeFromTheCampaignSeedOnly) {

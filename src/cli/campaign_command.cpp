@@ -32,7 +32,7 @@ void add_campaign_command(CLI::App& app) {
                   fmt::format("all (the paper's six), or a comma-separated list of: {}. Each "
                               "runs on the cases the platform's design runs it on (the "
                               "hexapod's: the paper's); those after the paper on every case",
-                              fmt::join(kCampaignAlgorithms, ", ")))
+                              fmt::join(campaign_algorithms(), ", ")))
       ->capture_default_str();
   cmd->add_option("--replicates", o->replicates, "Runs per (case, algorithm, variant)")
       ->capture_default_str();

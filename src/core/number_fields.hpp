@@ -1,9 +1,14 @@
 #pragma once
-// A struct of settings written to and read from JSON through one table of its number fields,
-// so that each field's name is declared once: {"timestep", &Settings::timestep}, ...
+// A struct of settings written to and read from JSON through one table of its fields, so that
+// each field's name is declared once: {"timestep", &Settings::timestep}, ... A field is a
+// number (double, a whole number, an int), true or false, a number or null (std::optional), or
+// a list of numbers.
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,29 +18,59 @@ namespace tres::core {
 
 template <class Spec>
 struct NumberField {
+  using Member = std::variant<double Spec::*, std::size_t Spec::*, int Spec::*, bool Spec::*,
+                              std::optional<double> Spec::*, std::vector<double> Spec::*>;
   const char* name;
-  double Spec::*field;
-  // The value of files made before the field was recorded; none: the field must be there.
+  Member field;
+  // The value of files made before the field was recorded, converted to the field's type
+  // (a number or true/false); none: the field must be there.
   std::optional<double> before_recorded = std::nullopt;
 };
 
 template <class Spec, std::size_t N>
 nlohmann::ordered_json numbers_json(const Spec& spec, const NumberField<Spec> (&fields)[N]) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const auto& f : fields) j[f.name] = spec.*f.field;
+  for (const auto& f : fields)
+    std::visit(
+        [&](auto member) {
+          const auto& value = spec.*member;
+          if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::optional<double>>)
+            j[f.name] = value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
+          else
+            j[f.name] = value;
+        },
+        f.field);
   return j;
 }
 
 // `object` is the fields' dotted prefix ("physics."), or empty. Fields not in the table keep
-// Spec's defaults.
+// their values in `base`. A std::optional field is empty when missing or null.
+template <class Spec, std::size_t N>
+Spec read_numbers(const FieldReader& r, const std::string& object,
+                  const NumberField<Spec> (&fields)[N], Spec base) {
+  for (const auto& f : fields)
+    std::visit(
+        [&](auto member) {
+          auto& value = base.*member;
+          using T = std::decay_t<decltype(value)>;
+          const std::string name = object + f.name;
+          if constexpr (std::is_same_v<T, std::optional<double>>)
+            value = r.find<double>(name);
+          else if constexpr (std::is_arithmetic_v<T>)
+            value = f.before_recorded ? r.find<T>(name).value_or(static_cast<T>(*f.before_recorded))
+                                      : r.get<T>(name);
+          else
+            value = r.get<T>(name);
+        },
+        f.field);
+  return base;
+}
+
+// The same from Spec's defaults.
 template <class Spec, std::size_t N>
 Spec read_numbers(const FieldReader& r, const std::string& object,
                   const NumberField<Spec> (&fields)[N]) {
-  Spec spec;
-  for (const auto& f : fields)
-    spec.*f.field = f.before_recorded ? r.find<double>(object + f.name).value_or(*f.before_recorded)
-                                      : r.get<double>(object + f.name);
-  return spec;
+  return read_numbers(r, object, fields, Spec{});
 }
 
 }  // namespace tres::core

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <numeric>
 #include <set>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for_each.h>
@@ -25,20 +26,22 @@ using harness::clock_text;
 using harness::write_atomically;
 using nlohmann::ordered_json;
 
-// The order is part of how seeds are derived: append, never reorder. The paper's algorithms
-// come first; "all" means them.
-const std::vector<std::string> kCampaignAlgorithms = {"t-resilience",
-                                                      "local-search",
-                                                      "policy-gradient",
-                                                      "self-modeling",
-                                                      "reference",
-                                                      "predefined",
-                                                      "ite",
-                                                      "t-resilience-gp",
-                                                      "t-resilience-chosen",
-                                                      "t-resilience-lost",
-                                                      "t-resilience-stop"};
-constexpr std::size_t kPaperAlgorithms = 6;
+const std::vector<std::string>& campaign_algorithms() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> by_stream(harness::algorithms().size());
+    for (const harness::Algorithm& a : harness::algorithms()) {
+      const std::size_t stream = a.campaign.seed_stream;
+      if (stream >= by_stream.size() || !by_stream[stream].empty())
+        throw std::logic_error(fmt::format(
+            "the campaign seed stream {} of {} is taken or leaves a gap: streams are 0 to {}, "
+            "one per algorithm",
+            stream, a.name, by_stream.size() - 1));
+      by_stream[stream] = a.name;
+    }
+    return by_stream;
+  }();
+  return names;
+}
 
 namespace {
 
@@ -89,20 +92,26 @@ std::vector<std::size_t> parse_cases(const std::string& text,
   return cases;
 }
 
+bool in_paper(const std::string& algorithm) {
+  return harness::find_algorithm(algorithm).campaign.paper;
+}
+
 std::vector<std::size_t> parse_algorithms(const std::string& text) {
+  const std::vector<std::string>& known = campaign_algorithms();
   std::vector<std::size_t> chosen;
   if (text == "all") {
-    for (std::size_t a = 0; a < kPaperAlgorithms; ++a) chosen.push_back(a);
+    for (std::size_t a = 0; a < known.size(); ++a)
+      if (in_paper(known[a])) chosen.push_back(a);
     return chosen;
   }
   for (std::size_t start = 0; start <= text.size();) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string name = text.substr(start, comma - start);
-    const auto found = std::find(kCampaignAlgorithms.begin(), kCampaignAlgorithms.end(), name);
-    if (found == kCampaignAlgorithms.end())
+    const auto found = std::find(known.begin(), known.end(), name);
+    if (found == known.end())
       throw core::InputError(fmt::format("--algorithms: '{}' is not an algorithm: use all, or {}",
-                                         name, fmt::join(kCampaignAlgorithms, ", ")));
-    chosen.push_back(static_cast<std::size_t>(found - kCampaignAlgorithms.begin()));
+                                         name, fmt::join(known, ", ")));
+    chosen.push_back(static_cast<std::size_t>(found - known.begin()));
     start = comma + 1;
   }
   std::sort(chosen.begin(), chosen.end());
@@ -161,9 +170,8 @@ void check_overrides(const CampaignOptions& o, const std::vector<CampaignRun>& r
 // Whether the case's design runs algorithm `a` (every algorithm when it names none). The
 // paper's design does not know the algorithms after it: they run on every case they are named
 // for.
-bool runs_on(const platform::NamedCase& c, std::size_t a) {
-  const std::string& algorithm = kCampaignAlgorithms[a];
-  return a >= kPaperAlgorithms || c.campaign_algorithms.empty() ||
+bool runs_on(const platform::NamedCase& c, const std::string& algorithm) {
+  return !in_paper(algorithm) || c.campaign_algorithms.empty() ||
          std::find(c.campaign_algorithms.begin(), c.campaign_algorithms.end(), algorithm) !=
              c.campaign_algorithms.end();
 }
@@ -171,7 +179,7 @@ bool runs_on(const platform::NamedCase& c, std::size_t a) {
 std::vector<CampaignRun> plan_campaign(const CampaignOptions& o) {
   if (o.replicates < 1)
     throw core::InputError(fmt::format("--replicates must be at least 1 (got {})", o.replicates));
-  harness::preset_params(o.preset);  // refuses a name that is not a preset
+  harness::check_preset(o.preset);
   const std::vector<platform::NamedCase> named = platforms::choose(o.platform)->named_cases();
   if (named.empty())
     throw core::InputError(fmt::format(
@@ -183,8 +191,8 @@ std::vector<CampaignRun> plan_campaign(const CampaignOptions& o) {
   std::vector<CampaignRun> runs;
   for (std::size_t c : cases)
     for (std::size_t a : algorithms) {
-      const std::string& algorithm = kCampaignAlgorithms[a];
-      if (!runs_on(named[c], a)) continue;
+      const std::string& algorithm = campaign_algorithms()[a];
+      if (!runs_on(named[c], algorithm)) continue;
       const bool variants = harness::has_budget_variants(algorithm);
       for (std::size_t v = 0; v < (variants ? 2 : 1); ++v)
         for (int r = 1; r <= o.replicates; ++r) {

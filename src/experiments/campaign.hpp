@@ -23,8 +23,8 @@ struct CampaignOptions {
   std::string platform = platforms::kDefaultPlatform;
   // The platform's named cases: a range ("A-G"), a list ("B,C,F") or one ("D"); none: all.
   std::optional<std::string> cases;
-  // "all" (the paper's algorithms, the first six) or names from kCampaignAlgorithms,
-  // comma-separated
+  // "all" (the paper's algorithms, harness::CampaignIdentity::paper) or names from
+  // campaign_algorithms(), comma-separated
   std::string algorithms = "all";
   int replicates = 5;
   std::string out;
@@ -46,10 +46,12 @@ struct CampaignRun {
   std::string name;  // directory under DIR/runs/, e.g. "C-local-search-time-r2"
 };
 
-// The algorithms a campaign runs, in the order seeds are derived from. A case's
-// platform::NamedCase::campaign_algorithms says which run on it; an algorithm with budget
-// variants (harness::has_budget_variants) runs once per variant, "tests" and "time".
-extern const std::vector<std::string> kCampaignAlgorithms;
+// The algorithms a campaign runs: the registry's (harness::algorithms()), each at its seed
+// stream (harness::CampaignIdentity), the order runs are planned in. A case's
+// platform::NamedCase::campaign_algorithms says which of the paper's run on it; an algorithm
+// with budget variants (harness::has_budget_variants) runs once per variant, "tests" and
+// "time".
+const std::vector<std::string>& campaign_algorithms();
 
 // The campaign's runs, in a fixed order; throws core::InputError for bad options.
 std::vector<CampaignRun> plan_campaign(const CampaignOptions& options);

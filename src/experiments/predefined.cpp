@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "harness/adapt.hpp"
+#include "harness/algorithms/t_resilience.hpp"
 #include "harness/progress.hpp"
 #include "harness/version.hpp"
 #include "regression/linear_nu_svr.hpp"
@@ -26,6 +27,7 @@ nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& o, std::FI
   if (o.generations) adapt.set("--generations", *o.generations);
   if (o.transfer_every) adapt.set("--transfer-every", *o.transfer_every);
   const AdaptConfig base = new_run_config(adapt);  // validates the options
+  const TResilienceSettings& settings = t_resilience_settings(base);
 
   nlohmann::ordered_json file;
   file["format"] = 1;
@@ -35,10 +37,10 @@ nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& o, std::FI
       "transferability approach: T-Resilience with the accurate self-model (MuJoCo, same "
       "damage) and trials on the simulated robot (ODE) with that damage; each run's best "
       "measured controller";
-  file["preset"] = base.preset;
-  file["params"] = {{"population", base.params.population},
-                    {"generations", base.params.generations},
-                    {"transfer_every", base.params.transfer_every}};
+  file["preset"] = settings.preset;
+  file["params"] = {{"population", settings.params.population},
+                    {"generations", settings.params.generations},
+                    {"transfer_every", settings.params.transfer_every}};
   file["seed"] = o.seed;
   file["count"] = o.count;
   file["tres_version"] = harness::kVersion;
@@ -47,15 +49,17 @@ nlohmann::ordered_json learn_predefined(const PredefinedLearnOptions& o, std::FI
   // The accurate self-model: the same damage as the robot it is learned for.
   const platform::Platform& platform = platform_of(base);
   const std::unique_ptr<adaptation::SelfModel> self_model =
-      platform.self_model(base.self_model, base.damage);
+      platform.self_model(settings.self_model, base.damage);
   for (long long run = 1; run <= o.count; ++run) {
     const auto start = std::chrono::steady_clock::now();
     adapt.seed = core::derive_seed(o.seed, static_cast<std::uint64_t>(run));
     const AdaptConfig config = new_run_config(adapt);
     const platform::SimulatedRobot robot = platform.simulated_robot(robot_spec(config));
-    regression::LinearNuSvr regression(config.regression);
+    const TResilienceSettings& run_settings = t_resilience_settings(config);
+    regression::LinearNuSvr regression(
+        std::get<regression::NuSvrParams>(run_settings.transferability));
     const resilience::Result result =
-        resilience::run(config.params, *self_model, *robot.robot, regression, config.seed);
+        resilience::run(run_settings.params, *self_model, *robot.robot, regression, config.seed);
     const std::optional<double> truth = true_displacement(config, result.best, result.best_trial);
     file["controllers"].push_back({{"run", run},
                                    {"seed", config.seed},

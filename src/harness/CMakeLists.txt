@@ -1,16 +1,17 @@
 # The experiment harness: a run of one algorithm on one platform's robot, its run directory,
 # its robots (built in or remote) and ground truth.
+# Each algorithm of tres adapt is one file of algorithms/ (registered in adapt_algorithms.cpp).
+file(GLOB TRES_ALGORITHM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/algorithms/*.cpp)
 add_library(tres_harness STATIC
   adapt.cpp
   adapt_algorithms.cpp
-  ite_adapter.cpp
+  ${TRES_ALGORITHM_FILES}
   ite_map_file.cpp
   platform_tools.cpp
   progress.cpp
   robots.cpp
   run_directory.cpp
   run_format.cpp
-  t_resilience_variants.cpp
 )
 target_include_directories(tres_harness PUBLIC ${PROJECT_SOURCE_DIR}/src
   ${CMAKE_CURRENT_BINARY_DIR}/generated)

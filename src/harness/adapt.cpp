@@ -35,45 +35,16 @@ using nlohmann::ordered_json;
 // ---------------------------------------------------------------------------------------
 // Presets, budgets and options
 
-resilience::Params preset_params(const std::string& preset) {
-  if (preset == "paper") return resilience::Params{};  // the paper's section 4.3
-  if (preset == "quick") {
-    // About a minute on two cores, still 25 + 1 trials (measured: README, "tres adapt").
-    resilience::Params p;
-    p.population = 40;
-    p.generations = 200;
-    p.transfer_every = 8;
-    return p;
-  }
-  throw core::InputError(
-      fmt::format("--preset '{}' is not a preset: use one of {}", preset, kPresetNames));
+void check_preset(const std::string& preset) {
+  if (preset != "paper" && preset != "quick")
+    throw core::InputError(
+        fmt::format("--preset '{}' is not a preset: use one of {}", preset, kPresetNames));
 }
-
-namespace {
 
 void check_budget(const std::string& budget) {
   if (budget != "tests" && budget != "time")
     throw core::InputError(
         fmt::format("--budget '{}' is not a budget: use one of {}", budget, kBudgetNames));
-}
-
-}  // namespace
-
-// Table 5 of the paper: tests 25 (time 50) trials for the local search.
-baselines::LocalSearchParams local_search_params(const std::string& budget) {
-  check_budget(budget);
-  baselines::LocalSearchParams p;
-  p.trials = budget == "tests" ? 25 : 50;
-  return p;
-}
-
-// Table 5: 2 iterations of 15 perturbations, 30 trials (time: 4, 60). Appendix D.2's text
-// swaps the two names; README, "policy gradient", says why Table 5 is followed.
-baselines::PolicyGradientParams policy_gradient_params(const std::string& budget) {
-  check_budget(budget);
-  baselines::PolicyGradientParams p;
-  p.iterations = budget == "tests" ? 2 : 4;
-  return p;
 }
 
 namespace {
@@ -142,7 +113,7 @@ AdaptConfig new_run_config(const AdaptOptions& o) {
     config.robot_address = protocol::parse_address(*o.robot).text();
     config.robot_session = new_robot_session();
   }
-  algorithm.configure(o, config);
+  config.settings = algorithm.configure(o, config);
   return config;
 }
 
@@ -166,7 +137,8 @@ ordered_json config_json(const AdaptConfig& c) {
   j["seed"] = c.seed;
   j["sensor_seed"] = c.sensor_seed;
   j["budget"] = c.budget;
-  const ordered_json head = algorithm.config_head(c), tail = algorithm.config_tail(c);
+  const ordered_json head = algorithm.adapter.config_head(c),
+                     tail = algorithm.adapter.config_tail(c);
   for (const auto& [key, value] : head.items()) j[key] = value;
   j["planned_trials"] = algorithm.planned_trials(c);
   j["robot"] = platform_of(c).robot_settings_json(c.robot);
@@ -228,7 +200,7 @@ AdaptConfig config_from_json(const json& j, const std::string& what) {
   c.budget = j.contains("budget") ? r.get<std::string>("budget") : std::string(kDefaultBudget);
   try {
     check_budget(c.budget);
-    algorithm->read_config(r, c);
+    c.settings = algorithm->read_config(r, c);
   } catch (const core::InputError& e) {
     if (std::string(e.what()).starts_with(what)) throw;
     throw core::InputError(fmt::format("{}: {}", what, e.what()));
@@ -491,7 +463,7 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
 
   GroundTruth truth = ground_truth(platform, robot.truth, result.best, result.best_trial);
   truth.best_so_far = score_best_so_far(platform, robot.truth, journal.entries());
-  score_candidates(platform, robot.truth, config.controllers_learned_on, result.candidates);
+  score_candidates(platform, robot.truth, result.candidates_learned_on, result.candidates);
   if (truth.known && truth.chosen.estimate != result.best_measured)
     fmt::print(stderr,
                "tres: warning: running trial {} again gave the estimate {} instead of the "

@@ -1,9 +1,9 @@
 #pragma once
 // `tres adapt`: an adaptation algorithm (T-Resilience or one of the paper's compared
-// algorithms, see adapt_algorithms.hpp) on a platform's damaged robot (src/platform), as a library
-// function so tests can drive it. The harness owns the run directory (config.json,
-// trials.jsonl, result.json, and each algorithm's own files; README.md, section "tres adapt")
-// and the ground truth; the algorithm sees only an adaptation::Robot (and a self-model).
+// algorithms, see adapt_algorithms.hpp and harness/algorithms/) on a platform's damaged robot
+// (src/platform), as a library function so tests can drive it. The harness owns the run directory
+// (config.json, trials.jsonl, result.json, and each algorithm's own files; README.md, section "tres
+// adapt") and the ground truth; the algorithm sees only an adaptation::Robot (and a self-model).
 #include <array>
 #include <cstdint>
 #include <cstdio>
@@ -19,44 +19,34 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/robot.hpp"
-#include "baselines/local_search.hpp"
-#include "baselines/policy_gradient.hpp"
+#include "harness/algorithm_settings.hpp"
 #include "harness/robots.hpp"
 #include "harness/run_format.hpp"
-#include "ite/mboa.hpp"
 #include "platform/platform.hpp"
 #include "platforms/platforms.hpp"
-#include "regression/gaussian_process.hpp"
-#include "regression/linear_nu_svr.hpp"
-#include "resilience/t_resilience.hpp"
-#include "self_modeling/self_modeling.hpp"
 
 namespace tres::harness {
 
 inline constexpr const char* kAlgorithm = "t-resilience";  // the default --algorithm
 // The run directory's layout: 2 records the platform; 1 (before platforms) is the hexapod's.
 inline constexpr int kRunFormat = 2;
-inline constexpr const char* kPresetNames = "paper | quick";
 
-// The one place presets are defined: "paper" is the paper's set-up (resilience::Params{}),
-// "quick" a run of about a minute on two cores with the same trial budget (25 + 1).
-// Throws core::InputError for any other name.
-resilience::Params preset_params(const std::string& preset);
+// The presets, which size an algorithm's computing, never its robot budget: "paper" is the
+// paper's set-up, "quick" a run of about a minute on two cores. Each algorithm that has
+// presets says what they are (--preset); check_preset throws core::InputError for any other
+// name.
+inline constexpr const char* kPresetNames = "paper | quick";
+void check_preset(const std::string& preset);
 
 // The paper's two budgets (Table 5): "tests" (about 25 robot trials) and "time" (about the
-// running time of T-Resilience). Default "tests".
+// running time of T-Resilience). Default "tests". check_budget throws core::InputError for any
+// other name.
 inline constexpr const char* kBudgetNames = "tests | time";
 inline constexpr const char* kDefaultBudget = "tests";
-baselines::LocalSearchParams local_search_params(const std::string& budget);
-baselines::PolicyGradientParams policy_gradient_params(const std::string& budget);
-
-// Where `--algorithm predefined` reads its controllers unless --controllers is given
-// (produced by `tres predefined learn`, README "predefined controllers").
-// The default controllers of --algorithm predefined: this file, built into the program.
-inline constexpr const char* kDefaultPredefinedFile = "data/predefined-G.json";
+void check_budget(const std::string& budget);
 
 // An option that belongs to some algorithms, declared by each in its adapter
-// (adapt_algorithms.cpp): the command line, the refusal of foreign options, the resume
+// (harness/algorithms/): the command line, the refusal of foreign options, the resume
 // refusals and the campaign's overrides are all derived from these declarations.
 struct AlgorithmOption {
   const char* flag;       // "--population"
@@ -100,26 +90,12 @@ struct AdaptConfig {
   std::string budget = kDefaultBudget;
   std::string damage_given;  // as the user wrote it
   platform::Damage damage;
-  std::uint64_t seed = 1;         // the algorithm's seed
-  std::uint64_t sensor_seed = 0;  // the robot's sensor noise, derived from seed
-  std::string preset = "paper";   // t-resilience
-  resilience::Params params;      // t-resilience
-  baselines::LocalSearchParams local_search;
-  baselines::PolicyGradientParams policy_gradient;
-  std::string controllers_source;      // predefined: the file they were read from
-  std::string controllers_learned_on;  // predefined: the damage they were learned for ("": unsaid)
-  std::vector<adaptation::Parameters> controllers;  // reference: the gait; predefined: the file's
-  platform::RobotSettings robot;                    // the simulated robot's (the platform's)
-  nlohmann::ordered_json self_model;     // t-resilience: the platform's self-model settings
-  regression::NuSvrParams regression;    // t-resilience
-  resilience::Variant variant;           // t-resilience's named variants (t_resilience_variants)
-  regression::GpParams transferability;  // their Gaussian process
+  std::uint64_t seed = 1;                    // the algorithm's seed
+  std::uint64_t sensor_seed = 0;             // the robot's sensor noise, derived from seed
+  platform::RobotSettings robot;             // the simulated robot's (the platform's)
   std::optional<std::string> robot_address;  // tcp://HOST:PORT; empty: the built-in robot
   std::string robot_session;                 // the run's key in the remote robot's record
-  self_modeling::Params self_modeling;       // self-modeling
-  ite::MboaParams ite;                       // ite
-  std::string ite_map;                       // ite: the behaviour map file
-  std::string ite_map_fingerprint;           // ite: its bytes' hash (harness/ite_map_file.hpp)
+  AlgorithmSettings settings;  // the algorithm's own, of its adapter's type (harness/algorithms)
 };
 
 // The sensor-noise seed of a run's simulated robot, derived from the run's seed: the built-in

@@ -1,12 +1,16 @@
 #pragma once
-// The algorithms of `tres adapt`, one small adapter each: how its options and budget become
-// its configuration, what config.json records of it, how many robot trials it makes, and how
-// it runs on the harness's journaled robot. The harness (adapt.cpp) does everything common:
-// the run directory, resume, ground truth, result.json. Adding an algorithm = one entry in
-// algorithms() (adapt_algorithms.cpp) and one run function.
+// The algorithms of `tres adapt`, one file each in harness/algorithms/, and their registry
+// (algorithms()). An algorithm's entry declares everything the rest derives from it: its
+// options, how they and its presets or budget become its settings (of its own type, kept in
+// AdaptConfig::settings), the fields config.json records of them, how many robot trials it
+// makes, how it runs on the harness's journaled robot, its stream in campaign seeds and its
+// label in the report. The harness (adapt.cpp) does everything common: the run directory,
+// resume, ground truth, result.json. Adding an algorithm = one file defining its entry and one
+// line in the registry (adapt_algorithms.cpp).
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <utility>
@@ -47,7 +51,9 @@ struct AlgorithmOutcome {
   nlohmann::ordered_json about_best = nlohmann::ordered_json::object();
   std::optional<FinalChoice> final_choice;           // t-resilience
   std::optional<std::vector<Candidate>> candidates;  // controllers tried, scored by the harness
-  std::optional<double> prior_compute_time;          // computing done beforehand for it [s]
+  // The damage the candidates were learned for, where the harness scores them too ("": unsaid).
+  std::string candidates_learned_on;
+  std::optional<double> prior_compute_time;  // computing done beforehand for it [s]
   // The wall time it waited for the robot, for an algorithm that computes while the robot
   // runs (the harness's timing of robot calls would count that time as waiting) [s].
   std::optional<double> robot_wait;
@@ -55,26 +61,84 @@ struct AlgorithmOutcome {
   std::vector<std::pair<std::string, std::string>> files;  // extra files: name, content
 };
 
+// For an adapter whose config.json part after "robot" has no fields.
+template <class Settings>
+nlohmann::ordered_json no_fields(const AdaptConfig&, const Settings&) {
+  return nlohmann::ordered_json::object();
+}
+
+// What an algorithm's file defines, on its own settings type.
+template <class Settings>
+struct Adapter {
+  // A new run's settings from the options and the run's common configuration, validated
+  // (core::InputError naming the bad option).
+  std::function<Settings(const AdaptOptions&, const AdaptConfig&)> configure;
+  // The settings config.json recorded, validated (core::InputError naming the field).
+  std::function<Settings(const core::FieldReader&, const AdaptConfig&)> read_config;
+  // config.json: the fields after "budget" (at least "params") and after "robot"; read_config
+  // reads them back.
+  std::function<nlohmann::ordered_json(const AdaptConfig&, const Settings&)> config_head;
+  std::function<nlohmann::ordered_json(const AdaptConfig&, const Settings&)> config_tail =
+      no_fields<Settings>;
+  std::function<std::size_t(const Settings&)> planned_trials;  // its exact robot trial count
+  std::function<std::string(const AdaptConfig&, const Settings&)> header;  // 2nd header line
+  std::function<AlgorithmOutcome(RunContext&, const Settings&)> run;
+};
+
+// An adapter with its settings type erased: the functions on a run's configuration.
+struct ErasedAdapter {
+  std::function<AlgorithmSettings(const AdaptOptions&, const AdaptConfig&)> configure;
+  std::function<AlgorithmSettings(const core::FieldReader&, const AdaptConfig&)> read_config;
+  std::function<nlohmann::ordered_json(const AdaptConfig&)> config_head, config_tail;
+  std::function<std::size_t(const AdaptConfig&)> planned_trials;
+  std::function<std::string(const AdaptConfig&)> header;
+  std::function<AlgorithmOutcome(RunContext&)> run;
+};
+
+template <class Settings>
+ErasedAdapter erase(const Adapter<Settings>& a) {
+  auto of = [](const AdaptConfig& c) -> const Settings& { return c.settings.as<Settings>(); };
+  return {
+      .configure = [a](const AdaptOptions& o,
+                       const AdaptConfig& c) { return AlgorithmSettings(a.configure(o, c)); },
+      .read_config = [a](const core::FieldReader& r,
+                         const AdaptConfig& c) { return AlgorithmSettings(a.read_config(r, c)); },
+      .config_head = [a, of](const AdaptConfig& c) { return a.config_head(c, of(c)); },
+      .config_tail = [a, of](const AdaptConfig& c) { return a.config_tail(c, of(c)); },
+      .planned_trials = [a, of](const AdaptConfig& c) { return a.planned_trials(of(c)); },
+      .header = [a, of](const AdaptConfig& c) { return a.header(c, of(c)); },
+      .run = [a, of](RunContext& run) { return a.run(run, of(run.config)); }};
+}
+
+// Where an algorithm stands in `tres campaign` (experiments/campaign.hpp).
+struct CampaignIdentity {
+  // Its stream in the derivation of the campaign's run seeds: fixed once campaigns have run
+  // it (their run directories resume with these seeds), and no other algorithm's. The streams
+  // are 0, 1, 2, ... in the order algorithms were added.
+  std::size_t seed_stream;
+  bool paper = false;  // one of the paper's: `tres campaign --algorithms all` runs it
+};
+
 struct Algorithm {
   const char* name;
   const char* title;  // for the header line
-  // Fills the algorithm's part of a new run's config from the options (core::InputError
-  // naming the bad option).
-  void (*configure)(const AdaptOptions&, AdaptConfig&);
-  std::size_t (*planned_trials)(const AdaptConfig&);
-  // config.json: fields after "budget" (at least "params") and after "robot".
-  nlohmann::ordered_json (*config_head)(const AdaptConfig&);
-  nlohmann::ordered_json (*config_tail)(const AdaptConfig&);
-  void (*read_config)(const core::FieldReader&, AdaptConfig&);  // the inverse of both
-  std::string (*header)(const AdaptConfig&);  // second line of the progress header
-  AlgorithmOutcome (*run)(RunContext&);
+  const char* label;  // in the report's tables and figures
+  CampaignIdentity campaign;
+  std::vector<AlgorithmOption> options;  // the options it owns (its adapter reads them)
   bool one_leg_actions = false;  // it asks the robot for one-leg actions (RunContext::actions)
   bool budget_variants = false;  // --budget tests and time are two variants of it (Table 5)
-  std::vector<AlgorithmOption> options;  // the options it owns (its adapter reads them)
-};
+  ErasedAdapter adapter;
 
-// For an adapter whose config.json part has no fields (config_head or config_tail).
-nlohmann::ordered_json no_fields(const AdaptConfig&);
+  AlgorithmSettings configure(const AdaptOptions& o, const AdaptConfig& c) const {
+    return adapter.configure(o, c);
+  }
+  AlgorithmSettings read_config(const core::FieldReader& r, const AdaptConfig& c) const {
+    return adapter.read_config(r, c);
+  }
+  std::size_t planned_trials(const AdaptConfig& c) const { return adapter.planned_trials(c); }
+  std::string header(const AdaptConfig& c) const { return adapter.header(c); }
+  AlgorithmOutcome run(RunContext& context) const { return adapter.run(context); }
+};
 
 const std::vector<Algorithm>& algorithms();
 // core::InputError listing the known names when there is no such algorithm.
@@ -82,6 +146,8 @@ const Algorithm& find_algorithm(const std::string& name);
 std::string algorithm_names();  // "t-resilience | local-search | ..."
 // Whether `algorithm` has two budget variants; false for unknown names.
 bool has_budget_variants(const std::string& algorithm);
+// The report's label of `algorithm`; an unknown name is its own label.
+std::string algorithm_label(const std::string& algorithm);
 
 // Every algorithm option once, with the algorithms that declare it (in table order).
 struct AlgorithmFlag {
@@ -94,15 +160,44 @@ std::vector<AlgorithmFlag> algorithm_flags();
 // (naming the ones that do), or below its minimum.
 void check_algorithm_options(const AdaptOptions& options, const std::string& algorithm);
 
-// Reads a predefined-controllers file (`tres predefined learn`) of the platform's
-// controllers, core::InputError naming it.
-std::vector<adaptation::Parameters> read_controllers_file(const platform::Platform& platform,
-                                                          const std::string& path);
-// The JSON of a predefined-controllers file; InputError when there is no such file.
-nlohmann::json read_predefined_file(const std::string& path);
-// The same from a file already read; `path` names it in messages.
-std::vector<adaptation::Parameters> controllers_of(const platform::Platform& platform,
-                                                   const nlohmann::json& file,
-                                                   const std::string& path);
+// ---- What adapters share in declaring their options
+
+// --preset, of every algorithm with presets (a campaign gives its --preset to them).
+inline const AlgorithmOption kPresetOption = {
+    "--preset",
+    "paper: the paper's set-up; quick: about a minute on two cores (self-modeling: its "
+    "computing only, not its 25 or 11 actions) [paper]",
+    true};
+
+// An option that overrides one whole-number setting of Params, declared once: the option and
+// the setting it sets.
+template <class Params>
+struct SizeOption {
+  AlgorithmOption option;
+  std::size_t Params::*setting;
+};
+
+// `params` with the sizes the options give (their minimums already checked, see
+// check_algorithm_options).
+template <class Params, std::size_t N>
+Params with_sizes(const AdaptOptions& o, const SizeOption<Params> (&options)[N], Params params) {
+  for (const SizeOption<Params>& s : options)
+    if (const std::optional<long long> value = o.integer(s.option.flag))
+      params.*s.setting = static_cast<std::size_t>(*value);
+  return params;
+}
+
+// The options of an algorithm: `first`, then the size options' declarations, then `last`.
+template <class Params, std::size_t N>
+std::vector<AlgorithmOption> options_of(std::vector<AlgorithmOption> first,
+                                        const SizeOption<Params> (&sizes)[N],
+                                        const std::vector<AlgorithmOption>& last = {}) {
+  for (const SizeOption<Params>& s : sizes) first.push_back(s.option);
+  first.insert(first.end(), last.begin(), last.end());
+  return first;
+}
+
+// An on/off switch given with `flag`, or `preset` (core::InputError for another word).
+bool on_off_option(const AdaptOptions& o, const char* flag, bool preset);
 
 }  // namespace tres::harness

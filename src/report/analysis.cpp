@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "harness/adapt_algorithms.hpp"
 #include "platforms/platforms.hpp"
 #include "stats/rank_tests.hpp"
 
@@ -246,25 +247,8 @@ std::vector<TrajectoryPanel> trajectory_panels(const Campaign& campaign, const A
 
 }  // namespace
 
-std::string algorithm_label(const std::string& algorithm) {
-  static const std::map<std::string, std::string> labels = {
-      {"t-resilience", "T-Resilience"},
-      {"local-search", "Local search"},
-      {"policy-gradient", "Policy search"},
-      {"self-modeling", "Self-modeling"},
-      {"reference", "Reference gait"},
-      {"predefined", "Predefined controllers"},
-      {"ite", "IT&E"},
-      {"t-resilience-gp", "T-Resilience + GP"},
-      {"t-resilience-chosen", "T-R + GP, chosen transfers"},
-      {"t-resilience-lost", "T-R + chosen + lost trials learned"},
-      {"t-resilience-stop", "T-R + chosen + lost + early stop"}};
-  const auto label = labels.find(algorithm);
-  return label == labels.end() ? algorithm : label->second;
-}
-
 std::string variant_label(const Variant& variant) {
-  std::string label = algorithm_label(variant.algorithm);
+  std::string label = harness::algorithm_label(variant.algorithm);
   if (variant.budget) label.append(" (").append(*variant.budget).append(")");
   return label;
 }

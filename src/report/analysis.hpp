@@ -18,8 +18,6 @@ inline const Variant kTResilience{"t-resilience", std::nullopt};
 inline const Variant kReferenceGait{"reference", std::nullopt};
 inline const Variant kPredefined{"predefined", std::nullopt};
 
-// "Local search", "T-Resilience", ...; unknown algorithms keep their name.
-std::string algorithm_label(const std::string& algorithm);
 // "Local search (tests)", "T-Resilience".
 std::string variant_label(const Variant& variant);
 // The compared variants in the paper's column order (Tables 3 and 6): local search tests,

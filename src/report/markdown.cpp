@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "harness/adapt_algorithms.hpp"
 #include "report/paper_values.hpp"
 #include "report/report.hpp"
 #include "report/text.hpp"
@@ -312,7 +313,7 @@ std::string table5(const Analysis& a) {
       return fmt::format("{} ({})", paper_of("time", want_minutes),
                          paper_of("tests", want_minutes));
     };
-    rows.push_back({algorithm_label(algorithm), time_and_tests(a, algorithm, minutes),
+    rows.push_back({harness::algorithm_label(algorithm), time_and_tests(a, algorithm, minutes),
                     time_and_tests(a, algorithm, trials), time_and_tests(a, algorithm, robot),
                     time_and_tests(a, algorithm, compute), time_and_tests(a, algorithm, wall),
                     paper_cell(true), paper_cell(false)});

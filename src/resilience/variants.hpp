@@ -1,7 +1,7 @@
 #pragma once
 // Named variants of T-Resilience (not the paper's; its Algorithm 1 is the default, unchanged):
 // each switch below changes one thing, and `tres adapt --algorithm` names the ladder of them
-// (harness/adapt_algorithms.cpp). They need a regressor with a predictive variance.
+// (harness/algorithms/t_resilience_variants.cpp). They need a regressor with a predictive variance.
 #include <optional>
 #include <string>
 

@@ -1,9 +1,12 @@
-#include "harness/ite_adapter.hpp"
+// `tres adapt --algorithm ite`: Intelligent Trial and Error (src/ite) on the run's robot, from
+// a behaviour map file made beforehand by `tres ite-map` (harness/ite_map_file.hpp).
+#include <cmath>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "core/number_fields.hpp"
+#include "harness/adapt_algorithms.hpp"
 #include "harness/ite_map_file.hpp"
 #include "harness/progress.hpp"
 #include "ite/mboa.hpp"
@@ -16,49 +19,57 @@ namespace {
 
 constexpr const char* kMapOption = "--map";
 
-void configure_ite(const AdaptOptions& o, AdaptConfig& config) {
-  const platform::Platform& platform = platform_of(config);
-  config.ite_map = o.text(kMapOption).value_or(default_ite_map_path(platform.name()));
-  read_ite_map(config.ite_map, platform);  // a bad map is refused now, not at the first trial
-  config.ite_map_fingerprint = file_fingerprint(config.ite_map);
-  config.ite = ite::MboaParams{};
-  ite::validate(config.ite);
+struct Settings {
+  std::string map;              // the behaviour map file
+  std::string map_fingerprint;  // its bytes' hash (harness/ite_map_file.hpp)
+  ite::MboaParams params;
+};
+
+Settings configure(const AdaptOptions& o, const AdaptConfig& c) {
+  const platform::Platform& platform = *c.platform;
+  Settings s;
+  s.map = o.text(kMapOption).value_or(default_ite_map_path(platform.name()));
+  read_ite_map(s.map, platform);  // a bad map is refused now, not at the first trial
+  s.map_fingerprint = file_fingerprint(s.map);
+  ite::validate(s.params);
+  return s;
 }
 
-std::size_t ite_trials(const AdaptConfig& c) {
-  return c.ite.max_trials;  // at most: M-BOA may stop earlier
+std::size_t planned_trial_count(const Settings& s) {
+  return s.params.max_trials;  // at most: M-BOA may stop earlier
 }
 
-// M-BOA's parameters as config.json's "params" records them (max_trials, a count, besides).
+// M-BOA's parameters as config.json's "params" records them.
 constexpr core::NumberField<ite::MboaParams> kMboaFields[] = {
     {"kappa", &ite::MboaParams::kappa},
     {"stop_fraction", &ite::MboaParams::stop_fraction},
     {"length_scale", &ite::MboaParams::length_scale},
     {"signal_variance", &ite::MboaParams::signal_variance},
-    {"noise_variance", &ite::MboaParams::noise_variance}};
+    {"noise_variance", &ite::MboaParams::noise_variance},
+    {"max_trials", &ite::MboaParams::max_trials}};
 
-ordered_json ite_head(const AdaptConfig& c) {
+ordered_json config_head(const AdaptConfig&, const Settings& s) {
   ordered_json j;
-  j["map"] = c.ite_map;
-  j["map_fingerprint"] = c.ite_map_fingerprint;
-  j["params"] = core::numbers_json(c.ite, kMboaFields);
-  j["params"]["max_trials"] = c.ite.max_trials;
+  j["map"] = s.map;
+  j["map_fingerprint"] = s.map_fingerprint;
+  j["params"] = core::numbers_json(s.params, kMboaFields);
   return j;
 }
 
-void read_ite(const core::FieldReader& r, AdaptConfig& c) {
-  c.ite_map = r.get<std::string>("map");
-  c.ite_map_fingerprint = r.get<std::string>("map_fingerprint");
-  c.ite = core::read_numbers(r, "params.", kMboaFields);
-  c.ite.max_trials = r.get<std::size_t>("params.max_trials");
-  ite::validate(c.ite);
+Settings read_config(const core::FieldReader& r, const AdaptConfig&) {
+  Settings s;
+  s.map = r.get<std::string>("map");
+  s.map_fingerprint = r.get<std::string>("map_fingerprint");
+  s.params = core::read_numbers(r, "params.", kMboaFields);
+  ite::validate(s.params);
+  return s;
 }
 
-std::string ite_header(const AdaptConfig& c) {
+std::string header(const AdaptConfig&, const Settings& s) {
   return fmt::format(
       "\n  M-BOA on the map {}: UCB (kappa {}), stops at {} of the best prediction or after {} "
       "trials",
-      c.ite_map, c.ite.kappa, c.ite.stop_fraction, c.ite.max_trials);
+      s.map, s.params.kappa, s.params.stop_fraction, s.params.max_trials);
 }
 
 class MboaPrinter final : public ite::MboaObserver {
@@ -85,16 +96,15 @@ class MboaPrinter final : public ite::MboaObserver {
   std::size_t planned_;
 };
 
-AlgorithmOutcome run_ite(RunContext& run) {
-  const AdaptConfig& c = run.config;
-  if (file_fingerprint(c.ite_map) != c.ite_map_fingerprint)
+AlgorithmOutcome run(RunContext& run, const Settings& s) {
+  if (file_fingerprint(s.map) != s.map_fingerprint)
     throw core::InputError(fmt::format(
         "the IT&E map {} has changed since this run started (fingerprint {} recorded): restore "
         "it to resume",
-        c.ite_map, c.ite_map_fingerprint));
-  const IteMapFile map = read_ite_map(c.ite_map, run.platform);
-  MboaPrinter printer(run, c.ite.max_trials);
-  const ite::MboaResult r = ite::mboa(c.ite, map.entries, run.robot, &printer);
+        s.map, s.map_fingerprint));
+  const IteMapFile map = read_ite_map(s.map, run.platform);
+  MboaPrinter printer(run, s.params.max_trials);
+  const ite::MboaResult r = ite::mboa(s.params, map.entries, run.robot, &printer);
   AlgorithmOutcome outcome;
   outcome.best = r.best;
   outcome.best_measured = r.best_measured;
@@ -120,18 +130,19 @@ AlgorithmOutcome run_ite(RunContext& run) {
 
 }  // namespace
 
-Algorithm ite_algorithm() {
+Algorithm ite_entry() {
   return {.name = "ite",
           .title = "Intelligent Trial and Error (Cully et al. 2015)",
-          .configure = configure_ite,
-          .planned_trials = ite_trials,
-          .config_head = ite_head,
-          .config_tail = no_fields,
-          .read_config = read_ite,
-          .header = ite_header,
-          .run = run_ite,
-          .options = {
-              {kMapOption, "the behaviour map (tres ite-map) [data/ite-map-PLATFORM.json]", true}}};
+          .label = "IT&E",
+          .campaign = {.seed_stream = 6},
+          .options = {{kMapOption, "the behaviour map (tres ite-map) [data/ite-map-PLATFORM.json]",
+                       true}},
+          .adapter = erase(Adapter<Settings>{.configure = configure,
+                                             .read_config = read_config,
+                                             .config_head = config_head,
+                                             .planned_trials = planned_trial_count,
+                                             .header = header,
+                                             .run = run})};
 }
 
 }  // namespace tres::harness

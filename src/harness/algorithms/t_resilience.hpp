@@ -1,0 +1,59 @@
+#pragma once
+// `tres adapt --algorithm t-resilience`: the paper's algorithm (src/resilience), and its family:
+// named variants (t_resilience_variants.cpp) with the paper's options, presets, config fields
+// and progress, a Gaussian-process transferability and switches of their own.
+#include <string>
+#include <variant>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/adapt_algorithms.hpp"
+#include "regression/gaussian_process.hpp"
+#include "regression/linear_nu_svr.hpp"
+#include "resilience/t_resilience.hpp"
+#include "resilience/variants.hpp"
+
+namespace tres::harness {
+
+// The one place T-Resilience's presets are defined: "paper" is the paper's set-up
+// (resilience::Params{}), "quick" a run of about a minute on two cores with the same trial
+// budget (25 + 1). Throws core::InputError for any other name.
+resilience::Params preset_params(const std::string& preset);
+
+// A variant's transferability: a Gaussian process, and the variant's switches.
+struct GpTransferability {
+  regression::GpParams gp;
+  resilience::Variant variant;
+};
+
+struct TResilienceSettings {
+  std::string preset = "paper";
+  resilience::Params params;
+  nlohmann::ordered_json self_model;  // the platform's self-model settings
+  // The paper's linear nu-SVR, or a variant's Gaussian process.
+  std::variant<regression::NuSvrParams, GpTransferability> transferability;
+};
+
+// The settings of a run of the family (std::logic_error for another algorithm's run).
+const TResilienceSettings& t_resilience_settings(const AdaptConfig& config);
+
+// The transferability GP of every variant: Matern 5/2, length scale by marginal likelihood
+// (regression/gaussian_process.hpp), noise variance 6.25e-4 m^2 (a standard deviation of
+// 2.5 cm, about the simulated robot's on-board estimate noise on a 0.3 m gait), prior mean
+// zero: until the robot says otherwise a behaviour is expected to transfer, as IT&E expects
+// its map's performance (a prior at the mean of the learned discrepancies was tried: one
+// trial then lowers every prediction alike, and the early stop fires at the first trial).
+regression::GpParams transferability_gp();
+
+// A member of the family besides the paper's: its name and switches. Its entry has the
+// paper's options; config.json records its GP and switches ("regression", "variant").
+struct TResilienceVariant {
+  const char* name;   // --algorithm
+  const char* title;  // for the header line
+  const char* label;  // the report's
+  CampaignIdentity campaign;
+  resilience::Variant variant;
+};
+Algorithm t_resilience_variant_entry(const TResilienceVariant& variant);
+
+}  // namespace tres::harness

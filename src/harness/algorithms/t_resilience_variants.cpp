@@ -1,0 +1,46 @@
+// The named variants of T-Resilience that `tres adapt --algorithm` offers beside the paper's
+// (resilience/variants.hpp), each adding one change to the one before: a ladder, so that a
+// comparison says what each change buys. They are algorithm names rather than options of
+// t-resilience because campaigns and the report compare runs by algorithm name, and a name
+// alone then fixes what ran.
+#include <vector>
+
+#include "harness/algorithms/t_resilience.hpp"
+
+namespace tres::harness {
+
+std::vector<Algorithm> t_resilience_variant_entries() {
+  const resilience::Variant gp;  // the paper's algorithm but for its GP transferability
+  resilience::Variant chosen = gp;
+  chosen.chosen_transfers = true;
+  resilience::Variant lost = chosen;
+  lost.learn_lost_trials = true;
+  resilience::Variant stop = lost;
+  stop.stop_fraction = 0.9;  // IT&E's alpha (Cully et al. 2015)
+  const TResilienceVariant ladder[] = {
+      {.name = "t-resilience-gp",
+       .title = "T-Resilience, GP transferability",
+       .label = "T-Resilience + GP",
+       .campaign = {.seed_stream = 7},
+       .variant = gp},
+      {.name = "t-resilience-chosen",
+       .title = "T-Resilience, GP, chosen transfers",
+       .label = "T-R + GP, chosen transfers",
+       .campaign = {.seed_stream = 8},
+       .variant = chosen},
+      {.name = "t-resilience-lost",
+       .title = "T-Resilience, GP, chosen transfers, lost trials learned",
+       .label = "T-R + chosen + lost trials learned",
+       .campaign = {.seed_stream = 9},
+       .variant = lost},
+      {.name = "t-resilience-stop",
+       .title = "T-Resilience, GP, chosen transfers, lost trials learned, early stopping",
+       .label = "T-R + chosen + lost + early stop",
+       .campaign = {.seed_stream = 10},
+       .variant = stop}};
+  std::vector<Algorithm> entries;
+  for (const TResilienceVariant& v : ladder) entries.push_back(t_resilience_variant_entry(v));
+  return entries;
+}
+
+}  // namespace tres::harness
