@@ -14,6 +14,7 @@
 #include "harness/adapt.hpp"
 #include "harness/run_directory.hpp"
 #include "harness/run_format.hpp"
+#include "harness/version.hpp"
 
 namespace tres::harness {
 namespace {
@@ -159,6 +160,28 @@ TEST_F(RunFormatTest, ConfigReadsBackAsWritten) {
   EXPECT_EQ(config_json(read).dump(), config_json(written).dump());
   EXPECT_EQ(read.platform->name(), "hexapod");
   EXPECT_EQ(read.damage, written.damage);
+}
+
+// Every committed run's config.json of the built-in platform (docs/results: every algorithm,
+// each as it is run) reads back into the configuration that writes it again field for field,
+// in its order: the runs resume as they were made. (A described robot's run names its
+// description file where it was run, which another checkout does not have as it was.)
+TEST(CommittedRuns, EveryConfigReadsBackAsWritten) {
+  std::size_t read = 0;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(TRES_SOURCE_DIR) / "docs/results")) {
+    if (entry.path().filename() != kConfigFile) continue;
+    SCOPED_TRACE(entry.path().string());
+    std::ifstream file(entry.path());
+    nlohmann::ordered_json written = nlohmann::ordered_json::parse(file);
+    if (written.contains("platform_file")) continue;
+    written["tres_version"] = kVersion;  // the one field the writing program sets
+    const AdaptConfig config =
+        config_from_json(nlohmann::json::parse(written.dump()), entry.path().string());
+    EXPECT_EQ(config_json(config).dump(1), written.dump(1));
+    ++read;
+  }
+  EXPECT_GT(read, 600u);
 }
 
 // A config.json of format 1 (every run in docs/results): no "platform", read as the hexapod's.
