@@ -7,6 +7,7 @@
 // label in the report. The harness (adapt.cpp) does everything common: the run directory,
 // resume, ground truth, result.json. Adding an algorithm = one file defining its entry and one
 // line in the registry (adapt_algorithms.cpp).
+#include <concepts>
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
@@ -61,30 +62,6 @@ struct AlgorithmOutcome {
   std::vector<std::pair<std::string, std::string>> files;  // extra files: name, content
 };
 
-// For an adapter whose config.json part after "robot" has no fields.
-template <class Settings>
-nlohmann::ordered_json no_fields(const AdaptConfig&, const Settings&) {
-  return nlohmann::ordered_json::object();
-}
-
-// What an algorithm's file defines, on its own settings type.
-template <class Settings>
-struct Adapter {
-  // A new run's settings from the options and the run's common configuration, validated
-  // (core::InputError naming the bad option).
-  std::function<Settings(const AdaptOptions&, const AdaptConfig&)> configure;
-  // The settings config.json recorded, validated (core::InputError naming the field).
-  std::function<Settings(const core::FieldReader&, const AdaptConfig&)> read_config;
-  // config.json: the fields after "budget" (at least "params") and after "robot"; read_config
-  // reads them back.
-  std::function<nlohmann::ordered_json(const AdaptConfig&, const Settings&)> config_head;
-  std::function<nlohmann::ordered_json(const AdaptConfig&, const Settings&)> config_tail =
-      no_fields<Settings>;
-  std::function<std::size_t(const Settings&)> planned_trials;  // its exact robot trial count
-  std::function<std::string(const AdaptConfig&, const Settings&)> header;  // 2nd header line
-  std::function<AlgorithmOutcome(RunContext&, const Settings&)> run;
-};
-
 // An adapter with its settings type erased: the functions on a run's configuration.
 struct ErasedAdapter {
   std::function<AlgorithmSettings(const AdaptOptions&, const AdaptConfig&)> configure;
@@ -95,19 +72,48 @@ struct ErasedAdapter {
   std::function<AlgorithmOutcome(RunContext&)> run;
 };
 
-template <class Settings>
-ErasedAdapter erase(const Adapter<Settings>& a) {
-  auto of = [](const AdaptConfig& c) -> const Settings& { return c.settings.as<Settings>(); };
+// What an algorithm's file defines: a class of functions on its own settings type.
+template <class A>
+concept AlgorithmAdapter = requires(const AdaptOptions& o, const core::FieldReader& r,
+                                    const AdaptConfig& c, const typename A::Settings& s,
+                                    RunContext& run) {
+  // A new run's settings from the options and the run's common configuration, validated
+  // (core::InputError naming the bad option).
+  { A::configure(o, c) } -> std::same_as<typename A::Settings>;
+  // The settings config.json recorded, validated (core::InputError naming the field).
+  { A::read_config(r, c) } -> std::same_as<typename A::Settings>;
+  // config.json's fields after "budget" (at least "params"), which read_config reads back.
+  { A::config_head(c, s) } -> std::same_as<nlohmann::ordered_json>;
+  { A::planned_trials(s) } -> std::same_as<std::size_t>;  // its exact robot trial count
+  { A::header(c, s) } -> std::same_as<std::string>;       // the header's second line
+  { A::run(run, s) } -> std::same_as<AlgorithmOutcome>;
+};
+// Fields of config.json after "robot", for an adapter that has some (read_config reads them).
+template <class A>
+concept HasConfigTail = requires(const AdaptConfig& c, const typename A::Settings& s) {
+  { A::config_tail(c, s) } -> std::same_as<nlohmann::ordered_json>;
+};
+
+template <AlgorithmAdapter A>
+ErasedAdapter adapter_of() {
+  using S = typename A::Settings;
+  auto of = [](const AdaptConfig& c) -> const S& { return c.settings.as<S>(); };
   return {
-      .configure = [a](const AdaptOptions& o,
-                       const AdaptConfig& c) { return AlgorithmSettings(a.configure(o, c)); },
-      .read_config = [a](const core::FieldReader& r,
-                         const AdaptConfig& c) { return AlgorithmSettings(a.read_config(r, c)); },
-      .config_head = [a, of](const AdaptConfig& c) { return a.config_head(c, of(c)); },
-      .config_tail = [a, of](const AdaptConfig& c) { return a.config_tail(c, of(c)); },
-      .planned_trials = [a, of](const AdaptConfig& c) { return a.planned_trials(of(c)); },
-      .header = [a, of](const AdaptConfig& c) { return a.header(c, of(c)); },
-      .run = [a, of](RunContext& run) { return a.run(run, of(run.config)); }};
+      .configure = [](const AdaptOptions& o,
+                      const AdaptConfig& c) { return AlgorithmSettings(A::configure(o, c)); },
+      .read_config = [](const core::FieldReader& r,
+                        const AdaptConfig& c) { return AlgorithmSettings(A::read_config(r, c)); },
+      .config_head = [of](const AdaptConfig& c) { return A::config_head(c, of(c)); },
+      .config_tail =
+          [of](const AdaptConfig& c) {
+            if constexpr (HasConfigTail<A>)
+              return A::config_tail(c, of(c));
+            else
+              return nlohmann::ordered_json::object();
+          },
+      .planned_trials = [of](const AdaptConfig& c) { return A::planned_trials(of(c)); },
+      .header = [of](const AdaptConfig& c) { return A::header(c, of(c)); },
+      .run = [of](RunContext& run) { return A::run(run, of(run.config)); }};
 }
 
 // Where an algorithm stands in `tres campaign` (experiments/campaign.hpp).

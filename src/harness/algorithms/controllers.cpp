@@ -8,7 +8,7 @@
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "harness/adapt_algorithms.hpp"
-#include "harness/algorithms/trial_printer.hpp"
+#include "harness/algorithms/compared.hpp"
 #include "harness/predefined_controllers.hpp"
 
 namespace tres::harness {
@@ -63,24 +63,25 @@ baselines::Result try_each(RunContext& run,
 
 using Gait = std::vector<adaptation::Parameters>;  // the one reference controller
 
-Gait configure_reference(const AdaptOptions&, const AdaptConfig& c) {
-  return {c.platform->reference_controller()};
-}
-Gait read_reference(const core::FieldReader& r, const AdaptConfig& c) {
-  return read_controllers_params(r, c);
-}
-ordered_json reference_head(const AdaptConfig&, const Gait& gait) {
-  return {{"params", controllers_params(gait)}};
-}
-std::size_t reference_trials(const Gait& gait) {
-  return gait.size();
-}
-std::string reference_header(const AdaptConfig&, const Gait&) {
-  return "\n  one trial of the reference tripod gait (appendix C), no adaptation";
-}
-AlgorithmOutcome run_reference(RunContext& run, const Gait& gait) {
-  return common_outcome(try_each(run, gait));
-}
+struct Reference {
+  using Settings = Gait;
+  static Gait configure(const AdaptOptions&, const AdaptConfig& c) {
+    return {c.platform->reference_controller()};
+  }
+  static Gait read_config(const core::FieldReader& r, const AdaptConfig& c) {
+    return read_controllers_params(r, c);
+  }
+  static ordered_json config_head(const AdaptConfig&, const Gait& gait) {
+    return {{"params", controllers_params(gait)}};
+  }
+  static std::size_t planned_trials(const Gait& gait) { return gait.size(); }
+  static std::string header(const AdaptConfig&, const Gait&) {
+    return "\n  one trial of the reference tripod gait (appendix C), no adaptation";
+  }
+  static AlgorithmOutcome run(RunContext& run, const Gait& gait) {
+    return common_outcome(try_each(run, gait));
+  }
+};
 
 // ---- predefined controllers
 
@@ -90,61 +91,63 @@ struct Predefined {
   std::vector<adaptation::Parameters> controllers;
 };
 
-Predefined configure_predefined(const AdaptOptions& o, const AdaptConfig& c) {
-  Predefined p;
-  json file;
-  if (const std::optional<std::string> path = o.text("--controllers")) {
-    p.source = *path;
-    file = read_predefined_file(*path);
-  } else {
-    p.source = fmt::format("{} (built in)", kDefaultPredefinedFile);
-    file = json::parse(kBuiltInPredefinedControllers);
+struct PredefinedControllers {
+  using Settings = Predefined;
+
+  static Predefined configure(const AdaptOptions& o, const AdaptConfig& c) {
+    Predefined p;
+    json file;
+    if (const std::optional<std::string> path = o.text("--controllers")) {
+      p.source = *path;
+      file = read_predefined_file(*path);
+    } else {
+      p.source = fmt::format("{} (built in)", kDefaultPredefinedFile);
+      file = json::parse(kBuiltInPredefinedControllers);
+    }
+    p.controllers = controllers_of(*c.platform, file, p.source);
+    // Only the harness uses it: to score the candidates on the robot they were learned for.
+    p.learned_on = file.value("learned_on", std::string{});
+    if (!p.learned_on.empty())  // refused now, not after the trials
+      c.platform->parse_damage(p.learned_on);
+    return p;
   }
-  p.controllers = controllers_of(*c.platform, file, p.source);
-  // Only the harness uses it: to score the candidates on the robot they were learned for.
-  p.learned_on = file.value("learned_on", std::string{});
-  if (!p.learned_on.empty())  // refused now, not after the trials
-    c.platform->parse_damage(p.learned_on);
-  return p;
-}
-Predefined read_predefined(const core::FieldReader& r, const AdaptConfig& c) {
-  Predefined p;
-  p.controllers = read_controllers_params(r, c);
-  p.source = r.get<std::string>("source");
-  p.learned_on = r.get<std::string>("learned_on");
-  return p;
-}
-ordered_json predefined_head(const AdaptConfig&, const Predefined& p) {
-  ordered_json j;
-  j["source"] = p.source;
-  j["learned_on"] = p.learned_on;
-  j["params"] = controllers_params(p.controllers);
-  return j;
-}
-std::size_t predefined_trials(const Predefined& p) {
-  return p.controllers.size();
-}
-std::string predefined_header(const AdaptConfig&, const Predefined& p) {
-  return fmt::format(
-      "\n  {} predefined controllers from {}, each tried once; the best measured is the result",
-      p.controllers.size(), p.source);
-}
-// Every candidate, for the harness to score (the report's Fig. 11).
-AlgorithmOutcome run_predefined(RunContext& run, const Predefined& p) {
-  const baselines::Result result = try_each(run, p.controllers);
-  AlgorithmOutcome outcome = common_outcome(result);
-  outcome.candidates.emplace();
-  for (const baselines::Trial& t : result.trials) {
-    Candidate c;
-    c.trial_id = t.trial_id;
-    c.controller = t.parameters;
-    c.measured_displacement = t.measurement.performance;
-    c.lost_reason = t.measurement.lost_reason;
-    outcome.candidates->push_back(std::move(c));
+  static Predefined read_config(const core::FieldReader& r, const AdaptConfig& c) {
+    Predefined p;
+    p.controllers = read_controllers_params(r, c);
+    p.source = r.get<std::string>("source");
+    p.learned_on = r.get<std::string>("learned_on");
+    return p;
   }
-  outcome.candidates_learned_on = p.learned_on;
-  return outcome;
-}
+  static ordered_json config_head(const AdaptConfig&, const Predefined& p) {
+    ordered_json j;
+    j["source"] = p.source;
+    j["learned_on"] = p.learned_on;
+    j["params"] = controllers_params(p.controllers);
+    return j;
+  }
+  static std::size_t planned_trials(const Predefined& p) { return p.controllers.size(); }
+  static std::string header(const AdaptConfig&, const Predefined& p) {
+    return fmt::format(
+        "\n  {} predefined controllers from {}, each tried once; the best measured is the result",
+        p.controllers.size(), p.source);
+  }
+  // Every candidate, for the harness to score (the report's Fig. 11).
+  static AlgorithmOutcome run(RunContext& run, const Predefined& p) {
+    const baselines::Result result = try_each(run, p.controllers);
+    AlgorithmOutcome outcome = common_outcome(result);
+    outcome.candidates.emplace();
+    for (const baselines::Trial& t : result.trials) {
+      Candidate c;
+      c.trial_id = t.trial_id;
+      c.controller = t.parameters;
+      c.measured_displacement = t.measurement.performance;
+      c.lost_reason = t.measurement.lost_reason;
+      outcome.candidates->push_back(std::move(c));
+    }
+    outcome.candidates_learned_on = p.learned_on;
+    return outcome;
+  }
+};
 
 }  // namespace
 
@@ -182,12 +185,7 @@ Algorithm reference_entry() {
           .label = "Reference gait",
           .campaign = {.seed_stream = 4, .paper = true},
           .options = {},
-          .adapter = erase(Adapter<Gait>{.configure = configure_reference,
-                                         .read_config = read_reference,
-                                         .config_head = reference_head,
-                                         .planned_trials = reference_trials,
-                                         .header = reference_header,
-                                         .run = run_reference})};
+          .adapter = adapter_of<Reference>()};
 }
 
 Algorithm predefined_entry() {
@@ -199,12 +197,7 @@ Algorithm predefined_entry() {
                        "the controllers file (tres predefined learn) [data/predefined-G.json, "
                        "built in]",
                        true}},
-          .adapter = erase(Adapter<Predefined>{.configure = configure_predefined,
-                                               .read_config = read_predefined,
-                                               .config_head = predefined_head,
-                                               .planned_trials = predefined_trials,
-                                               .header = predefined_header,
-                                               .run = run_predefined})};
+          .adapter = adapter_of<PredefinedControllers>()};
 }
 
 }  // namespace tres::harness

@@ -19,25 +19,11 @@ namespace {
 
 constexpr const char* kMapOption = "--map";
 
-struct Settings {
+struct IteSettings {
   std::string map;              // the behaviour map file
   std::string map_fingerprint;  // its bytes' hash (harness/ite_map_file.hpp)
   ite::MboaParams params;
 };
-
-Settings configure(const AdaptOptions& o, const AdaptConfig& c) {
-  const platform::Platform& platform = *c.platform;
-  Settings s;
-  s.map = o.text(kMapOption).value_or(default_ite_map_path(platform.name()));
-  read_ite_map(s.map, platform);  // a bad map is refused now, not at the first trial
-  s.map_fingerprint = file_fingerprint(s.map);
-  ite::validate(s.params);
-  return s;
-}
-
-std::size_t planned_trial_count(const Settings& s) {
-  return s.params.max_trials;  // at most: M-BOA may stop earlier
-}
 
 // M-BOA's parameters as config.json's "params" records them.
 constexpr core::NumberField<ite::MboaParams> kMboaFields[] = {
@@ -47,30 +33,6 @@ constexpr core::NumberField<ite::MboaParams> kMboaFields[] = {
     {"signal_variance", &ite::MboaParams::signal_variance},
     {"noise_variance", &ite::MboaParams::noise_variance},
     {"max_trials", &ite::MboaParams::max_trials}};
-
-ordered_json config_head(const AdaptConfig&, const Settings& s) {
-  ordered_json j;
-  j["map"] = s.map;
-  j["map_fingerprint"] = s.map_fingerprint;
-  j["params"] = core::numbers_json(s.params, kMboaFields);
-  return j;
-}
-
-Settings read_config(const core::FieldReader& r, const AdaptConfig&) {
-  Settings s;
-  s.map = r.get<std::string>("map");
-  s.map_fingerprint = r.get<std::string>("map_fingerprint");
-  s.params = core::read_numbers(r, "params.", kMboaFields);
-  ite::validate(s.params);
-  return s;
-}
-
-std::string header(const AdaptConfig&, const Settings& s) {
-  return fmt::format(
-      "\n  M-BOA on the map {}: UCB (kappa {}), stops at {} of the best prediction or after {} "
-      "trials",
-      s.map, s.params.kappa, s.params.stop_fraction, s.params.max_trials);
-}
 
 class MboaPrinter final : public ite::MboaObserver {
  public:
@@ -96,37 +58,79 @@ class MboaPrinter final : public ite::MboaObserver {
   std::size_t planned_;
 };
 
-AlgorithmOutcome run(RunContext& run, const Settings& s) {
-  if (file_fingerprint(s.map) != s.map_fingerprint)
-    throw core::InputError(fmt::format(
-        "the IT&E map {} has changed since this run started (fingerprint {} recorded): restore "
-        "it to resume",
-        s.map, s.map_fingerprint));
-  const IteMapFile map = read_ite_map(s.map, run.platform);
-  MboaPrinter printer(run, s.params.max_trials);
-  const ite::MboaResult r = ite::mboa(s.params, map.entries, run.robot, &printer);
-  AlgorithmOutcome outcome;
-  outcome.best = r.best;
-  outcome.best_measured = r.best_measured;
-  outcome.best_trial = r.best_trial;
-  outcome.trials = r.trials.size();
-  outcome.robot_time = r.robot_time;
-  outcome.about_best["map_performance"] = r.trials.at(r.best_trial - 1).map_performance;
-  outcome.details["stopped"] = ite::text(r.stopped);
-  outcome.details["map_entries"] = map.entries.size();
-  // What making the map cost, beforehand (prior_compute_time: Table 5 and Fig. 12 count it).
-  outcome.details["map_evaluations"] = map.params.evaluations;
-  outcome.prior_compute_time = map.compute_time_s;
-  ordered_json trials = ordered_json::array();
-  for (const ite::MboaTrial& t : r.trials)
-    trials.push_back({{"trial_id", t.trial_id},
-                      {"map_entry", t.entry},
-                      {"map_performance", t.map_performance},
-                      {"predicted", t.predicted},
-                      {"variance", t.variance}});
-  outcome.details["mboa"] = trials;  // per trial: the map entry and the GP before it
-  return outcome;
-}
+struct Ite {
+  using Settings = IteSettings;
+
+  static Settings configure(const AdaptOptions& o, const AdaptConfig& c) {
+    const platform::Platform& platform = *c.platform;
+    Settings s;
+    s.map = o.text(kMapOption).value_or(default_ite_map_path(platform.name()));
+    read_ite_map(s.map, platform);  // a bad map is refused now, not at the first trial
+    s.map_fingerprint = file_fingerprint(s.map);
+    ite::validate(s.params);
+    return s;
+  }
+
+  static std::size_t planned_trials(const Settings& s) {
+    return s.params.max_trials;  // at most: M-BOA may stop earlier
+  }
+
+  static ordered_json config_head(const AdaptConfig&, const Settings& s) {
+    ordered_json j;
+    j["map"] = s.map;
+    j["map_fingerprint"] = s.map_fingerprint;
+    j["params"] = core::numbers_json(s.params, kMboaFields);
+    return j;
+  }
+
+  static Settings read_config(const core::FieldReader& r, const AdaptConfig&) {
+    Settings s;
+    s.map = r.get<std::string>("map");
+    s.map_fingerprint = r.get<std::string>("map_fingerprint");
+    s.params = core::read_numbers(r, "params.", kMboaFields);
+    ite::validate(s.params);
+    return s;
+  }
+
+  static std::string header(const AdaptConfig&, const Settings& s) {
+    return fmt::format(
+        "\n  M-BOA on the map {}: UCB (kappa {}), stops at {} of the best prediction or after {} "
+        "trials",
+        s.map, s.params.kappa, s.params.stop_fraction, s.params.max_trials);
+  }
+
+  static AlgorithmOutcome run(RunContext& run, const Settings& s) {
+    if (file_fingerprint(s.map) != s.map_fingerprint)
+      throw core::InputError(fmt::format(
+          "the IT&E map {} has changed since this run started (fingerprint {} recorded): restore "
+          "it to resume",
+          s.map, s.map_fingerprint));
+    const IteMapFile map = read_ite_map(s.map, run.platform);
+    MboaPrinter printer(run, s.params.max_trials);
+    const ite::MboaResult r = ite::mboa(s.params, map.entries, run.robot, &printer);
+    AlgorithmOutcome outcome;
+    outcome.best = r.best;
+    outcome.best_measured = r.best_measured;
+    outcome.best_trial = r.best_trial;
+    outcome.trials = r.trials.size();
+    outcome.robot_time = r.robot_time;
+    outcome.about_best["map_performance"] = r.trials.at(r.best_trial - 1).map_performance;
+    outcome.details["stopped"] = ite::text(r.stopped);
+    outcome.details["map_entries"] = map.entries.size();
+    // What making the map cost, beforehand (prior_compute_time: Table 5 and Fig. 12 count it).
+    outcome.details["map_evaluations"] = map.params.evaluations;
+    outcome.prior_compute_time = map.compute_time_s;
+    ordered_json trials = ordered_json::array();
+    for (const ite::MboaTrial& t : r.trials)
+      trials.push_back({{"trial_id", t.trial_id},
+                        {"map_entry", t.entry},
+                        {"map_performance", t.map_performance},
+                        {"predicted", t.predicted},
+                        {"variance", t.variance}});
+    outcome.details["mboa"] = trials;  // per trial: the map entry and the GP before it
+    return outcome;
+  }
+};
 
 }  // namespace
 
@@ -137,12 +141,7 @@ Algorithm ite_entry() {
           .campaign = {.seed_stream = 6},
           .options = {{kMapOption, "the behaviour map (tres ite-map) [data/ite-map-PLATFORM.json]",
                        true}},
-          .adapter = erase(Adapter<Settings>{.configure = configure,
-                                             .read_config = read_config,
-                                             .config_head = config_head,
-                                             .planned_trials = planned_trial_count,
-                                             .header = header,
-                                             .run = run})};
+          .adapter = adapter_of<Ite>()};
 }
 
 }  // namespace tres::harness

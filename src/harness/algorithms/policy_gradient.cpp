@@ -3,71 +3,52 @@
 #include <fmt/format.h>
 
 #include "baselines/policy_gradient.hpp"
-#include "core/number_fields.hpp"
-#include "harness/algorithms/trial_printer.hpp"
+#include "harness/algorithms/compared.hpp"
 
 namespace tres::harness {
 namespace {
 
-using Params = baselines::PolicyGradientParams;
+struct PolicyGradient {
+  using Params = baselines::PolicyGradientParams;
 
-constexpr core::NumberField<Params> kFields[] = {{"iterations", &Params::iterations},
-                                                 {"perturbations", &Params::perturbations},
-                                                 {"levels", &Params::levels},
-                                                 {"step", &Params::step}};
+  static constexpr core::NumberField<Params> kFields[] = {{"iterations", &Params::iterations},
+                                                          {"perturbations", &Params::perturbations},
+                                                          {"levels", &Params::levels},
+                                                          {"step", &Params::step}};
 
-// A campaign may override them (for smoke tests).
-const SizeOption<Params> kSizeOptions[] = {
-    {{"--iterations", "iterations (overrides the budget)", false, 1, true}, &Params::iterations},
-    {{"--perturbations", "perturbations per iteration [15]", false, 1, true},
-     &Params::perturbations}};
+  // A campaign may override them (for smoke tests).
+  static inline const SizeOption<Params> kSizeOptions[] = {
+      {{"--iterations", "iterations (overrides the budget)", false, 1, true}, &Params::iterations},
+      {{"--perturbations", "perturbations per iteration [15]", false, 1, true},
+       &Params::perturbations}};
 
-// Table 5: 2 iterations of 15 perturbations, 30 trials (time: 4, 60). Appendix D.2's text
-// swaps the two names; README, "policy gradient", says why Table 5 is followed.
-Params budget_params(const std::string& budget) {
-  Params p;
-  p.iterations = budget == "tests" ? 2 : 4;
-  return p;
-}
+  // Table 5: 2 iterations of 15 perturbations, 30 trials (time: 4, 60). Appendix D.2's text
+  // swaps the two names; README, "policy gradient", says why Table 5 is followed.
+  static Params for_budget(const std::string& budget) {
+    Params p;
+    p.iterations = budget == "tests" ? 2 : 4;
+    return p;
+  }
 
-Params configure(const AdaptOptions& o, const AdaptConfig& c) {
-  const Params p = with_sizes(o, kSizeOptions, budget_params(c.budget));
-  baselines::validate(p);
-  return p;
-}
+  static std::string header(const AdaptConfig& c, const Params& p) {
+    return fmt::format(", budget {}\n  {} iterations of {} perturbations: {} trials", c.budget,
+                       p.iterations, p.perturbations, baselines::planned_trials(p));
+  }
 
-Params read_config(const core::FieldReader& r, const AdaptConfig&) {
-  const Params p = core::read_numbers(r, "params.", kFields);
-  baselines::validate(p);
-  return p;
-}
-
-nlohmann::ordered_json config_head(const AdaptConfig&, const Params& p) {
-  return {{"params", core::numbers_json(p, kFields)}};
-}
-
-std::size_t planned_trial_count(const Params& p) {
-  return baselines::planned_trials(p);
-}
-
-std::string header(const AdaptConfig& c, const Params& p) {
-  return fmt::format(", budget {}\n  {} iterations of {} perturbations: {} trials", c.budget,
-                     p.iterations, p.perturbations, baselines::planned_trials(p));
-}
-
-AlgorithmOutcome run(RunContext& run, const Params& p) {
-  TrialPrinter printer(run, baselines::planned_trials(p), p.perturbations);
-  const baselines::PolicyGradientResult result = baselines::policy_gradient(
-      p, run.platform.parameter_count(), run.robot, run.config.seed, &printer);
-  AlgorithmOutcome outcome = common_outcome(result);
-  nlohmann::ordered_json iterations = nlohmann::ordered_json::array();
-  for (const baselines::PolicyIteration& i : result.iterations)
-    iterations.push_back(
-        {{"controller", i.controller}, {"trials", i.trials}, {"updated", i.updated}});
-  outcome.details["iterations"] = iterations;
-  outcome.details["final_controller"] = result.final_controller;
-  return outcome;
-}
+  static AlgorithmOutcome run(RunContext& run, const Params& p) {
+    TrialPrinter printer(run, baselines::planned_trials(p), p.perturbations);
+    const baselines::PolicyGradientResult result = baselines::policy_gradient(
+        p, run.platform.parameter_count(), run.robot, run.config.seed, &printer);
+    AlgorithmOutcome outcome = common_outcome(result);
+    nlohmann::ordered_json iterations = nlohmann::ordered_json::array();
+    for (const baselines::PolicyIteration& i : result.iterations)
+      iterations.push_back(
+          {{"controller", i.controller}, {"trials", i.trials}, {"updated", i.updated}});
+    outcome.details["iterations"] = iterations;
+    outcome.details["final_controller"] = result.final_controller;
+    return outcome;
+  }
+};
 
 }  // namespace
 
@@ -76,14 +57,9 @@ Algorithm policy_gradient_entry() {
           .title = "policy gradient (Kohl & Stone)",
           .label = "Policy search",
           .campaign = {.seed_stream = 2, .paper = true},
-          .options = options_of({}, kSizeOptions),
+          .options = options_of({}, PolicyGradient::kSizeOptions),
           .budget_variants = true,
-          .adapter = erase(Adapter<Params>{.configure = configure,
-                                           .read_config = read_config,
-                                           .config_head = config_head,
-                                           .planned_trials = planned_trial_count,
-                                           .header = header,
-                                           .run = run})};
+          .adapter = adapter_of<BudgetSized<PolicyGradient>>()};
 }
 
 }  // namespace tres::harness

@@ -17,7 +17,7 @@ namespace {
 
 using Params = self_modeling::Params;
 
-struct Settings {
+struct SelfModelingSettings {
   std::string preset = "paper";
   Params params;
 };
@@ -63,77 +63,81 @@ void shrink_for_quick(Params& p) {
   p.controller_generations = 40;
 }
 
-Settings configure(const AdaptOptions& o, const AdaptConfig& c) {
-  Settings s;
-  s.preset = o.text(kPresetOption.flag).value_or("paper");
-  check_preset(s.preset);
-  if (!c.platform->one_leg_actions())
-    throw core::InputError(fmt::format(
-        "--algorithm self-modeling needs one-leg actions and candidate models, which the {} "
-        "platform does not have (a robot description gives neither)",
-        c.platform->name()));
-  s.params = self_modeling::paper_params(budget_of(c));
-  if (s.preset == "quick") shrink_for_quick(s.params);
-  self_modeling::validate(s.params);
-  return s;
-}
+struct SelfModeling {
+  using Settings = SelfModelingSettings;
 
-Settings read_config(const core::FieldReader& r, const AdaptConfig& c) {
-  Settings s;
-  s.preset = r.get<std::string>("preset");
-  s.params = core::read_numbers(r, "params.", kFields, self_modeling::paper_params(budget_of(c)));
-  self_modeling::validate(s.params);
-  return s;
-}
+  static Settings configure(const AdaptOptions& o, const AdaptConfig& c) {
+    Settings s;
+    s.preset = o.text(kPresetOption.flag).value_or("paper");
+    check_preset(s.preset);
+    if (!c.platform->one_leg_actions())
+      throw core::InputError(fmt::format(
+          "--algorithm self-modeling needs one-leg actions and candidate models, which the {} "
+          "platform does not have (a robot description gives neither)",
+          c.platform->name()));
+    s.params = self_modeling::paper_params(budget_of(c));
+    if (s.preset == "quick") shrink_for_quick(s.params);
+    self_modeling::validate(s.params);
+    return s;
+  }
 
-nlohmann::ordered_json config_head(const AdaptConfig&, const Settings& s) {
-  nlohmann::ordered_json j;
-  j["preset"] = s.preset;
-  j["params"] = core::numbers_json(s.params, kFields);
-  return j;
-}
+  static Settings read_config(const core::FieldReader& r, const AdaptConfig& c) {
+    Settings s;
+    s.preset = r.get<std::string>("preset");
+    s.params = core::read_numbers(r, "params.", kFields, self_modeling::paper_params(budget_of(c)));
+    self_modeling::validate(s.params);
+    return s;
+  }
 
-std::size_t planned_trial_count(const Settings& s) {
-  return s.params.actions + 1;  // the actions, then one gait trial
-}
+  static nlohmann::ordered_json config_head(const AdaptConfig&, const Settings& s) {
+    nlohmann::ordered_json j;
+    j["preset"] = s.preset;
+    j["params"] = core::numbers_json(s.params, kFields);
+    return j;
+  }
 
-std::string header(const AdaptConfig& c, const Settings& s) {
-  const Params& p = s.params;
-  return fmt::format(
-      ", budget {}, preset {}\n  {} one-leg actions ({} candidate models, {} generations "
-      "each), then one gait trial of the best controller of the best model",
-      c.budget, s.preset, p.actions, p.model_population, p.generations_per_action);
-}
+  static std::size_t planned_trials(const Settings& s) {
+    return s.params.actions + 1;  // the actions, then one gait trial
+  }
 
-AlgorithmOutcome run(RunContext& run, const Settings& s) {
-  const Params& p = s.params;
-  GaitTrialNumbering gait(run.robot, p.actions);
-  const platform::OneLegActions& actions = *run.platform.one_leg_actions();
-  std::optional<SelfModelingPrinter> progress;
-  if (run.out) progress.emplace(actions, run.out, run.actions->opened_with());
-  const std::unique_ptr<self_modeling::ModelFamily> models = actions.candidate_models();
-  const self_modeling::Result r = self_modeling::run(
-      p, *models, *run.actions, gait, run.config.seed, progress ? &*progress : nullptr);
-  AlgorithmOutcome outcome;
-  outcome.best = r.controller;
-  outcome.best_measured = r.measurement.performance;
-  outcome.best_trial = r.gait_trial_id - p.actions;  // its number in the journal
-  outcome.trials = r.action_trials + r.gait_trials;
-  outcome.robot_time = r.robot_time;
-  outcome.about_best["self_performance"] = r.self_performance;
-  outcome.details[kChosenModelField] = r.model;
-  outcome.details["model_error"] = r.model_error;
-  nlohmann::ordered_json done = nlohmann::ordered_json::array();
-  for (const self_modeling::ActionRecord& a : r.actions)
-    done.push_back(
-        {{"trial_id", a.trial_id}, {"action", a.action}, {"disagreement", a.disagreement}});
-  outcome.details["actions"] = done;
-  outcome.details["action_trials"] = r.action_trials;
-  outcome.details["gait_trials"] = r.gait_trials;
-  outcome.details["model_predictions"] = r.model_predictions;
-  outcome.details["model_simulations"] = r.model_simulations;
-  return outcome;
-}
+  static std::string header(const AdaptConfig& c, const Settings& s) {
+    const Params& p = s.params;
+    return fmt::format(
+        ", budget {}, preset {}\n  {} one-leg actions ({} candidate models, {} generations "
+        "each), then one gait trial of the best controller of the best model",
+        c.budget, s.preset, p.actions, p.model_population, p.generations_per_action);
+  }
+
+  static AlgorithmOutcome run(RunContext& run, const Settings& s) {
+    const Params& p = s.params;
+    GaitTrialNumbering gait(run.robot, p.actions);
+    const platform::OneLegActions& actions = *run.platform.one_leg_actions();
+    std::optional<SelfModelingPrinter> progress;
+    if (run.out) progress.emplace(actions, run.out, run.actions->opened_with());
+    const std::unique_ptr<self_modeling::ModelFamily> models = actions.candidate_models();
+    const self_modeling::Result r = self_modeling::run(
+        p, *models, *run.actions, gait, run.config.seed, progress ? &*progress : nullptr);
+    AlgorithmOutcome outcome;
+    outcome.best = r.controller;
+    outcome.best_measured = r.measurement.performance;
+    outcome.best_trial = r.gait_trial_id - p.actions;  // its number in the journal
+    outcome.trials = r.action_trials + r.gait_trials;
+    outcome.robot_time = r.robot_time;
+    outcome.about_best["self_performance"] = r.self_performance;
+    outcome.details[kChosenModelField] = r.model;
+    outcome.details["model_error"] = r.model_error;
+    nlohmann::ordered_json done = nlohmann::ordered_json::array();
+    for (const self_modeling::ActionRecord& a : r.actions)
+      done.push_back(
+          {{"trial_id", a.trial_id}, {"action", a.action}, {"disagreement", a.disagreement}});
+    outcome.details["actions"] = done;
+    outcome.details["action_trials"] = r.action_trials;
+    outcome.details["gait_trials"] = r.gait_trials;
+    outcome.details["model_predictions"] = r.model_predictions;
+    outcome.details["model_simulations"] = r.model_simulations;
+    return outcome;
+  }
+};
 
 }  // namespace
 
@@ -145,12 +149,7 @@ Algorithm self_modeling_entry() {
           .options = {kPresetOption},
           .one_leg_actions = true,
           .budget_variants = true,
-          .adapter = erase(Adapter<Settings>{.configure = configure,
-                                             .read_config = read_config,
-                                             .config_head = config_head,
-                                             .planned_trials = planned_trial_count,
-                                             .header = header,
-                                             .run = run})};
+          .adapter = adapter_of<SelfModeling>()};
 }
 
 }  // namespace tres::harness

@@ -93,26 +93,6 @@ const AlgorithmOption kOverlapOption = {
     "trial, as in the paper [on with --robot, off with the built-in robot]",
     true, 1, true};
 
-// The paper's settings: its presets resized by the options; a variant's transferability then
-// replaces the SVR.
-TResilienceSettings configure(const AdaptOptions& o, const AdaptConfig& config) {
-  TResilienceSettings s;
-  s.self_model = config.platform->self_model_settings();
-  s.preset = o.text(kPresetOption.flag).value_or("paper");
-  s.params = with_sizes(o, kSizeOptions, preset_params(s.preset));
-  // A remote robot takes real time, which overlapping turns into evolution for no loss of
-  // quality measured (docs/results/README.md, "Adaptation in robot time"); the built-in one
-  // answers at once, and keeps the paper's schedule.
-  s.params.overlap = on_off_option(o, kOverlapOption.flag, o.robot.has_value());
-  if (s.params.transfer_every > s.params.generations)
-    throw core::InputError(fmt::format(
-        "--transfer-every ({}) must not exceed --generations ({}): there would be no transfer "
-        "during the run",
-        s.params.transfer_every, s.params.generations));
-  resilience::validate(s.params);
-  return s;
-}
-
 // What every member of the family records; `transferability` is left as it comes.
 TResilienceSettings read_family_config(const core::FieldReader& r, const AdaptConfig& c) {
   TResilienceSettings s;
@@ -121,52 +101,6 @@ TResilienceSettings read_family_config(const core::FieldReader& r, const AdaptCo
   resilience::validate(s.params);
   s.self_model = c.platform->read_self_model_settings(r.get<json>("self_model"), r.what());
   return s;
-}
-
-TResilienceSettings read_config(const core::FieldReader& r, const AdaptConfig& c) {
-  TResilienceSettings s = read_family_config(r, c);
-  s.transferability = core::read_numbers(r, "regression.", kSvrFields);
-  return s;
-}
-
-ordered_json config_head(const AdaptConfig&, const TResilienceSettings& s) {
-  ordered_json j;
-  j["preset"] = s.preset;
-  j["params"] = core::numbers_json(s.params, kParamsFields);
-  return j;
-}
-
-ordered_json config_tail(const AdaptConfig& c, const TResilienceSettings& s) {
-  ordered_json j;
-  j["self_model"] = s.self_model;
-  if (const auto* gp = std::get_if<GpTransferability>(&s.transferability)) {
-    j["regression"] = {{"type", "gaussian-process"}, {"kernel", "matern-5/2"}};
-    j["regression"].update(core::numbers_json(gp->gp, kGpFields));
-    j["variant"] = core::numbers_json(gp->variant, kVariantFields);
-    return j;
-  }
-  j["regression"] = {{"type", "linear-nu-svr"}, {"descriptor", c.platform->descriptor_text()}};
-  j["regression"].update(
-      core::numbers_json(std::get<regression::NuSvrParams>(s.transferability), kSvrFields));
-  return j;
-}
-
-std::size_t planned_trial_count(const TResilienceSettings& s) {
-  return resilience::planned_trials(s.params);
-}
-
-std::string header(const AdaptConfig&, const TResilienceSettings& s) {
-  const std::size_t planned = resilience::planned_trials(s.params);
-  const resilience::Params preset = preset_params(s.preset);
-  const bool resized = preset.population != s.params.population ||
-                       preset.generations != s.params.generations ||
-                       preset.transfer_every != s.params.transfer_every;
-  return fmt::format(
-      ", preset {}{}\n  population {}, {} generations, a robot trial every {} generations: {} "
-      "trials ({} + the final choice){}",
-      s.preset, resized ? " resized by the options below" : "", s.params.population,
-      s.params.generations, s.params.transfer_every, planned, planned - 1,
-      s.params.overlap ? ", each learned at the next transfer (overlapping)" : "");
 }
 
 class Harness final : public resilience::Observer {
@@ -299,88 +233,148 @@ std::vector<ParetoPoint> pareto_of(const resilience::Result& result) {
   return front;
 }
 
-AlgorithmOutcome run(RunContext& run, const TResilienceSettings& s) {
-  const std::unique_ptr<adaptation::SelfModel> self_model = run.platform.self_model(s.self_model);
-  const auto* gp = std::get_if<GpTransferability>(&s.transferability);
-  Harness harness(s, run.directory, run.robot, run.out);
-  resilience::Result result;
-  try {
-    if (gp) {
-      regression::GaussianProcess transferability(gp->gp);
-      result = resilience::run_variant(s.params, gp->variant, *self_model, run.robot,
-                                       transferability, run.config.seed, &harness);
-    } else {
-      regression::LinearNuSvr regression(std::get<regression::NuSvrParams>(s.transferability));
-      result =
-          resilience::run(s.params, *self_model, run.robot, regression, run.config.seed, &harness);
-    }
-  } catch (...) {
-    harness.finish_line();
-    throw;
+struct TResilience {
+  using Settings = TResilienceSettings;
+
+  // The paper's settings: its presets resized by the options; a variant's transferability then
+  // replaces the SVR.
+  static TResilienceSettings configure(const AdaptOptions& o, const AdaptConfig& config) {
+    TResilienceSettings s;
+    s.self_model = config.platform->self_model_settings();
+    s.preset = o.text(kPresetOption.flag).value_or("paper");
+    s.params = with_sizes(o, kSizeOptions, preset_params(s.preset));
+    // A remote robot takes real time, which overlapping turns into evolution for no loss of
+    // quality measured (docs/results/README.md, "Adaptation in robot time"); the built-in one
+    // answers at once, and keeps the paper's schedule.
+    s.params.overlap = on_off_option(o, kOverlapOption.flag, o.robot.has_value());
+    if (s.params.transfer_every > s.params.generations)
+      throw core::InputError(fmt::format(
+          "--transfer-every ({}) must not exceed --generations ({}): there would be no transfer "
+          "during the run",
+          s.params.transfer_every, s.params.generations));
+    resilience::validate(s.params);
+    return s;
   }
-  harness.finish_line();
-  harness.commit();
 
-  AlgorithmOutcome outcome;
-  outcome.best = result.best;
-  outcome.best_measured = result.best_measured;
-  outcome.best_trial = result.best_trial;
-  outcome.trials = result.transfers.size();
-  outcome.robot_time = result.robot_time;
-  outcome.robot_wait = result.robot_wait;
-  outcome.settings["preset"] = s.preset;
-  outcome.settings["population"] = s.params.population;
-  outcome.settings["generations"] = s.params.generations;
-  outcome.settings["transfer_every"] = s.params.transfer_every;
-  outcome.settings["overlap"] = s.params.overlap;
-  const resilience::Transfer& best = result.transfers.at(result.best_trial - 1);
-  const resilience::Transfer& final_transfer = result.transfers.back();
-  outcome.about_best["self_performance"] = best.self_performance;
-  if (!result.stopped_early)  // otherwise there was no final choice
-    outcome.final_choice = FinalChoice{
-        final_transfer.trial_id, final_transfer.parameters, final_transfer.self_performance,
-        final_transfer.predicted_discrepancy, final_transfer.measurement.performance};
-  if (gp) outcome.details["stopped_early"] = result.stopped_early;
-  outcome.details["pareto_size"] = result.pareto.size();
-  outcome.details["evaluations"] = result.evaluations;
-  outcome.details["cache_hits"] = result.cache_hits;
-  outcome.files.emplace_back(kParetoFile, pareto_json(pareto_of(result)).dump(2) + "\n");
-  return outcome;
-}
+  static TResilienceSettings read_config(const core::FieldReader& r, const AdaptConfig& c) {
+    TResilienceSettings s = read_family_config(r, c);
+    s.transferability = core::read_numbers(r, "regression.", kSvrFields);
+    return s;
+  }
 
-Adapter<TResilienceSettings> paper_adapter() {
-  return {.configure = configure,
-          .read_config = read_config,
-          .config_head = config_head,
-          .config_tail = config_tail,
-          .planned_trials = planned_trial_count,
-          .header = header,
-          .run = run};
-}
+  static ordered_json config_head(const AdaptConfig&, const TResilienceSettings& s) {
+    ordered_json j;
+    j["preset"] = s.preset;
+    j["params"] = core::numbers_json(s.params, kParamsFields);
+    return j;
+  }
+
+  static ordered_json config_tail(const AdaptConfig& c, const TResilienceSettings& s) {
+    ordered_json j;
+    j["self_model"] = s.self_model;
+    if (const auto* gp = std::get_if<GpTransferability>(&s.transferability)) {
+      j["regression"] = {{"type", "gaussian-process"}, {"kernel", "matern-5/2"}};
+      j["regression"].update(core::numbers_json(gp->gp, kGpFields));
+      j["variant"] = core::numbers_json(gp->variant, kVariantFields);
+      return j;
+    }
+    j["regression"] = {{"type", "linear-nu-svr"}, {"descriptor", c.platform->descriptor_text()}};
+    j["regression"].update(
+        core::numbers_json(std::get<regression::NuSvrParams>(s.transferability), kSvrFields));
+    return j;
+  }
+
+  static std::size_t planned_trials(const TResilienceSettings& s) {
+    return resilience::planned_trials(s.params);
+  }
+
+  static std::string header(const AdaptConfig&, const TResilienceSettings& s) {
+    const std::size_t planned = resilience::planned_trials(s.params);
+    const resilience::Params preset = preset_params(s.preset);
+    const bool resized = preset.population != s.params.population ||
+                         preset.generations != s.params.generations ||
+                         preset.transfer_every != s.params.transfer_every;
+    return fmt::format(
+        ", preset {}{}\n  population {}, {} generations, a robot trial every {} generations: {} "
+        "trials ({} + the final choice){}",
+        s.preset, resized ? " resized by the options below" : "", s.params.population,
+        s.params.generations, s.params.transfer_every, planned, planned - 1,
+        s.params.overlap ? ", each learned at the next transfer (overlapping)" : "");
+  }
+
+  static AlgorithmOutcome run(RunContext& run, const TResilienceSettings& s) {
+    const std::unique_ptr<adaptation::SelfModel> self_model = run.platform.self_model(s.self_model);
+    const auto* gp = std::get_if<GpTransferability>(&s.transferability);
+    Harness harness(s, run.directory, run.robot, run.out);
+    resilience::Result result;
+    try {
+      if (gp) {
+        regression::GaussianProcess transferability(gp->gp);
+        result = resilience::run_variant(s.params, gp->variant, *self_model, run.robot,
+                                         transferability, run.config.seed, &harness);
+      } else {
+        regression::LinearNuSvr regression(std::get<regression::NuSvrParams>(s.transferability));
+        result = resilience::run(s.params, *self_model, run.robot, regression, run.config.seed,
+                                 &harness);
+      }
+    } catch (...) {
+      harness.finish_line();
+      throw;
+    }
+    harness.finish_line();
+    harness.commit();
+
+    AlgorithmOutcome outcome;
+    outcome.best = result.best;
+    outcome.best_measured = result.best_measured;
+    outcome.best_trial = result.best_trial;
+    outcome.trials = result.transfers.size();
+    outcome.robot_time = result.robot_time;
+    outcome.robot_wait = result.robot_wait;
+    outcome.settings["preset"] = s.preset;
+    outcome.settings["population"] = s.params.population;
+    outcome.settings["generations"] = s.params.generations;
+    outcome.settings["transfer_every"] = s.params.transfer_every;
+    outcome.settings["overlap"] = s.params.overlap;
+    const resilience::Transfer& best = result.transfers.at(result.best_trial - 1);
+    const resilience::Transfer& final_transfer = result.transfers.back();
+    outcome.about_best["self_performance"] = best.self_performance;
+    if (!result.stopped_early)  // otherwise there was no final choice
+      outcome.final_choice = FinalChoice{
+          final_transfer.trial_id, final_transfer.parameters, final_transfer.self_performance,
+          final_transfer.predicted_discrepancy, final_transfer.measurement.performance};
+    if (gp) outcome.details["stopped_early"] = result.stopped_early;
+    outcome.details["pareto_size"] = result.pareto.size();
+    outcome.details["evaluations"] = result.evaluations;
+    outcome.details["cache_hits"] = result.cache_hits;
+    outcome.files.emplace_back(kParetoFile, pareto_json(pareto_of(result)).dump(2) + "\n");
+    return outcome;
+  }
+};
 
 Algorithm family_entry(const char* name, const char* title, const char* label,
-                       CampaignIdentity campaign, Adapter<TResilienceSettings> adapter) {
+                       CampaignIdentity campaign, ErasedAdapter adapter) {
   return {.name = name,
           .title = title,
           .label = label,
           .campaign = campaign,
           .options = options_of({kPresetOption}, kSizeOptions, {kOverlapOption}),
-          .adapter = erase(adapter)};
+          .adapter = std::move(adapter)};
 }
 
 }  // namespace
 
 Algorithm t_resilience_entry() {
   return family_entry(kAlgorithm, "T-Resilience", "T-Resilience", {.seed_stream = 0, .paper = true},
-                      paper_adapter());
+                      adapter_of<TResilience>());
 }
 
 Algorithm t_resilience_variant_entry(const TResilienceVariant& v) {
-  Adapter<TResilienceSettings> adapter = paper_adapter();
+  ErasedAdapter adapter = adapter_of<TResilience>();
   adapter.configure = [switches = v.variant](const AdaptOptions& o, const AdaptConfig& c) {
-    TResilienceSettings s = configure(o, c);
+    TResilienceSettings s = TResilience::configure(o, c);
     s.transferability = GpTransferability{transferability_gp(), switches};
-    return s;
+    return AlgorithmSettings(s);
   };
   adapter.read_config = [](const core::FieldReader& r, const AdaptConfig& c) {
     TResilienceSettings s = read_family_config(r, c);
@@ -390,9 +384,9 @@ Algorithm t_resilience_variant_entry(const TResilienceVariant& v) {
     gp.variant = core::read_numbers(r, "variant.", kVariantFields);
     resilience::validate(gp.variant);
     s.transferability = gp;
-    return s;
+    return AlgorithmSettings(s);
   };
-  return family_entry(v.name, v.title, v.label, v.campaign, adapter);
+  return family_entry(v.name, v.title, v.label, v.campaign, std::move(adapter));
 }
 
 }  // namespace tres::harness

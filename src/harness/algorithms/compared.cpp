@@ -1,4 +1,4 @@
-#include "harness/algorithms/trial_printer.hpp"
+#include "harness/algorithms/compared.hpp"
 
 #include <fmt/format.h>
 
