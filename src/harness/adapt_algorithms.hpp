@@ -5,8 +5,8 @@
 // AdaptConfig::settings), the fields config.json records of them, how many robot trials it
 // makes, how it runs on the harness's journaled robot, its stream in campaign seeds and its
 // label in the report. The harness (adapt.cpp) does everything common: the run directory,
-// resume, ground truth, result.json. Adding an algorithm = one file defining its entry and one
-// line in the registry (adapt_algorithms.cpp).
+// resume, ground truth, result.json. Adding an algorithm = one file defining its entry, and
+// in the registry (adapt_algorithms.cpp) its declaration and its place in the table.
 #include <concepts>
 #include <cstddef>
 #include <cstdio>
