@@ -310,7 +310,8 @@ TEST_F(AdaptAlgorithmsTest, BadOptionsAreClearErrors) {
   o.set("--population", 20);
   refused(o,
           "--population applies to --algorithm t-resilience, t-resilience-gp, "
-          "t-resilience-chosen, t-resilience-lost, t-resilience-stop only");
+          "t-resilience-chosen, t-resilience-lost, t-resilience-stop, t-resilience-loss, "
+          "t-resilience-update, t-resilience-loss-update only");
   o = options("t-resilience", "bad");
   o.set("--trials", 20);
   refused(o, "--trials applies to --algorithm local-search only");

@@ -1,9 +1,12 @@
 #pragma once
 // Named variants of T-Resilience (not the paper's; its Algorithm 1 is the default, unchanged):
 // each switch below changes one thing, and `tres adapt --algorithm` names the ladder of them
-// (harness/algorithms/t_resilience_variants.cpp). They need a regressor with a predictive variance.
+// (harness/algorithms/t_resilience_variants.cpp). They need a regressor with a predictive
+// variance.
 #include <optional>
 #include <string>
+
+#include "resilience/damage_inference.hpp"
 
 namespace tres::resilience {
 
@@ -18,6 +21,13 @@ struct Variant {
   // Stop (without the final choice) once a measured performance reaches this fraction of the
   // best predicted robot performance in the population, max(F_self - predicted discrepancy).
   std::optional<double> stop_fraction;
+  // A loss model: a Gaussian-process classifier (regression/gp_classifier.hpp) learns from the
+  // trials made whether the robot's sensors keep track of a behaviour descriptor, and chosen
+  // transfers weight each candidate's bound by that probability (acquisition.hpp).
+  bool loss_model = false;
+  // The self-model updated when the evidence for a damage is clear (damage_inference.hpp);
+  // needs the candidate models of the robot.
+  std::optional<InferenceParams> self_model_update;
 };
 
 // core::InputError naming the bad field.

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/number_fields.hpp"
 #include "harness/progress.hpp"
+#include "resilience/damage_inference.hpp"
 #include "resilience/variants.hpp"
 
 namespace tres::harness {
@@ -35,6 +36,10 @@ resilience::Params preset_params(const std::string& preset) {
 
 const TResilienceSettings& t_resilience_settings(const AdaptConfig& config) {
   return config.settings.as<TResilienceSettings>();
+}
+
+resilience::InferenceParams self_model_update_params() {
+  return {};
 }
 
 regression::GpParams transferability_gp() {
@@ -71,6 +76,34 @@ constexpr core::NumberField<resilience::Variant> kVariantFields[] = {
     {"kappa", &resilience::Variant::kappa},
     {"learn_lost_trials", &resilience::Variant::learn_lost_trials},
     {"stop_fraction", &resilience::Variant::stop_fraction}};
+using resilience::InferenceParams;
+constexpr core::NumberField<InferenceParams> kInferenceFields[] = {
+    {"gap_sd", &InferenceParams::gap_sd},
+    {"lost_if_predicted_lost", &InferenceParams::lost_if_predicted_lost},
+    {"lost_if_predicted_tracked", &InferenceParams::lost_if_predicted_tracked},
+    {"current_prior", &InferenceParams::current_prior},
+    {"move_posterior", &InferenceParams::move_posterior},
+    {"max_moves", &InferenceParams::max_moves}};
+
+// config.json's "variant": the fields of the table, then the loss model and the self-model
+// update only when set, so that the variants without them record what they did before these
+// existed.
+ordered_json variant_json(const resilience::Variant& v) {
+  ordered_json j = core::numbers_json(v, kVariantFields);
+  if (v.loss_model) j["loss_model"] = true;
+  if (v.self_model_update)
+    j["self_model_update"] = core::numbers_json(*v.self_model_update, kInferenceFields);
+  return j;
+}
+
+resilience::Variant read_variant(const core::FieldReader& r) {
+  resilience::Variant v = core::read_numbers(r, "variant.", kVariantFields);
+  v.loss_model = r.find<bool>("variant.loss_model").value_or(false);
+  if (r.find<json>("variant.self_model_update"))
+    v.self_model_update = core::read_numbers(r, "variant.self_model_update.", kInferenceFields);
+  resilience::validate(v);
+  return v;
+}
 
 constexpr const char* kGenerationsHeader =
     "generation,trials,best_self_performance,best_predicted_discrepancy,evaluations,cache_hits,"
@@ -182,6 +215,19 @@ class Harness final : public resilience::Observer {
     std::fflush(out_);
   }
 
+  void on_model_update(const resilience::ModelUpdate& u) override {
+    if (!out_) return;
+    const std::string text = fmt::format(
+        "after trial {}, gen {}: the self-model becomes the robot with damage {} (posterior "
+        "{:.3f})",
+        u.after_trial, u.generation, resilience::damage_text(u.items), u.posterior);
+    if (tty_ && drawn_)
+      fmt::print(out_, "\r{}\x1b[K\n", text);
+    else
+      fmt::print(out_, "{}\n", text);
+    std::fflush(out_);
+  }
+
   // Ends the progress line on a terminal.
   void finish_line() {
     if (out_ && tty_ && drawn_) fmt::print(out_, "\n");
@@ -233,6 +279,28 @@ std::vector<ParetoPoint> pareto_of(const resilience::Result& result) {
   return front;
 }
 
+// The candidate models of a self-model update: the platform's self-model with the damage of the
+// model in use and one more of the platform's candidate items (those that combine with it).
+resilience::CandidateSource candidate_models(const platform::Platform& platform,
+                                             const nlohmann::json& settings) {
+  return [&platform, settings](const std::vector<std::string>& items) {
+    std::vector<resilience::CandidateModel> candidates;
+    for (const std::string& item : platform.candidate_damage_items()) {
+      if (std::find(items.begin(), items.end(), item) != items.end()) continue;
+      std::vector<std::string> extended = items;
+      extended.push_back(item);
+      std::optional<platform::Damage> damage;
+      try {
+        damage = platform.parse_damage(resilience::damage_text(extended));
+      } catch (const core::InputError&) {
+        continue;  // does not combine with the items already there (e.g. a lost leg's joint)
+      }
+      candidates.push_back({extended, platform.self_model(settings, damage)});
+    }
+    return candidates;
+  };
+}
+
 struct TResilience {
   using Settings = TResilienceSettings;
 
@@ -275,7 +343,7 @@ struct TResilience {
     if (const auto* gp = std::get_if<GpTransferability>(&s.transferability)) {
       j["regression"] = {{"type", "gaussian-process"}, {"kernel", "matern-5/2"}};
       j["regression"].update(core::numbers_json(gp->gp, kGpFields));
-      j["variant"] = core::numbers_json(gp->variant, kVariantFields);
+      j["variant"] = variant_json(gp->variant);
       return j;
     }
     j["regression"] = {{"type", "linear-nu-svr"}, {"descriptor", c.platform->descriptor_text()}};
@@ -310,8 +378,11 @@ struct TResilience {
     try {
       if (gp) {
         regression::GaussianProcess transferability(gp->gp);
-        result = resilience::run_variant(s.params, gp->variant, *self_model, run.robot,
-                                         transferability, run.config.seed, &harness);
+        const auto& update = gp->variant.self_model_update;
+        result = resilience::run_variant(
+            s.params, gp->variant, *self_model, run.robot, transferability, run.config.seed,
+            &harness,
+            update ? candidate_models(run.platform, s.self_model) : resilience::CandidateSource{});
       } else {
         regression::LinearNuSvr regression(std::get<regression::NuSvrParams>(s.transferability));
         result = resilience::run(s.params, *self_model, run.robot, regression, run.config.seed,
@@ -344,6 +415,18 @@ struct TResilience {
           final_transfer.trial_id, final_transfer.parameters, final_transfer.self_performance,
           final_transfer.predicted_discrepancy, final_transfer.measurement.performance};
     if (gp) outcome.details["stopped_early"] = result.stopped_early;
+    if (gp && gp->variant.self_model_update) {
+      ordered_json updates = ordered_json::array();
+      for (const resilience::ModelUpdate& u : result.model_updates)
+        updates.push_back({{"after_trial", u.after_trial},
+                           {"generation", u.generation},
+                           {"damage", resilience::damage_text(u.items)},
+                           {"posterior", u.posterior}});
+      outcome.details["model_updates"] = updates;
+      outcome.details[kInferredDamageField] =
+          result.model_updates.empty() ? "none"
+                                       : resilience::damage_text(result.model_updates.back().items);
+    }
     outcome.details["pareto_size"] = result.pareto.size();
     outcome.details["evaluations"] = result.evaluations;
     outcome.details["cache_hits"] = result.cache_hits;
@@ -381,8 +464,7 @@ Algorithm t_resilience_variant_entry(const TResilienceVariant& v) {
     GpTransferability gp;
     gp.gp = core::read_numbers(r, "regression.", kGpFields, transferability_gp());
     regression::validate(gp.gp);
-    gp.variant = core::read_numbers(r, "variant.", kVariantFields);
-    resilience::validate(gp.variant);
+    gp.variant = read_variant(r);
     s.transferability = gp;
     return AlgorithmSettings(s);
   };

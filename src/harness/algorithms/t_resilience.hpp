@@ -10,6 +10,7 @@
 #include "harness/adapt_algorithms.hpp"
 #include "regression/gaussian_process.hpp"
 #include "regression/linear_nu_svr.hpp"
+#include "resilience/damage_inference.hpp"
 #include "resilience/t_resilience.hpp"
 #include "resilience/variants.hpp"
 
@@ -44,6 +45,10 @@ const TResilienceSettings& t_resilience_settings(const AdaptConfig& config);
 // its map's performance (a prior at the mean of the learned discrepancies was tried: one
 // trial then lowers every prediction alike, and the early stop fires at the first trial).
 regression::GpParams transferability_gp();
+
+// The self-model update's settings (resilience/damage_inference.hpp), measured on the undamaged
+// robot with its own, right model (docs/algorithms.md, "The self-model updated").
+resilience::InferenceParams self_model_update_params();
 
 // A member of the family besides the paper's: its name and switches. Its entry has the
 // paper's options; config.json records its GP and switches ("regression", "variant").

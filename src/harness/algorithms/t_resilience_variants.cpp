@@ -17,6 +17,13 @@ std::vector<Algorithm> t_resilience_variant_entries() {
   lost.learn_lost_trials = true;
   resilience::Variant stop = lost;
   stop.stop_fraction = 0.9;  // IT&E's alpha (Cully et al. 2015)
+  // Beyond t-resilience-lost: a loss model, a self-model update, or both.
+  resilience::Variant loss = lost;
+  loss.loss_model = true;
+  resilience::Variant update = lost;
+  update.self_model_update = self_model_update_params();
+  resilience::Variant loss_update = loss;
+  loss_update.self_model_update = self_model_update_params();
   const TResilienceVariant ladder[] = {
       {.name = "t-resilience-gp",
        .title = "T-Resilience, GP transferability",
@@ -37,7 +44,23 @@ std::vector<Algorithm> t_resilience_variant_entries() {
        .title = "T-Resilience, GP, chosen transfers, lost trials learned, early stopping",
        .label = "T-R + chosen + lost + early stop",
        .campaign = {.seed_stream = 10},
-       .variant = stop}};
+       .variant = stop},
+      {.name = "t-resilience-loss",
+       .title = "T-Resilience, GP, chosen transfers, lost trials learned, loss model",
+       .label = "t-resilience-loss",
+       .campaign = {.seed_stream = 11},
+       .variant = loss},
+      {.name = "t-resilience-update",
+       .title = "T-Resilience, GP, chosen transfers, lost trials learned, self-model update",
+       .label = "t-resilience-update",
+       .campaign = {.seed_stream = 12},
+       .variant = update},
+      {.name = "t-resilience-loss-update",
+       .title =
+           "T-Resilience, GP, chosen transfers, lost trials learned, loss model, self-model update",
+       .label = "t-resilience-loss-update",
+       .campaign = {.seed_stream = 13},
+       .variant = loss_update}};
   std::vector<Algorithm> entries;
   for (const TResilienceVariant& v : ladder) entries.push_back(t_resilience_variant_entry(v));
   return entries;
