@@ -23,6 +23,7 @@
 #include "experiments/predefined.hpp"
 #include "harness/adapt.hpp"
 #include "harness/adapt_algorithms.hpp"
+#include "harness/algorithms/controllers.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/simulated_robot.hpp"
@@ -309,7 +310,8 @@ TEST_F(AdaptAlgorithmsTest, BadOptionsAreClearErrors) {
   o.set("--population", 20);
   refused(o,
           "--population applies to --algorithm t-resilience, t-resilience-gp, "
-          "t-resilience-chosen, t-resilience-lost, t-resilience-stop only");
+          "t-resilience-chosen, t-resilience-lost, t-resilience-stop, t-resilience-loss, "
+          "t-resilience-update, t-resilience-loss-update only");
   o = options("t-resilience", "bad");
   o.set("--trials", 20);
   refused(o, "--trials applies to --algorithm local-search only");
