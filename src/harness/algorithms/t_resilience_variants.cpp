@@ -47,18 +47,18 @@ std::vector<Algorithm> t_resilience_variant_entries() {
        .variant = stop},
       {.name = "t-resilience-loss",
        .title = "T-Resilience, GP, chosen transfers, lost trials learned, loss model",
-       .label = "t-resilience-loss",
+       .label = "T-R + lost + loss model",
        .campaign = {.seed_stream = 11},
        .variant = loss},
       {.name = "t-resilience-update",
        .title = "T-Resilience, GP, chosen transfers, lost trials learned, self-model update",
-       .label = "t-resilience-update",
+       .label = "T-R + lost + self-model update",
        .campaign = {.seed_stream = 12},
        .variant = update},
       {.name = "t-resilience-loss-update",
        .title =
            "T-Resilience, GP, chosen transfers, lost trials learned, loss model, self-model update",
-       .label = "t-resilience-loss-update",
+       .label = "T-R + lost + loss model + update",
        .campaign = {.seed_stream = 13},
        .variant = loss_update}};
   std::vector<Algorithm> entries;
