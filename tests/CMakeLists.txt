@@ -25,6 +25,11 @@ add_test(NAME CommandLine.OptionsFilesAndRefusals
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/command_line_test.sh $<TARGET_FILE:tres>)
 set_tests_properties(CommandLine.OptionsFilesAndRefusals PROPERTIES TIMEOUT 300)
 
+# Hostile files and sizes through the program: exit status 2, the message, the run untouched.
+add_test(NAME CommandLine.HostileFilesAndSizes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_files_test.sh $<TARGET_FILE:tres>)
+set_tests_properties(CommandLine.HostileFilesAndSizes PROPERTIES TIMEOUT 300)
+
 # The rooms of src/ depend only downwards (README, "Where things are").
 add_test(NAME Layering.EveryIncludePointsDown
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR}/src)

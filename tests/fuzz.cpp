@@ -536,9 +536,12 @@ Counts fuzz_journal(std::size_t inputs, std::uint64_t seed) {
   const adaptation::JournalEntry first{1, {0.25, 0.5}, {0.31, "", 13.0}};
   const adaptation::JournalEntry second{2, {1.0, 0.0}, {std::nullopt, "tracking lost", 13.0}};
   const adaptation::ActionJournalEntry action{1, 17, {adaptation::Orientation{0.01, -0.2}, "", 2}};
-  const std::string trials = adaptation::journal_line(first, "2025-01-31T12:00:00Z") + "\n" +
-                             adaptation::journal_line(second) + "\n";
-  const std::string actions = adaptation::journal_line(action) + "\n";
+  const char* tie = R"({"seed":1})";  // a run's configuration would be
+  adaptation::JournalChain trial_chain(tie), action_chain(tie);
+  const std::string trials =
+      trial_chain.seal(adaptation::journal_line(first, "2025-01-31T12:00:00Z")) + "\n" +
+      trial_chain.seal(adaptation::journal_line(second)) + "\n";
+  const std::string actions = action_chain.seal(adaptation::journal_line(action)) + "\n";
   TempFile file("journal.jsonl");
   Counts counts;
   for (std::size_t i = 0; i < inputs; ++i) {
@@ -554,9 +557,9 @@ Counts fuzz_journal(std::size_t inputs, std::uint64_t seed) {
     judge(counts, input, [&] {
       const fs::path& path = file.write(input);
       if (of_actions)
-        adaptation::read_action_journal(path);
+        adaptation::read_action_journal(path, tie);
       else
-        adaptation::read_journal(path);
+        adaptation::read_journal(path, tie);
       return true;
     });
   }

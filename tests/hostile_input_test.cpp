@@ -405,7 +405,7 @@ TEST(HostileInput, JournalLinesGoThroughTheReader) {
   const fs::path journal = temp_path("deep-trials.jsonl");
   std::ofstream(journal, std::ios::trunc)
       << "{\"trial_id\":1,\"x\":" << std::string(50000, '[') << std::string(50000, ']') << "}\n";
-  const std::string message = message_of([&] { adaptation::read_journal(journal); });
+  const std::string message = message_of([&] { adaptation::read_journal(journal, "a run"); });
   EXPECT_NE(message.find("line 1"), std::string::npos) << message;
   EXPECT_NE(message.find("deep"), std::string::npos) << message;
   fs::remove(journal);

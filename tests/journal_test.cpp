@@ -20,6 +20,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// What the journals of these tests are tied to (JournalChain): a run's configuration would be.
+constexpr const char* kTie = R"({"seed":1})";
+
+// `text`'s lines (JSON objects without checksums) with their checksums, as the journal
+// writes them.
+std::string sealed(const std::string& text, const char* tie = kTie) {
+  JournalChain chain(tie);
+  std::istringstream lines(text);
+  std::string result, line;
+  while (std::getline(lines, line)) result += chain.seal(line) + "\n";
+  return result;
+}
+
 // A robot that counts its trials and answers from the parameters: performance = their sum,
 // lost when the first parameter is 1.
 class CountingRobot final : public Robot {
@@ -68,7 +81,7 @@ class JournalTest : public ::testing::Test {
   std::string refusal() {
     CountingRobot robot;
     try {
-      JournaledRobot journal(robot, path_);
+      JournaledRobot journal(robot, path_, kTie);
     } catch (const core::InputError& e) {
       EXPECT_EQ(robot.calls, 0);
       return e.what();
@@ -92,7 +105,7 @@ TEST_F(JournalTest, ReplayNeverCallsTheRobotAndWhatIsWrittenSurvives) {
   CountingRobot robot;
   Measurement first, lost;
   {
-    JournaledRobot journal(robot, path_);
+    JournaledRobot journal(robot, path_, kTie);
     EXPECT_EQ(journal.opened_with(), 0u);
     first = journal.trial(a_, 1);
     lost = journal.trial(lost_, 2);
@@ -103,7 +116,7 @@ TEST_F(JournalTest, ReplayNeverCallsTheRobotAndWhatIsWrittenSurvives) {
   EXPECT_FALSE(lost.performance);
   EXPECT_EQ(lost.lost_reason, "tracking lost");
 
-  JournaledRobot journal(robot, path_);
+  JournaledRobot journal(robot, path_, kTie);
   EXPECT_EQ(journal.opened_with(), 2u);
   const Measurement again = journal.trial(a_, 1);
   const Measurement lost_again = journal.trial(lost_, 2);
@@ -118,13 +131,13 @@ TEST_F(JournalTest, ReplayNeverCallsTheRobotAndWhatIsWrittenSurvives) {
   EXPECT_EQ(robot.calls, 3);
   EXPECT_EQ(robot.ids.back(), 3u);
   EXPECT_EQ(journal.recorded(), 1u);
-  EXPECT_EQ(read_journal(path_).size(), 3u);
+  EXPECT_EQ(read_journal(path_, kTie).size(), 3u);
 }
 
 TEST_F(JournalTest, EveryLineIsOneWholeTrialWithATime) {
   CountingRobot robot;
   {
-    JournaledRobot journal(robot, path_);
+    JournaledRobot journal(robot, path_, kTie);
     journal.trial(a_, 1);
     journal.trial(b_, 2);
   }
@@ -145,9 +158,9 @@ TEST_F(JournalTest, EveryLineIsOneWholeTrialWithATime) {
 
 TEST_F(JournalTest, AForeignJournalIsRefusedAndLeftAsItWas) {
   CountingRobot robot;
-  { JournaledRobot(robot, path_).trial(a_, 1); }
+  { JournaledRobot(robot, path_, kTie).trial(a_, 1); }
   const std::string before = contents();
-  JournaledRobot journal(robot, path_);
+  JournaledRobot journal(robot, path_, kTie);
   try {
     journal.trial(b_, 1);
     FAIL() << "a trial for another controller was answered";
@@ -203,11 +216,11 @@ TEST_F(JournalTest, APartialLastLineIsRefusedWithTheFix) {
 }
 
 TEST_F(JournalTest, ExtraFieldsAreTolerated) {
-  write(
+  write(sealed(
       line(1, R"(,"self_performance":0.4,"harness":{"x":[1,2]})") +
       R"({"time":"2025-01-01T00:00:00Z","trial_id":2,"parameters":[1,0],"performance":null,"lost_reason":"lost","duration":13,"note":"hand-written"})"
-      "\n");
-  const std::vector<JournalEntry> entries = read_journal(path_);
+      "\n"));
+  const std::vector<JournalEntry> entries = read_journal(path_, kTie);
   ASSERT_EQ(entries.size(), 2u);
   EXPECT_EQ(entries[0].parameters, (Parameters{0.25, 0.5}));
   EXPECT_EQ(entries[0].measurement.performance, 0.3);
@@ -217,7 +230,7 @@ TEST_F(JournalTest, ExtraFieldsAreTolerated) {
 
 TEST_F(JournalTest, TrialsComeInOrderWithoutGaps) {
   CountingRobot robot;
-  JournaledRobot journal(robot, path_);
+  JournaledRobot journal(robot, path_, kTie);
   EXPECT_THROW(journal.trial(a_, 0), std::invalid_argument);
   EXPECT_THROW(journal.trial(a_, 2), std::invalid_argument);
   EXPECT_EQ(robot.calls, 0);
@@ -226,20 +239,20 @@ TEST_F(JournalTest, TrialsComeInOrderWithoutGaps) {
 
 TEST_F(JournalTest, AFailedTrialIsNotJournaled) {
   CountingRobot robot;
-  JournaledRobot journal(robot, path_);
+  JournaledRobot journal(robot, path_, kTie);
   journal.trial(a_, 1);
   robot.fail = true;
   EXPECT_THROW(journal.trial(b_, 2), std::runtime_error);
-  EXPECT_EQ(read_journal(path_).size(), 1u);
+  EXPECT_EQ(read_journal(path_, kTie).size(), 1u);
   robot.fail = false;
   journal.trial(b_, 2);  // the same trial can be asked again
-  EXPECT_EQ(read_journal(path_).size(), 2u);
+  EXPECT_EQ(read_journal(path_, kTie).size(), 2u);
 }
 
 TEST_F(JournalTest, OneProcessAtATime) {
   CountingRobot robot;
-  JournaledRobot first(robot, path_);
-  EXPECT_THROW(JournaledRobot(robot, path_), core::InputError);
+  JournaledRobot first(robot, path_, kTie);
+  EXPECT_THROW(JournaledRobot(robot, path_, kTie), core::InputError);
 }
 
 // An action robot that counts its actions: the orientation is (action / 10 + 0.01, -trial id),
@@ -266,13 +279,13 @@ TEST_F(JournalTest, JournaledActionsAreReplayedBitForBitAndCheckedForTheirAction
   CountingActionRobot robot;
   ActionMeasurement first;
   {
-    JournaledActionRobot journal(robot, path);
+    JournaledActionRobot journal(robot, path, kTie);
     EXPECT_EQ(journal.action_count(), 36u);
     first = journal.act(17, 1);
     journal.act(0, 2);
     EXPECT_EQ(journal.recorded(), 2u);
   }
-  JournaledActionRobot journal(robot, path);
+  JournaledActionRobot journal(robot, path, kTie);
   EXPECT_EQ(journal.opened_with(), 2u);
   const ActionMeasurement again = journal.act(17, 1);
   ASSERT_TRUE(again.orientation);
@@ -285,10 +298,10 @@ TEST_F(JournalTest, JournaledActionsAreReplayedBitForBitAndCheckedForTheirAction
   EXPECT_EQ(robot.calls, 2) << "a journaled action reached the robot";
   journal.act(5, 3);
   EXPECT_EQ(robot.calls, 3);
-  EXPECT_EQ(read_action_journal(path).size(), 3u);
+  EXPECT_EQ(read_action_journal(path, kTie).size(), 3u);
 
-  { JournaledActionRobot(robot, dir_ / "other.jsonl").act(4, 1); }
-  JournaledActionRobot reopened_foreign(robot, dir_ / "other.jsonl");
+  { JournaledActionRobot(robot, dir_ / "other.jsonl", kTie).act(4, 1); }
+  JournaledActionRobot reopened_foreign(robot, dir_ / "other.jsonl", kTie);
   try {
     reopened_foreign.act(5, 1);
     FAIL() << "another action was answered from the journal";
@@ -323,12 +336,132 @@ TEST_F(JournalTest, ACorruptActionLineIsRefusedWithItsNumber) {
     std::ofstream(path, std::ios::binary) << good << c.line << "\n";
     CountingActionRobot robot;
     try {
-      JournaledActionRobot journal(robot, path);
+      JournaledActionRobot journal(robot, path, kTie);
       ADD_FAILURE() << "accepted: " << c.line;
     } catch (const core::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
     }
   }
+}
+
+
+// --- the checksums (JournalChain) -------------------------------------------------------------
+
+// The journal's lines, each as written.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& l : lines) text += l + "\n";
+  return text;
+}
+
+class JournalChainTest : public JournalTest {
+ protected:
+  // Three trials journaled, the second lost (performance null).
+  std::vector<std::string> recorded() {
+    CountingRobot robot;
+    JournaledRobot journal(robot, path_, kTie);
+    journal.trial(a_, 1);
+    journal.trial(lost_, 2);
+    journal.trial(b_, 3);
+    return lines_of(contents());
+  }
+  // Writes `text`, expects the journal refused with `expected` and left byte for byte.
+  void expect_refused(const std::string& text, const std::string& expected,
+                      const char* tie = kTie) {
+    write(text);
+    CountingRobot robot;
+    try {
+      JournaledRobot journal(robot, path_, tie);
+      ADD_FAILURE() << "accepted:\n" << text;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path_.string()), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(robot.calls, 0);
+    EXPECT_EQ(contents(), text) << "the journal was modified";
+  }
+};
+
+TEST_F(JournalChainTest, EveryLineCarriesItsChecksums) {
+  for (const std::string& l : recorded()) {
+    const auto json = nlohmann::json::parse(l);
+    EXPECT_TRUE(json["config"].is_string()) << l;
+    EXPECT_EQ(json["chain"].get<std::string>().size(), 16u) << l;
+  }
+}
+
+TEST_F(JournalChainTest, AnEditedValueIsRefused) {
+  std::vector<std::string> lines = recorded();
+  // The issue's case: a lost trial's performance changed from null to 9.99.
+  const std::size_t at = lines[1].find("\"performance\":null");
+  ASSERT_NE(at, std::string::npos) << lines[1];
+  lines[1].replace(at, 18, "\"performance\":9.99");
+  expect_refused(joined(lines), "line 2: its checksum does not match its content");
+}
+
+TEST_F(JournalChainTest, AnEditedLastLineIsRefused) {
+  std::vector<std::string> lines = recorded();
+  const std::size_t at = lines[2].find("\"duration\":13");
+  ASSERT_NE(at, std::string::npos) << lines[2];
+  lines[2].replace(at, 13, "\"duration\":14");
+  expect_refused(joined(lines), "line 3: its checksum does not match");
+}
+
+TEST_F(JournalChainTest, ReorderedOrRemovedLinesAreRefusedEvenRenumbered) {
+  const std::vector<std::string> lines = recorded();
+  auto renumbered = [](std::string l, int id) {
+    const std::size_t start = l.find("\"trial_id\":") + 11;
+    l.replace(start, l.find(',', start) - start, std::to_string(id));
+    return l;
+  };
+  expect_refused(joined({lines[0], renumbered(lines[2], 2), renumbered(lines[1], 3)}),
+                 "line 2: its checksum does not match");
+  expect_refused(joined({lines[0], renumbered(lines[2], 2)}), "line 2: its checksum does not match");
+  expect_refused(joined({lines[0], lines[2]}), "line 2: 'trial_id' is 3, expected 2");
+}
+
+TEST_F(JournalChainTest, AnotherConfigurationIsRefused) {
+  const std::string text = joined(recorded());
+  expect_refused(text, "line 1: it was recorded for another configuration",
+                 R"({"seed":2})");
+}
+
+TEST_F(JournalChainTest, AJournalWithoutChecksumsIsRefusedWithHowToFinishIt) {
+  expect_refused(line(1) + line(2), "carried no checksums");
+  expect_refused(line(1) + line(2), "finish the run with the release that started it");
+  // A line without checksums after chained ones was not written by the journal.
+  expect_refused(joined(recorded()) + line(4), "line 4: it has no checksums");
+}
+
+TEST_F(JournalChainTest, ReformattedLinesStillRead) {
+  std::string text;  // each line spread out with blanks, ended by CRLF
+  for (const std::string& l : recorded()) {
+    std::string spread = nlohmann::ordered_json::parse(l).dump(2);
+    std::erase(spread, '\n');
+    text += spread + "\r\n";
+  }
+  write(text);
+  CountingRobot robot;
+  JournaledRobot journal(robot, path_, kTie);
+  EXPECT_EQ(journal.opened_with(), 3u);
+  journal.trial(a_, 1);
+  journal.trial(lost_, 2);
+  journal.trial(b_, 3);
+  EXPECT_EQ(robot.calls, 0);
+  journal.trial(a_, 4);  // appended after reformatted lines, chained to them
+  EXPECT_EQ(read_journal(path_, kTie).size(), 4u);
+}
+
+TEST_F(JournalChainTest, ACutLastLineIsStillRefusedWithTheFix) {
+  const std::vector<std::string> lines = recorded();
+  const std::string text = joined({lines[0], lines[1]}) + lines[2].substr(0, 30);
+  expect_refused(text, "line 3 is incomplete");
 }
 
 }  // namespace

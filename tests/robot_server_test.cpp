@@ -324,14 +324,14 @@ TEST_F(RemoteAdaptTest, AnActionWhoseAnswerWasLostIsNotRunAgain) {
   adaptation::ActionMeasurement lost;
   {
     const RunRobot robot = make_robot(config, dir, {});
-    adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl");
+    adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl", "a run");
     journal.act(4, 1);
     journal.act(13, 2);
     lost = robot.actions->act(25, 3);  // ran; its answer never reached the journal
   }
   EXPECT_EQ(server.server.requests_run(), 3u);
   const RunRobot robot = make_robot(config, dir, {});  // the resumed process
-  adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl");
+  adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl", "a run");
   journal.act(4, 1);
   journal.act(13, 2);
   const adaptation::ActionMeasurement third = journal.act(25, 3);

@@ -134,16 +134,42 @@ void parse_entry(const LineFields& fields, ActionJournalEntry& entry) {
   entry.measurement.duration = fields.duration();
 }
 
+// A journal's lines checked against its chain (JournalChain). A line's own fields are checked
+// first, so a broken line is reported as such rather than as a checksum that does not match.
+class ChainCheck {
+ public:
+  ChainCheck(JournalChain& chain, const std::filesystem::path& path) : chain_(chain), path_(path) {}
+  void follow(const Json& line, std::size_t number) {
+    if (problem_) return;
+    if (number == 1 && !line.contains("config") && !line.contains("chain")) {
+      problem_ = core::InputError(fmt::format(
+          "{} was written by a release of tres whose journal lines carried no checksums, so this "
+          "one cannot tell whether it was edited: finish the run with the release that started "
+          "it, or start it again",
+          path_.string()));
+      return;
+    }
+    if (const auto why = chain_.follow(line)) problem_ = line_error(path_, number, *why);
+  }
+  // Throws the first line that did not match, if any.
+  void finish() const {
+    if (problem_) throw *problem_;
+  }
+
+ private:
+  JournalChain& chain_;
+  const std::filesystem::path& path_;
+  std::optional<core::InputError> problem_;
+};
+
+// The entries of the journal at `path`; `chain` is moved past its last line.
 template <class Entry>
-std::vector<Entry> read_entries(const std::filesystem::path& path) {
+std::vector<Entry> read_entries(const std::filesystem::path& path, JournalChain& chain) {
   const char* what = noun(static_cast<const Entry*>(nullptr));
   std::vector<Entry> entries;
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    if (!std::filesystem::exists(path)) return entries;
-    throw core::InputError(core::system_error_text("cannot read the journal", path));
-  }
-  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  ChainCheck check(chain, path);
+  if (!core::path_exists(path)) return entries;
+  const std::string text = core::read_input_file(path, "the journal", core::kMaxJournalBytes);
   std::size_t start = 0, number = 0;
   while (start < text.size()) {
     ++number;
@@ -158,10 +184,28 @@ std::vector<Entry> read_entries(const std::filesystem::path& path) {
     Entry entry;
     entry.trial_id = number;
     parse_entry(LineFields(json, path, number), entry);
+    check.follow(json, number);
     entries.push_back(std::move(entry));
     start = end + 1;
   }
+  check.finish();
   return entries;
+}
+
+// 64-bit FNV-1a of `text`, in hex.
+std::string checksum(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+// The chain after a line whose content (without "chain") is `line`.
+std::string link(const std::string& previous, Json line) {
+  line.erase("chain");
+  return checksum(previous + '\n' + line.dump());
 }
 
 std::string finish_line(nlohmann::ordered_json json, const std::string& time) {
@@ -182,11 +226,44 @@ bool unwritable(const ActionMeasurement& m) {
 
 }  // namespace
 
-std::vector<JournalEntry> read_journal(const std::filesystem::path& path) {
-  return read_entries<JournalEntry>(path);
+JournalChain::JournalChain(std::string_view tie) : config_(checksum(tie)), previous_(config_) {}
+
+std::string JournalChain::seal(const std::string& line) {
+  nlohmann::ordered_json sealed = nlohmann::ordered_json::parse(line);
+  sealed["config"] = config_;
+  previous_ = link(previous_, Json::parse(sealed.dump()));  // Json: keys in one order
+  sealed["chain"] = previous_;
+  return sealed.dump();
 }
-std::vector<ActionJournalEntry> read_action_journal(const std::filesystem::path& path) {
-  return read_entries<ActionJournalEntry>(path);
+
+std::optional<std::string> JournalChain::follow(const Json& line) {
+  const auto config = line.find("config");
+  const auto chain = line.find("chain");
+  if (config == line.end() || chain == line.end() || !config->is_string() || !chain->is_string())
+    return "it has no checksums ('config' and 'chain' strings): it was not written by this "
+           "journal, or it was edited";
+  if (*config != config_)
+    return fmt::format(
+        "it was recorded for another configuration (checksum {}; this run's is {}): the "
+        "journal belongs to another run, or the run's configuration changed since its trials "
+        "were recorded. Restore it, or start a new run",
+        config->get<std::string>(), config_);
+  std::string expected = link(previous_, line);
+  if (*chain != expected)
+    return "its checksum does not match its content: this line was edited, or lines were "
+           "moved. Restore the file, or start a new run";
+  previous_ = std::move(expected);
+  return std::nullopt;
+}
+
+std::vector<JournalEntry> read_journal(const std::filesystem::path& path, std::string_view tie) {
+  JournalChain chain(tie);
+  return read_entries<JournalEntry>(path, chain);
+}
+std::vector<ActionJournalEntry> read_action_journal(const std::filesystem::path& path,
+                                                    std::string_view tie) {
+  JournalChain chain(tie);
+  return read_entries<ActionJournalEntry>(path, chain);
 }
 
 std::string journal_line(const JournalEntry& entry, const std::string& time) {
@@ -250,9 +327,13 @@ void LineAppender::append(const std::string& line) {
 }
 
 template <class Entry>
-JournalFile<Entry>::JournalFile(std::filesystem::path path) : path_(std::move(path)) {
+JournalFile<Entry>::JournalFile(std::filesystem::path path, std::string_view tie)
+    : path_(std::move(path)), chain_(tie) {
   // Read first: a journal that cannot be read is refused before anything touches it.
-  read_entries<Entry>(path_);
+  {
+    JournalChain check(tie);
+    read_entries<Entry>(path_, check);
+  }
   appender_ = std::make_unique<LineAppender>(path_, /*truncate=*/false, /*sync=*/true);
   if (::flock(appender_->fd(), LOCK_EX | LOCK_NB) != 0) {
     if (errno == EWOULDBLOCK)
@@ -261,7 +342,7 @@ JournalFile<Entry>::JournalFile(std::filesystem::path path) : path_(std::move(pa
     throw std::runtime_error(core::system_error_text("cannot lock", path_));
   }
   // Read again under the lock: another process may have appended in between.
-  entries_ = read_entries<Entry>(path_);
+  entries_ = read_entries<Entry>(path_, chain_);
   opened_with_ = entries_.size();
 }
 
@@ -287,7 +368,7 @@ void JournalFile<Entry>::record(Entry entry) {
         fmt::format("{} {}: the robot reported a non-finite measurement or a bad duration; "
                     "nothing was journaled",
                     noun(&entry), entry.trial_id));
-  appender_->append(journal_line(entry, core::utc_timestamp()));
+  appender_->append(chain_.seal(journal_line(entry, core::utc_timestamp())));
   entries_.push_back(std::move(entry));
   ++recorded_;
 }
@@ -295,8 +376,8 @@ void JournalFile<Entry>::record(Entry entry) {
 template class JournalFile<JournalEntry>;
 template class JournalFile<ActionJournalEntry>;
 
-JournaledRobot::JournaledRobot(Robot& inner, std::filesystem::path path)
-    : inner_(&inner), file_(std::move(path)) {}
+JournaledRobot::JournaledRobot(Robot& inner, std::filesystem::path path, std::string_view tie)
+    : inner_(&inner), file_(std::move(path), tie) {}
 
 Measurement JournaledRobot::trial(std::span<const double> parameters, std::uint64_t trial_id) {
   if (const JournalEntry* entry = file_.replay(trial_id)) {
@@ -313,8 +394,9 @@ Measurement JournaledRobot::trial(std::span<const double> parameters, std::uint6
   return measurement;
 }
 
-JournaledActionRobot::JournaledActionRobot(ActionRobot& inner, std::filesystem::path path)
-    : inner_(&inner), file_(std::move(path)) {}
+JournaledActionRobot::JournaledActionRobot(ActionRobot& inner, std::filesystem::path path,
+                                           std::string_view tie)
+    : inner_(&inner), file_(std::move(path), tie) {}
 
 ActionMeasurement JournaledActionRobot::act(std::size_t action, std::uint64_t trial_id) {
   if (const ActionJournalEntry* entry = file_.replay(trial_id)) {

@@ -11,13 +11,21 @@
 //    "lost_reason": "", "duration": 13.0, "time": "2025-01-31T12:00:00Z"}
 // trial_id runs 1, 2, ... n from the first line. Generic: nothing here knows what a
 // parameter or a performance means.
+//
+// Every line also carries "config" and "chain" (JournalChain below), so that an edited,
+// reordered or removed line, or a journal continued under another configuration, is refused
+// when the journal is opened.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "adaptation/robot.hpp"
 
@@ -38,14 +46,39 @@ struct ActionJournalEntry {
   ActionMeasurement measurement;
 };
 
-// Read a whole journal (a missing file is an empty journal). Throw core::InputError naming
-// the file, the line and what is wrong: not JSON, a missing or mistyped field, ids not
-// 1..n in order, or a last line cut short (no newline at its end: written when the run was
-// stopped; the message says to delete it). Never modify the file.
-std::vector<JournalEntry> read_journal(const std::filesystem::path& path);
-std::vector<ActionJournalEntry> read_action_journal(const std::filesystem::path& path);
+// The checksums that let a journal detect edits, as a database's log does. Each line carries
+// "config", a hash of the text the journal is tied to (the harness ties it to the run's
+// configuration, canonicalized: config.json reindented or with CRLF ends is the same), and
+// "chain", a hash of the previous line's chain and of this line's content (its JSON without
+// "chain", canonicalized). A line edited, reordered or removed from the middle, or a journal
+// continued under another configuration, then no longer matches. This protects against
+// accidents and edits, not against an adversary who recomputes the chain: the hash (FNV-1a,
+// 64 bits) has no secret.
+class JournalChain {
+ public:
+  explicit JournalChain(std::string_view tie);
+  // The next line: `line`, a JSON object's text without "config" and "chain", with both.
+  std::string seal(const std::string& line);
+  // Why `line` (the next line, parsed) does not continue the chain, or nothing; when it does,
+  // the chain moves past it.
+  std::optional<std::string> follow(const nlohmann::json& line);
 
-// The journal line of one entry, without the newline; `time` is written when not empty.
+ private:
+  std::string config_, previous_;
+};
+
+// Read a whole journal (a missing file is an empty journal) tied to `tie` (JournalChain).
+// Throw core::InputError naming the file, the line and what is wrong: not JSON, a missing or
+// mistyped field, ids not 1..n in order, a checksum that does not match (the line, a line
+// before it or the configuration changed; a journal written before lines carried checksums),
+// or a last line cut short (no newline at its end: written when the run was stopped; the
+// message says to delete it). Never modify the file.
+std::vector<JournalEntry> read_journal(const std::filesystem::path& path, std::string_view tie);
+std::vector<ActionJournalEntry> read_action_journal(const std::filesystem::path& path,
+                                                    std::string_view tie);
+
+// The journal line of one entry, without the newline and without checksums (JournalChain::seal
+// adds them); `time` is written when not empty.
 std::string journal_line(const JournalEntry& entry, const std::string& time = {});
 std::string journal_line(const ActionJournalEntry& entry, const std::string& time = {});
 
@@ -77,7 +110,7 @@ class LineAppender {
 template <class Entry>
 class JournalFile {
  public:
-  explicit JournalFile(std::filesystem::path path);
+  JournalFile(std::filesystem::path path, std::string_view tie);
   ~JournalFile();
   // The journaled entry of `trial_id`, counted as replayed; nullptr when `trial_id` is the
   // next new one. Any other id is a std::invalid_argument: entries come in order, no gaps.
@@ -95,6 +128,7 @@ class JournalFile {
   std::filesystem::path path_;
   std::vector<Entry> entries_;
   std::size_t opened_with_ = 0, replayed_ = 0, recorded_ = 0;
+  JournalChain chain_;                      // past the last line
   std::unique_ptr<LineAppender> appender_;  // holds the lock
 };
 extern template class JournalFile<JournalEntry>;
@@ -102,8 +136,8 @@ extern template class JournalFile<ActionJournalEntry>;
 
 class JournaledRobot : public Robot {
  public:
-  // Opens the journal at `path` (see JournalFile).
-  JournaledRobot(Robot& inner, std::filesystem::path path);
+  // Opens the journal at `path`, tied to `tie` (see JournalFile, JournalChain).
+  JournaledRobot(Robot& inner, std::filesystem::path path, std::string_view tie);
 
   // A trial the journal holds is answered from it, after checking it was for exactly these
   // parameters (core::InputError otherwise: the journal belongs to another run); the next new
@@ -125,7 +159,7 @@ class JournaledRobot : public Robot {
 // it (after checking it is the same action), the next one runs and is on disk first.
 class JournaledActionRobot : public ActionRobot {
  public:
-  JournaledActionRobot(ActionRobot& inner, std::filesystem::path path);
+  JournaledActionRobot(ActionRobot& inner, std::filesystem::path path, std::string_view tie);
   std::size_t action_count() const override { return inner_->action_count(); }
   ActionMeasurement act(std::size_t action, std::uint64_t trial_id) override;
 

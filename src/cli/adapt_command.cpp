@@ -1,5 +1,6 @@
 // tres adapt: an adaptation algorithm on a platform's damaged robot (src/harness/adapt.hpp does
 // the work). The algorithms' own options come from their declarations (AlgorithmOption).
+#include <cstdint>
 #include <memory>
 
 #include <fmt/format.h>
@@ -7,6 +8,8 @@
 #include "cli/algorithm_option.hpp"
 #include "cli/commands.hpp"
 #include "cli/platform_option.hpp"
+#include "core/thread_cap.hpp"
+#include "core/whole_number_option.hpp"
 #include "harness/adapt.hpp"
 #include "harness/adapt_algorithms.hpp"
 #include "platforms/platforms.hpp"
@@ -66,10 +69,11 @@ void add_adapt_command(CLI::App& app) {
                       "or FILE.json");
   auto* seed =
       cmd->add_option("--seed", a->seed, "Seed of the run (algorithm and sensor noise) [1]")
-          ->check(CLI::NonNegativeNumber);
+          ->check(core::seed_number());
   add_algorithm_options(*cmd, a);
   auto* threads = cmd->add_option("--threads", a->threads,
-                                  "Worker threads (0: all cores; the result is the same)");
+                                  "Worker threads (0: all cores; the result is the same)")
+                      ->check(core::whole_number<long long>(0, core::kMaxThreads));
   auto* out = cmd->add_option("--out", a->out,
                               "Run directory, new or empty [runs/DAMAGE-SEED-YYYYmmdd-HHMMSS]");
   auto* resume = cmd->add_option("--resume", a->resume,
@@ -77,7 +81,9 @@ void add_adapt_command(CLI::App& app) {
                                  "DIR/config.json, its finished trials from DIR/trials.jsonl");
   auto* reset_time = cmd->add_option(
       "--reset-time", a->reset_time,
-      "Robot time to put the robot back between trials [s] [the platform's: 10 for the hexapod]");
+      fmt::format("Robot time to put the robot back between trials, 0 to {} [s] [the "
+                  "platform's: 10 for the hexapod]",
+                  kMaxResetTime));
   auto* robot = cmd->add_option("--robot", a->robot,
                                 "A remote robot, tcp://HOST:PORT, speaking docs/robot-protocol.md "
                                 "(e.g. tres robot-server) [the built-in simulated robot]");

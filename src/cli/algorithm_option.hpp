@@ -1,11 +1,12 @@
 #pragma once
 // An algorithm's own option (harness::AlgorithmOption) on a command line, as its declaration
-// says: a text or a whole number. tres adapt and tres campaign both register them so.
+// says: a text or a whole number (within its minimum and maximum). tres adapt and tres campaign both register them so.
 #include <functional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "core/whole_number_option.hpp"
 #include "harness/adapt.hpp"
 
 namespace tres::cli {
@@ -16,8 +17,10 @@ inline CLI::Option* add_algorithm_option(CLI::App& cmd, const harness::Algorithm
   if (option.text)
     return cmd.add_option_function<std::string>(
         option.flag, [set](const std::string& value) { set(value); }, help);
-  return cmd.add_option_function<long long>(
-      option.flag, [set](const long long& value) { set(value); }, help);
+  return cmd
+      .add_option_function<long long>(
+          option.flag, [set](const long long& value) { set(value); }, help)
+      ->check(core::whole_number<long long>(option.minimum, option.maximum));
 }
 
 }  // namespace tres::cli

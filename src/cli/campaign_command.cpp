@@ -1,5 +1,6 @@
 // tres campaign: the paper's experiments, resumable, on one machine or over MPI ranks
 // (src/experiments/campaign.hpp does the work).
+#include <cstdint>
 #include <memory>
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include "cli/platform_option.hpp"
 #include "core/error.hpp"
 #include "core/thread_cap.hpp"
+#include "core/whole_number_option.hpp"
 #include "experiments/campaign.hpp"
 #include "harness/adapt_algorithms.hpp"
 #include "report/report.hpp"
@@ -35,12 +37,13 @@ void add_campaign_command(CLI::App& app) {
                               fmt::join(kCampaignAlgorithms, ", ")))
       ->capture_default_str();
   cmd->add_option("--replicates", o->replicates, "Runs per (case, algorithm, variant)")
+      ->check(core::whole_number(1, experiments::kMaxReplicates))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Campaign directory (new, or the one to continue)")->required();
   cmd->add_option("--preset", o->preset, "paper | quick (as for tres adapt)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Campaign seed: every run's seed is derived from it")
-      ->check(CLI::NonNegativeNumber)
+      ->check(core::seed_number())
       ->capture_default_str();
   for (const harness::AlgorithmFlag& f : harness::algorithm_flags()) {
     if (!f.option.campaign) continue;
@@ -51,6 +54,7 @@ void add_campaign_command(CLI::App& app) {
         [o, flag](harness::OptionValue value) { o->overrides.set(flag, std::move(value)); });
   }
   cmd->add_option("--threads", o->threads, "Worker threads per rank (0: all cores)")
+      ->check(core::whole_number<long long>(0, core::kMaxThreads))->check(core::whole_number<long long>(0, core::kMaxThreads))
       ->capture_default_str();
   cmd->callback([o] {
     const core::ThreadCap threads_cap(o->threads);

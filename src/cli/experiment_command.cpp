@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/thread_cap.hpp"
+#include "core/whole_number_option.hpp"
 #include "experiments/appendix_e.hpp"
 
 namespace tres::cli {
@@ -22,9 +23,10 @@ void add_experiment_command(CLI::App& app) {
   auto threads = std::make_shared<long long>(0);
   e->add_option("--runs", o->runs, "Runs per algorithm [40]");
   e->add_option("--evaluations", o->evaluations, "Evaluations per run [100000]");
-  e->add_option("--seed", o->seed, "Seed of the experiment [1]")->check(CLI::NonNegativeNumber);
+  e->add_option("--seed", o->seed, "Seed of the experiment [1]")->check(core::seed_number());
   e->add_option("--out", o->out, "Directory (runs/ holds one file per finished run)")->required();
-  e->add_option("--threads", *threads, "Worker threads (0: all cores; same result)");
+  e->add_option("--threads", *threads, "Worker threads (0: all cores; same result)")
+      ->check(core::whole_number<long long>(0, core::kMaxThreads));
   e->callback([=] {
     const core::ThreadCap threads_cap(*threads);
     run_appendix_e(*o, stdout);

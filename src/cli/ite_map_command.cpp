@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/platform_option.hpp"
 #include "core/thread_cap.hpp"
+#include "core/whole_number_option.hpp"
 #include "experiments/ite_map.hpp"
 #include "harness/run_directory.hpp"
 
@@ -32,10 +33,11 @@ void add_ite_map_command(CLI::App& app) {
   cmd->add_option("--batch", a->options.batch,
                   "Controllers bred and evaluated together [200]; the map does not depend on "
                   "--threads, it does on this");
-  cmd->add_option("--seed", a->options.seed, "Seed [1]")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", a->options.seed, "Seed [1]")->check(core::seed_number());
   cmd->add_option("--out", a->out, "The file to write (JSON), e.g. data/ite-map-hexapod.json")
       ->required();
-  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores; same map)");
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores; same map)")
+      ->check(core::whole_number<long long>(0, core::kMaxThreads));
   cmd->callback([=] {
     const core::ThreadCap threads_cap(a->threads);
     const harness::IteMapFile map = experiments::compute_ite_map(a->options, stdout);

@@ -1,5 +1,7 @@
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <new>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -28,6 +30,16 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const tres::core::InputError& e) {
     fmt::print(stderr, "tres: error: {}\n", e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the places that check paths did not foresee: said without the library's words.
+    fmt::print(stderr, "tres: error: cannot use '{}': {}\n", e.path1().string(),
+               e.code().message());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr,
+               "tres: error: not enough memory for this command: give smaller sizes (tres "
+               "COMMAND --help states each one's maximum)\n");
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "tres: failed: {}\n", e.what());

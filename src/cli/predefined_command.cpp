@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/thread_cap.hpp"
+#include "core/whole_number_option.hpp"
 #include "experiments/predefined.hpp"
 #include "harness/adapt.hpp"
 #include "harness/run_directory.hpp"
@@ -33,7 +34,7 @@ void add_predefined_command(CLI::App& app) {
   learn->add_option("--out", a->out, "The file to write (JSON)")->required();
   learn->add_option("--count", a->options.count, "Controllers to learn (one run each) [10]");
   learn->add_option("--seed", a->options.seed, "Seed: run i uses derive_seed(seed, i) [1]")
-      ->check(CLI::NonNegativeNumber);
+      ->check(core::seed_number());
   learn->add_option(
       "--preset", a->options.preset,
       fmt::format("T-Resilience preset of each learning run: {} [paper]", kPresetNames));
@@ -41,7 +42,8 @@ void add_predefined_command(CLI::App& app) {
   auto* generations = learn->add_option("--generations", a->generations, "Override the preset");
   auto* transfer_every =
       learn->add_option("--transfer-every", a->transfer_every, "Override the preset");
-  learn->add_option("--threads", a->threads, "Worker threads (0: all cores; same result)");
+  learn->add_option("--threads", a->threads, "Worker threads (0: all cores; same result)")
+      ->check(core::whole_number<long long>(0, core::kMaxThreads));
   learn->callback([=] {
     if (population->count()) a->options.population = a->population;
     if (generations->count()) a->options.generations = a->generations;

@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/platform_option.hpp"
 #include "core/error.hpp"
+#include "core/whole_number_option.hpp"
 #include "harness/adapt.hpp"
 #include "harness/robots.hpp"
 #include "platforms/platforms.hpp"
@@ -53,7 +54,7 @@ void add_robot_server_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed,
                   "The run seed whose sensor noise to use: with the same seed as tres adapt, "
                   "the readings are the built-in robot's")
-      ->check(CLI::NonNegativeNumber)
+      ->check(core::seed_number())
       ->capture_default_str();
   cmd->add_option("--host", a->host, "Address to listen on (loopback unless told otherwise)")
       ->capture_default_str();

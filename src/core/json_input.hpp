@@ -9,19 +9,16 @@
 // itself invalid UTF-8 and cannot be encoded.
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <system_error>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace tres::core {
 
@@ -39,7 +36,7 @@ class JsonError : public InputError {
 
 struct JsonLimits {
   std::size_t max_depth = 64;         // arrays and objects inside one another
-  std::size_t max_bytes = 64u << 20;  // 64 MiB: far above any file tres reads or writes
+  std::size_t max_bytes = kMaxInputFileBytes;
 };
 
 namespace json_detail {
@@ -158,23 +155,13 @@ Json parse_json(std::string_view text, const std::string& what, const JsonLimits
   }
 }
 
-// Reads and parses a whole file; `what` names the file for the user, e.g. "damage file".
+// Reads (core::read_input_file: a regular file within the size limit) and parses a whole
+// file; `what` names the file for the user, e.g. "damage file".
 template <class Json = nlohmann::json>
 Json read_json_file(const std::string& path, const std::string& what,
                     const JsonLimits& limits = {}) {
-  const std::string name = fmt::format("{} '{}'", what, path);
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw InputError(fmt::format("{} is a directory, not a file", name));
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(system_error_text("cannot open " + what, path));
-  const auto size = std::filesystem::file_size(path, error);
-  if (!error && size > limits.max_bytes)
-    throw InputError(
-        fmt::format("{} is {} bytes; at most {} are read", name, size, limits.max_bytes));
-  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (file.bad()) throw InputError(system_error_text("cannot read " + what, path));
-  return parse_json<Json>(text, name, limits);
+  const std::string text = read_input_file(path, what, limits.max_bytes);
+  return parse_json<Json>(text, fmt::format("{} '{}'", what, path), limits);
 }
 
 // The value of `value` as an integer of type T when it is a JSON integer within T's range;

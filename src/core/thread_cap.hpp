@@ -12,12 +12,17 @@
 
 namespace tres::core {
 
+// The most worker threads --threads may ask: far above any machine's cores; beyond, oneTBB
+// would try to start each of them.
+inline constexpr long long kMaxThreads = 1024;
+
 class ThreadCap {
  public:
   explicit ThreadCap(long long threads) {
-    if (threads < 0)
-      throw InputError(
-          fmt::format("--threads must be 0 (all cores) or a positive number (got {})", threads));
+    if (threads < 0 || threads > kMaxThreads)
+      throw InputError(fmt::format(
+          "--threads must be 0 (all cores) or a number of threads up to {} (got {})", kMaxThreads,
+          threads));
     if (threads > 0)
       control_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                        static_cast<std::size_t>(threads));

@@ -169,8 +169,9 @@ bool runs_on(const platform::NamedCase& c, std::size_t a) {
 }
 
 std::vector<CampaignRun> plan_campaign(const CampaignOptions& o) {
-  if (o.replicates < 1)
-    throw core::InputError(fmt::format("--replicates must be at least 1 (got {})", o.replicates));
+  if (o.replicates < 1 || o.replicates > kMaxReplicates)
+    throw core::InputError(fmt::format("--replicates must be at least 1 and at most {} (got {})",
+                                       kMaxReplicates, o.replicates));
   harness::preset_params(o.preset);  // refuses a name that is not a preset
   const std::vector<platform::NamedCase> named = platforms::choose(o.platform)->named_cases();
   if (named.empty())

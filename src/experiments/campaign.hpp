@@ -19,6 +19,10 @@
 
 namespace tres::experiments {
 
+// The most replicates a campaign may ask: 1000 runs of each (case, algorithm, variant) is far
+// beyond a significant comparison, and each run is a directory of its own.
+inline constexpr int kMaxReplicates = 1000;
+
 struct CampaignOptions {
   std::string platform = platforms::kDefaultPlatform;
   // The platform's named cases: a range ("A-G"), a list ("B,C,F") or one ("D"); none: all.
@@ -26,7 +30,7 @@ struct CampaignOptions {
   // "all" (the paper's algorithms, the first six) or names from kCampaignAlgorithms,
   // comma-separated
   std::string algorithms = "all";
-  int replicates = 5;
+  int replicates = 5;  // 1..kMaxReplicates
   std::string out;
   std::string preset = "paper";
   std::uint64_t seed = 1;

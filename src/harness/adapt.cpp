@@ -15,6 +15,7 @@
 #include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/field_reader.hpp"
+#include "core/input_file.hpp"
 #include "core/parse.hpp"
 #include "core/rng.hpp"
 #include "core/thread_cap.hpp"
@@ -129,9 +130,10 @@ AdaptConfig new_run_config(const AdaptOptions& o) {
   config.budget = o.budget.value_or(kDefaultBudget);
   check_budget(config.budget);
   if (o.reset_time) {
-    if (!std::isfinite(*o.reset_time) || *o.reset_time < 0)
-      throw core::InputError(
-          fmt::format("--reset-time must be a number of seconds >= 0 (got {})", *o.reset_time));
+    if (!std::isfinite(*o.reset_time) || *o.reset_time < 0 || *o.reset_time > kMaxResetTime)
+      throw core::InputError(fmt::format("--reset-time must be a number of seconds from 0 to {} "
+                                         "(got {})",
+                                         kMaxResetTime, *o.reset_time));
     config.robot.reset_time = *o.reset_time;
   }
   if (o.robot) {
@@ -143,6 +145,10 @@ AdaptConfig new_run_config(const AdaptOptions& o) {
     config.robot_session = new_robot_session();
   }
   algorithm.configure(o, config);
+  if (const std::size_t trials = planned_trials(config); trials > kMaxTrials)
+    throw core::InputError(fmt::format(
+        "this run would make {} robot trials; at most {} are allowed: give smaller sizes", trials,
+        kMaxTrials));
   return config;
 }
 
@@ -258,14 +264,14 @@ std::optional<double> true_displacement(const AdaptConfig& config,
 namespace {
 
 AdaptConfig read_run_directory(const fs::path& dir) {
-  if (!fs::is_directory(dir))
+  if (core::path_kind(dir, "--resume") != core::PathKind::directory)
     throw core::InputError(fmt::format("--resume '{}': there is no such directory", dir.string()));
   const fs::path config = dir / kConfigFile;
-  if (!fs::exists(config))
+  if (core::path_kind(config, "--resume") == core::PathKind::missing)
     throw core::InputError(
         fmt::format("--resume '{}' is not a tres adapt run directory: it has no {}", dir.string(),
                     kConfigFile));
-  if (fs::exists(dir / kResultFile))
+  if (core::path_kind(dir / kResultFile, "--resume") != core::PathKind::missing)
     throw core::InputError(
         fmt::format("--resume '{}': this run is finished ({} exists); start a new run instead",
                     dir.string(), kResultFile));
@@ -434,18 +440,21 @@ struct JournaledActions {
   std::unique_ptr<adaptation::JournaledActionRobot> journal;  // nullptr: not asked for
 };
 JournaledActions journaled_actions(const Algorithm& algorithm, TimedRobot& robot,
-                                   const fs::path& dir, const AdaptHooks& hooks) {
+                                   const fs::path& dir, const std::string& tie,
+                                   const AdaptHooks& hooks) {
   JournaledActions actions;
   if (!algorithm.one_leg_actions) return actions;
   adaptation::ActionRobot* timed = robot.timed_actions();
   if (hooks.decorate_action_robot) actions.decorated = hooks.decorate_action_robot(*timed);
   actions.journal = std::make_unique<adaptation::JournaledActionRobot>(
-      actions.decorated ? *actions.decorated : *timed, dir / kActionsFile);
+      actions.decorated ? *actions.decorated : *timed, dir / kActionsFile, tie);
   return actions;
 }
 
-AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resuming,
-                     const RobotLinkOptions& link, const AdaptHooks& hooks) {
+// `journal_tie`: what the journals are tied to (adaptation::JournalChain), the run's
+// configuration as config.json holds it, canonicalized.
+AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, const std::string& journal_tie,
+                     bool resuming, const RobotLinkOptions& link, const AdaptHooks& hooks) {
   const auto session_start = std::chrono::steady_clock::now();
   std::FILE* out = hooks.progress;
   const Algorithm& algorithm = find_algorithm(config.algorithm);
@@ -462,8 +471,9 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
   TimedRobot timed(*robot.robot, robot.actions);
   std::unique_ptr<adaptation::Robot> decorated;
   if (hooks.decorate_robot) decorated = hooks.decorate_robot(timed);
-  adaptation::JournaledRobot journal(decorated ? *decorated : timed, dir / kTrialsFile);
-  const auto actions = journaled_actions(algorithm, timed, dir, hooks);
+  adaptation::JournaledRobot journal(decorated ? *decorated : timed, dir / kTrialsFile,
+                                     journal_tie);
+  const auto actions = journaled_actions(algorithm, timed, dir, journal_tie, hooks);
 
   print_header(out, config, dir, resuming, journal.opened_with(), actions.journal.get());
   if (out) fmt::print(out, "  robot: {}\n", robot.description);
@@ -546,6 +556,7 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
         fmt::format("--robot-timeout must be a number of seconds > 0 (got {})", *o.robot_timeout));
   AdaptConfig config;
   fs::path dir;
+  std::string journal_tie;  // config.json's content, canonicalized: its JSON, compact, sorted
   const bool resuming = o.resume.has_value();
   if (resuming) {
     std::vector<std::string> given;
@@ -565,6 +576,7 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
     dir = *o.resume;
     config = read_run_directory(dir);
     const json written = core::read_json_file((dir / kConfigFile).string(), "run configuration");
+    journal_tie = written.dump();
     if (written.value("tres_version", std::string()) != kVersion && hooks.progress)
       fmt::print(stderr, "tres: warning: this run was started by tres {}, this is tres {}\n",
                  written.value("tres_version", std::string("?")), kVersion);
@@ -574,12 +586,15 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
         o.out, fmt::format("{}-{}{}-{}", file_name_part(config.damage_given),
                            config.algorithm == kAlgorithm ? "" : config.algorithm + "-",
                            config.seed, core::timestamp("%Y%m%d-%H%M%S", false)));
-    write_atomically(dir / kConfigFile, config_text(config));
+    const std::string text = config_text(config);
+    journal_tie = json::parse(text).dump();
+    write_atomically(dir / kConfigFile, text);
   }
   if (o.render && !platform_of(config).renderer())
     throw core::InputError(fmt::format("--render: the {} platform draws no trials; run without it",
                                        config.platform->name()));
-  AdaptOutcome outcome = execute(dir, config, resuming, {o.robot_token, o.robot_timeout}, hooks);
+  AdaptOutcome outcome =
+      execute(dir, config, journal_tie, resuming, {o.robot_token, o.robot_timeout}, hooks);
   if (o.render) render_result(outcome, config, hooks.progress);
   return outcome;
 }

@@ -37,6 +37,11 @@ inline constexpr const char* kAlgorithm = "t-resilience";  // the default --algo
 // The run directory's layout: 2 records the platform; 1 (before platforms) is the hexapod's.
 inline constexpr int kRunFormat = 2;
 inline constexpr const char* kPresetNames = "paper | quick";
+// The most robot trials a run may plan: at about a second of robot time and 0.1 s of
+// computing each, more than a day of robot time; the journal stays under 1 GiB.
+inline constexpr std::size_t kMaxTrials = 100000;
+// The longest --reset-time: an hour between trials.
+inline constexpr double kMaxResetTime = 3600;
 
 // The one place presets are defined: "paper" is the paper's set-up (resilience::Params{}),
 // "quick" a run of about a minute on two cores with the same trial budget (25 + 1).
@@ -63,6 +68,9 @@ struct AlgorithmOption {
   const char* help;       // for --help, after the owners' names
   bool text = false;      // a text (a file, a name); otherwise a whole number
   long long minimum = 1;  // a whole number's smallest accepted value
+  // Its largest: what a run can do in a sensible time and memory (stated in --help). Declared
+  // next to the minimum, so that every whole-number option states both.
+  long long maximum = 0;
   bool campaign = false;  // tres campaign may set it for all runs of its algorithms
 };
 using OptionValue = std::variant<long long, std::string>;

@@ -728,18 +728,19 @@ const std::vector<Algorithm>& algorithms() {
        .run = run_t_resilience,
        .options =
            {kPresetOption,
-            {"--population", "population size (at least 4; overrides the preset)", false, 4, true},
-            {"--generations", "generations (overrides the preset)", false, 1, true},
+            {"--population", "population size (at least 4; overrides the preset)", false, 4, 10000,
+             true},
+            {"--generations", "generations (overrides the preset)", false, 1, 100000, true},
             {"--transfer-every",
              "a robot trial every this many generations, 1..generations (overrides the "
              "preset)",
-             false, 1, true},
+             false, 1, 100000, true},
             {"--overlap",
              "on: the robot runs each trial while evolution goes on, its measurement learned "
              "at the next transfer (the result still depends on the seed alone); off: "
              "evolution waits for each trial, as in the paper [on with --robot, off with the "
              "built-in robot]",
-             true, 1, true}}},
+             true, 1, 0, true}}},
       {.name = "local-search",
        .title = "stochastic local search",
        .configure = configure_local_search,
@@ -750,7 +751,8 @@ const std::vector<Algorithm>& algorithms() {
        .header = local_search_header,
        .run = run_local_search,
        .budget_variants = true,
-       .options = {{"--trials", "robot trials in all (overrides the budget)", false, 1, true}}},
+       .options = {{"--trials", "robot trials in all (overrides the budget)", false, 1, 100000,
+                    true}}},
       {.name = "policy-gradient",
        .title = "policy gradient (Kohl & Stone)",
        .configure = configure_policy_gradient,
@@ -761,8 +763,9 @@ const std::vector<Algorithm>& algorithms() {
        .header = policy_gradient_header,
        .run = run_policy_gradient,
        .budget_variants = true,
-       .options = {{"--iterations", "iterations (overrides the budget)", false, 1, true},
-                   {"--perturbations", "perturbations per iteration [15]", false, 1, true}}},
+       .options = {{"--iterations", "iterations (overrides the budget)", false, 1, 10000, true},
+                   {"--perturbations", "perturbations per iteration [15]", false, 1, 1000,
+                    true}}},
       {.name = "self-modeling",
        .title = "self-modeling (Bongard)",
        .configure = configure_self_modeling,
@@ -847,9 +850,9 @@ void check_algorithm_options(const AdaptOptions& o, const std::string& algorithm
       throw core::InputError(fmt::format("{} applies to --algorithm {} only, not to {}", flag,
                                          fmt::join(f->owners, ", "), algorithm));
     if (const long long* number = std::get_if<long long>(&value);
-        number && *number < f->option.minimum)
-      throw core::InputError(
-          fmt::format("{} must be at least {} (got {})", flag, f->option.minimum, *number));
+        number && (*number < f->option.minimum || *number > f->option.maximum))
+      throw core::InputError(fmt::format("{} must be at least {} and at most {} (got {})", flag,
+                                         f->option.minimum, f->option.maximum, *number));
   }
 }
 

@@ -44,7 +44,7 @@ ordered_json ite_map_json(const IteMapFile& m) {
 }
 
 IteMapFile read_ite_map(const std::string& path, const platform::Platform& platform) {
-  if (!std::filesystem::exists(path))
+  if (!core::path_exists(path))
     throw core::InputError(fmt::format(
         "the IT&E map '{}' does not exist (make it with: tres ite-map --platform {} --out {})",
         path, platform.name(), path));
@@ -90,11 +90,9 @@ IteMapFile read_ite_map(const std::string& path, const platform::Platform& platf
 }
 
 std::string file_fingerprint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(core::system_error_text("cannot read", path));
   std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (auto it = std::istreambuf_iterator<char>(in); it != std::istreambuf_iterator<char>(); ++it)
-    hash = (hash ^ static_cast<unsigned char>(*it)) * 0x100000001b3ULL;
+  for (const char c : core::read_input_file(path, "IT&E map"))
+    hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
   return fmt::format("{:016x}", hash);
 }
 

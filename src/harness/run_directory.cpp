@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/clock.hpp"
+#include "core/input_file.hpp"
 
 namespace tres::harness {
 namespace fs = std::filesystem;
@@ -88,7 +89,9 @@ void write_atomically(const fs::path& path, const std::string& text) {
 }
 
 bool empty_directory(const fs::path& path) {
-  return fs::is_directory(path) && fs::directory_iterator(path) == fs::directory_iterator();
+  std::error_code error;
+  return fs::is_directory(path, error) &&
+         fs::directory_iterator(path, error) == fs::directory_iterator() && !error;
 }
 
 std::string file_name_part(const std::string& damage) {
@@ -105,7 +108,7 @@ std::string file_name_part(const std::string& damage) {
 fs::path create_run_directory(const std::optional<std::string>& out, const std::string& base_name) {
   if (out) {
     const fs::path dir = *out;
-    if (fs::exists(dir)) {
+    if (core::path_kind(dir, "--out") != core::PathKind::missing) {
       if (!empty_directory(dir))
         throw core::InputError(fmt::format(
             "--out '{}' exists and is not an empty directory: choose a new one, or continue "
@@ -121,10 +124,19 @@ fs::path create_run_directory(const std::optional<std::string>& out, const std::
     return dir;
   }
   const std::string base = "runs/" + base_name;
-  fs::create_directories("runs");
+  std::error_code error;
+  fs::create_directories("runs", error);
+  if (error)
+    throw core::InputError(fmt::format(
+        "cannot create the folder 'runs' for the run ({}): give a run directory with --out",
+        error.message()));
   for (int attempt = 1;; ++attempt) {
     const fs::path dir = attempt == 1 ? base : fmt::format("{}-{}", base, attempt);
-    if (fs::create_directory(dir)) return dir;
+    if (fs::create_directory(dir, error)) return dir;
+    if (error)
+      throw core::InputError(fmt::format("cannot create the run directory '{}' ({}): give one "
+                                         "with --out",
+                                         dir.string(), error.message()));
   }
 }
 

@@ -20,11 +20,35 @@ namespace fs = std::filesystem;
 using core::InputError;
 using nlohmann::json;
 
-std::string read_bytes(const fs::path& path, const std::string& what) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(core::system_error_text("cannot open " + what, path.string()));
-  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-}
+// The values a real number of a description may take: finite, and within what a robot of a
+// few kilograms, simulated for a trial of at most a couple of minutes, sensibly has. The upper
+// bounds on times keep a trial's physics steps (duration / timestep) at most a few million,
+// a few seconds of computing; beyond them a value is a typo, and some would overflow counts.
+struct Range {
+  double low, high;
+  bool low_open, high_open;  // (low, ...: low itself is not allowed; ..., high): nor high
+  const char* unit;
+  bool holds(double v) const {
+    return std::isfinite(v) && (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
+  }
+  std::string text() const {
+    return fmt::format("a number in {}{}, {}{}{}", low_open ? "(" : "[", low, high,
+                       high_open ? ")" : "]", *unit ? fmt::format(" {}", unit) : "");
+  }
+};
+constexpr Range kPeriod{0, 60, true, false, "s"};
+constexpr Range kControlStep{1e-3, 1, false, false, "s"};
+constexpr Range kDriveScale{0, 10, true, false, "rad"};
+constexpr Range kGain{0, 1e6, true, false, ""};
+constexpr Range kSpeed{0, 1e3, true, false, "rad/s"};
+constexpr Range kDuration{0, 120, true, false, "s"};
+constexpr Range kSettleTime{0, 60, false, false, "s"};
+constexpr Range kResetTime{0, 3600, false, false, "s"};
+constexpr Range kNoise{0, 10, false, false, ""};
+constexpr Range kTilt{0, 3.15, true, false, "rad"};
+constexpr Range kTimestep{1e-4, 0.1, false, false, "s"};
+constexpr Range kScale{0, 100, true, false, ""};
+constexpr Range kMassSpread{0, 0.5, false, true, ""};
 
 // Reads fields of one JSON object and refuses values outside what is allowed, naming the field.
 class Reader {
@@ -39,14 +63,10 @@ class Reader {
   T get(const std::string& field) const {
     return fields_.get<T>(field);
   }
-  double positive(const std::string& field) const {
+  // The number `field`, refused unless within `range`.
+  double number(const std::string& field, const Range& range) const {
     const double v = get<double>(field);
-    if (!(v > 0) || !std::isfinite(v)) refuse(field, fmt::format("{}", v), "a number > 0");
-    return v;
-  }
-  double non_negative(const std::string& field) const {
-    const double v = get<double>(field);
-    if (!(v >= 0) || !std::isfinite(v)) refuse(field, fmt::format("{}", v), "a number >= 0");
+    if (!range.holds(v)) refuse(field, fmt::format("{}", v), range.text());
     return v;
   }
   const json& list(const std::string& field) const {
@@ -83,8 +103,8 @@ ControllerSpec read_controller(const Reader& r) {
   ControllerSpec c;
   c.levels = r.get<int>("controller.levels");
   if (c.levels < 2) r.refuse("controller.levels", std::to_string(c.levels), "a whole number >= 2");
-  c.period = r.positive("controller.period");
-  c.control_step = r.positive("controller.control_step");
+  c.period = r.number("controller.period", kPeriod);
+  c.control_step = r.number("controller.control_step", kControlStep);
   const json& oscillators = r.list("controller.oscillators");
   std::set<std::string> names;
   for (std::size_t i = 0; i < oscillators.size(); ++i) {
@@ -99,7 +119,7 @@ ControllerSpec read_controller(const Reader& r) {
                "\"scale\": RADIANS}, ...]: an oscillator that drives nothing has no use");
     for (std::size_t k = 0; k < drives.size(); ++k) {
       const Reader d(drives[k], r.what(), fmt::format("{}drives[{}].", at, k));
-      Drive drive{d.get<std::string>("joint"), d.get<double>("sign"), d.positive("scale")};
+      Drive drive{d.get<std::string>("joint"), d.get<double>("sign"), d.number("scale", kDriveScale)};
       if (drive.sign != 1 && drive.sign != -1)
         d.refuse("sign", fmt::format("{}", drive.sign), "1 or -1");
       osc.drives.push_back(drive);
@@ -121,33 +141,31 @@ ServoSpec read_servo(const Reader& r) {
         "servo.type", type,
         "\"velocity\" (the paper's loop: position_gain, max_speed, max_torque, "
         "velocity_gain, blocked_torque) or \"actuators\" (the model's own position actuators)");
-  s.position_gain = r.positive("servo.position_gain");
-  s.max_speed = r.positive("servo.max_speed");
-  s.max_torque = r.positive("servo.max_torque");
-  s.velocity_gain = r.positive("servo.velocity_gain");
-  s.blocked_torque = r.positive("servo.blocked_torque");
+  s.position_gain = r.number("servo.position_gain", kGain);
+  s.max_speed = r.number("servo.max_speed", kSpeed);
+  s.max_torque = r.number("servo.max_torque", kGain);
+  s.velocity_gain = r.number("servo.velocity_gain", kGain);
+  s.blocked_torque = r.number("servo.blocked_torque", kGain);
   return s;
 }
 
 TrialSpec read_trial(const Reader& r) {
   TrialSpec t;
-  t.duration = r.positive("trial.duration");
-  t.settle_time = r.non_negative("trial.settle_time");
-  t.reset_time = r.non_negative("trial.reset_time");
-  t.sensors.noise_sd = r.non_negative("trial.sensors.noise_sd");
-  t.sensors.relative_noise_sd = r.non_negative("trial.sensors.relative_noise_sd");
-  t.sensors.lost_tilt = r.positive("trial.sensors.lost_tilt");
+  t.duration = r.number("trial.duration", kDuration);
+  t.settle_time = r.number("trial.settle_time", kSettleTime);
+  t.reset_time = r.number("trial.reset_time", kResetTime);
+  t.sensors.noise_sd = r.number("trial.sensors.noise_sd", kNoise);
+  t.sensors.relative_noise_sd = r.number("trial.sensors.relative_noise_sd", kNoise);
+  t.sensors.lost_tilt = r.number("trial.sensors.lost_tilt", kTilt);
   return t;
 }
 
 RealityGap read_gap(const Reader& r) {
   RealityGap g;
-  g.timestep = r.positive("reality_gap.timestep");
-  g.servo_velocity_gain = r.positive("reality_gap.servo_velocity_gain");
-  g.friction_scale = r.positive("reality_gap.friction_scale");
-  g.mass_spread = r.non_negative("reality_gap.mass_spread");
-  if (g.mass_spread >= 0.5)
-    r.refuse("reality_gap.mass_spread", fmt::format("{}", g.mass_spread), "in [0, 0.5)");
+  g.timestep = r.number("reality_gap.timestep", kTimestep);
+  g.servo_velocity_gain = r.number("reality_gap.servo_velocity_gain", kScale);
+  g.friction_scale = r.number("reality_gap.friction_scale", kScale);
+  g.mass_spread = r.number("reality_gap.mass_spread", kMassSpread);
   g.mass_seed = r.get<std::uint64_t>("reality_gap.mass_seed");
   return g;
 }
@@ -167,9 +185,13 @@ void read_axis(const Reader& r, Description& d) {
 // Whole control steps per trial, physics steps per control step.
 void check_timing(const Reader& r, const Description& d, double model_timestep) {
   const double steps = d.trial.duration / d.controller.control_step;
-  if (std::abs(steps - std::round(steps)) > 1e-9)
+  if (steps < 1 || std::abs(steps - std::round(steps)) > 1e-9)
     r.refuse("trial.duration", fmt::format("{}", d.trial.duration),
-             fmt::format("a whole number of control steps of {} s", d.controller.control_step));
+             fmt::format("a whole number of control steps of {} s (at least one)",
+                         d.controller.control_step));
+  if (!kTimestep.holds(model_timestep))
+    throw InputError(fmt::format("{}: the model's <option timestep> is {} s; it must be {}",
+                                 r.what(), model_timestep, kTimestep.text()));
   physics_steps_per_control_step(model_timestep, d.controller.control_step,
                                  r.what() + ": the model's <option timestep>");
   physics_steps_per_control_step(d.reality_gap.timestep, d.controller.control_step,
@@ -193,7 +215,7 @@ std::string fingerprint_of(const std::string& bytes) {
 
 Description read_description(const fs::path& path) {
   const std::string what = fmt::format("robot description '{}'", path.string());
-  const std::string text = read_bytes(path, "robot description");
+  const std::string text = core::read_input_file(path, "robot description");
   const json j = core::parse_json(text, what);
   if (!j.is_object()) throw InputError(what + " is not a JSON object");
   const Reader r(j, what);
@@ -205,7 +227,7 @@ Description read_description(const fs::path& path) {
   d.title = r.get<std::string>("title");
   const std::string model = r.get<std::string>("model");
   d.model = (d.file.parent_path() / model).lexically_normal();
-  if (!fs::is_regular_file(d.model))
+  if (!core::path_exists(d.model))
     r.refuse("model", model,
              fmt::format("the path of an MJCF file, relative to the description ('{}' is no file)",
                          d.model.string()));

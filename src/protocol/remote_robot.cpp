@@ -21,10 +21,9 @@ using Fault = RobotLinkError::Fault;
 // appended with one write and sent only after it, so a line cut short by a crash (or ended
 // afterwards) was never sent: it does not count.
 std::optional<json> last_logged_request(const std::filesystem::path& path, bool& cut) {
-  std::ifstream file(path, std::ios::binary);
   cut = false;
-  if (!file) return std::nullopt;
-  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (!core::path_exists(path)) return std::nullopt;
+  const std::string text = core::read_input_file(path, "the request log", core::kMaxJournalBytes);
   cut = !text.empty() && text.back() != '\n';
   const std::string whole = text.substr(0, text.rfind('\n') + 1);  // "" when no newline
   if (whole.empty()) return std::nullopt;

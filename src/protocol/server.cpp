@@ -432,9 +432,7 @@ core::InputError record_error(const std::filesystem::path& path, std::size_t num
 }
 
 std::string read_text(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw core::InputError(core::system_error_text("cannot read the record file", path));
-  return {(std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>()};
+  return core::read_input_file(path, "the record file", core::kMaxJournalBytes);
 }
 
 // The key and canonical request of one record line; MessageError when it is not one.

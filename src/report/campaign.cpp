@@ -36,15 +36,19 @@ bool is_run_directory(const fs::path& directory) {
 // Run directories directly under root, or one folder deeper (DIR/runs/<run>/).
 std::vector<fs::path> find_run_directories(const fs::path& root) {
   std::vector<fs::path> found;
-  for (const fs::directory_entry& child : fs::directory_iterator(root)) {
-    if (!child.is_directory()) continue;
+  std::error_code ec;  // an entry that cannot be told (a loop of links) is no run directory
+  const fs::directory_iterator children(root, ec);
+  if (ec)
+    throw core::InputError(
+        fmt::format("campaign directory '{}' cannot be listed ({})", root.string(), ec.message()));
+  for (const fs::directory_entry& child : children) {
+    if (!child.is_directory(ec)) continue;
     if (is_run_directory(child.path())) {
       found.push_back(child.path());
       continue;
     }
-    std::error_code ec;
     for (const fs::directory_entry& grandchild : fs::directory_iterator(child.path(), ec))
-      if (grandchild.is_directory() && is_run_directory(grandchild.path()))
+      if (grandchild.is_directory(ec) && is_run_directory(grandchild.path()))
         found.push_back(grandchild.path());
   }
   std::sort(found.begin(), found.end());

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/whole_number_option.hpp"
 #include "harness/adapt.hpp"
 #include "harness/platform_tools.hpp"
 #include "hexapod/mujoco_self_model.hpp"
@@ -188,7 +189,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option(
          "--seed", options->seed,
          "The run seed whose sensor noise to use (as tres adapt --seed: the same readings)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(core::seed_number())
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->add_flag("--table", options->table,

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/thread_cap.hpp"
+#include "core/whole_number_option.hpp"
 #include "harness/adapt.hpp"
 #include "harness/progress.hpp"
 #include "hexapod/damage.hpp"
@@ -101,7 +102,7 @@ void add_self_modeling_command(CLI::App& app) {
       "progress and the result");
   cmd->add_option("--damage", o->damage, "The robot's damage, as for tres eval")->required();
   cmd->add_option("--budget", o->budget, "tests (25 actions, default) or time (11)");
-  cmd->add_option("--seed", o->seed, "Seed of the run [1]")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o->seed, "Seed of the run [1]")->check(core::seed_number());
   cmd->add_option("--actions", o->actions, "Robot actions (overrides the budget)");
   cmd->add_option("--generations", o->generations, "Model generations per action [80]");
   cmd->add_option("--population", o->population, "Candidate models [36]");
@@ -109,7 +110,8 @@ void add_self_modeling_command(CLI::App& app) {
                   "NSGA-II generations in the chosen model [1000]");
   cmd->add_option("--controller-population", o->controller_population,
                   "NSGA-II population in the chosen model [100]");
-  cmd->add_option("--threads", o->threads, "Worker threads (0: all cores; same result)");
+  cmd->add_option("--threads", o->threads, "Worker threads (0: all cores; same result)")
+      ->check(core::whole_number<long long>(0, core::kMaxThreads));
   cmd->add_flag("--noise-free", o->noise_free, "An ideal accelerometer (no noise or offset)");
   cmd->callback([o] { run_command(*o); });
 }

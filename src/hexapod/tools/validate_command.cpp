@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "core/thread_cap.hpp"
+#include "core/whole_number_option.hpp"
 #include "harness/platform_tools.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/ode_robot.hpp"
@@ -164,10 +165,10 @@ void add_validate_command(CLI::App& app) {
         ->check(CLI::Range(2, 100000))
         ->capture_default_str();
     sub->add_option("--seed", o->seed, "Seed of the random controllers")
-        ->check(CLI::NonNegativeNumber)
+        ->check(core::seed_number())
         ->capture_default_str();
     sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(core::whole_number<int>(0, core::kMaxThreads));
     sub->add_option("--armature", o->model.armature, "Self-model servo armature [kg.m^2]")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
