@@ -2,6 +2,7 @@ include(GoogleTest)
 # The fuzzers, shared by the test suite (few inputs) and tres_fuzz (many).
 add_library(tres_fuzzing STATIC fuzz.cpp)
 target_link_libraries(tres_fuzzing PUBLIC ${TRES_LIBRARIES})
+target_compile_definitions(tres_fuzzing PRIVATE TRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # One test binary: every *_test.cpp in this folder.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

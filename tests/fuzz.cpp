@@ -1,5 +1,6 @@
 #include "fuzz.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
@@ -21,9 +22,15 @@
 #include "adaptation/journal.hpp"
 #include "core/error.hpp"
 #include "core/json_input.hpp"
+#include "harness/adapt.hpp"
+#include "harness/adapt_algorithms.hpp"
+#include "harness/ite_map_file.hpp"
+#include "harness/run_format.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
+#include "mjcf_robot/description.hpp"
 #include "protocol/connection.hpp"
 #include "protocol/messages.hpp"
 #include "protocol/server.hpp"
@@ -76,8 +83,10 @@ const std::vector<std::string> kTokens = {"4294967297",
 
 // The JSON library's exception text: a message for a user must name the problem instead.
 bool shows_internals(const std::string& message) {
-  return message.find("json.exception") != std::string::npos ||
-         message.find("basic_filebuf") != std::string::npos;
+  for (const char* internal : {"json.exception", "basic_filebuf", "filesystem error",
+                               "std::", "bad_alloc", "bad_variant_access"})
+    if (message.find(internal) != std::string::npos) return true;
+  return false;
 }
 
 // Runs one input through `read` (which returns true when it accepted the input) and counts
@@ -560,6 +569,190 @@ Counts fuzz_journal(std::size_t inputs, std::uint64_t seed) {
         adaptation::read_action_journal(path, tie);
       else
         adaptation::read_journal(path, tie);
+      return true;
+    });
+  }
+  return counts;
+}
+
+// --- files: every reader of a file a user gives -------------------------------------------------
+
+namespace {
+
+// A folder of one input file, which is sometimes not a regular file at all: a link to
+// /dev/zero, a FIFO, a directory or a loop of links, as a hostile user would give.
+class HostileFolder {
+ public:
+  explicit HostileFolder(const std::string& name)
+      : dir_(fs::temp_directory_path() / fmt::format("tres-fuzz-{}-{}", ::getpid(), name)) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  ~HostileFolder() {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+  const fs::path& dir() const { return dir_; }
+  // `name` in the folder: `text` as a regular file, or (1 time in 16) something hostile.
+  fs::path write(Mutator& m, const std::string& name, const std::string& text) {
+    const fs::path path = dir_ / name;
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+    switch (m.below(16)) {
+      case 0:
+        fs::create_symlink("/dev/zero", path);
+        break;
+      case 1:
+        ::mkfifo(path.c_str(), 0600);
+        break;
+      case 2:
+        fs::create_directory(path);
+        break;
+      case 3:
+        fs::create_symlink(path, path);  // a loop of links
+        break;
+      default:
+        std::ofstream(path, std::ios::binary) << text;
+    }
+    return path;
+  }
+
+ private:
+  fs::path dir_;
+};
+
+std::string file_input(Mutator& m, const std::string& valid) {
+  const std::uint64_t kind = m.below(8);
+  return kind == 0 ? m.random_bytes(512) : kind <= 3 ? m.mutate(valid) : m.mutate_values(valid);
+}
+
+std::string text_of(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+Counts fuzz_description(std::size_t inputs, std::uint64_t seed) {
+  Mutator m(seed);
+  const fs::path shipped = fs::path(TRES_SOURCE_DIR) / "robots" / "quadruped";
+  const std::string valid = text_of(shipped / "quadruped.json");
+  HostileFolder folder("description");
+  fs::copy_file(shipped / "quadruped.xml", folder.dir() / "quadruped.xml");
+  fs::create_symlink("/dev/zero", folder.dir() / "zero.xml");
+  ::mkfifo((folder.dir() / "fifo.xml").c_str(), 0600);
+  fs::create_symlink(folder.dir() / "loop.xml", folder.dir() / "loop.xml");
+  const std::vector<std::string> hostile_models = {"zero.xml", "fifo.xml", "loop.xml", "."};
+  Counts counts;
+  for (std::size_t i = 0; i < inputs; ++i) {
+    std::string input = file_input(m, valid);
+    if (m.below(16) == 0) {  // the model itself hostile
+      json j = json::parse(valid);
+      j["model"] = hostile_models[m.below(hostile_models.size())];
+      input = j.dump(1);
+    }
+    judge(counts, input, [&] {
+      mjcf_robot::read_description(folder.write(m, "robot.json", input));
+      return true;
+    });
+  }
+  return counts;
+}
+
+Counts fuzz_run_configuration(std::size_t inputs, std::uint64_t seed) {
+  Mutator m(seed);
+  std::vector<std::string> seeds;
+  for (const char* algorithm : {"t-resilience", "local-search", "policy-gradient", "reference"}) {
+    harness::AdaptOptions o;
+    o.damage = "C";
+    o.algorithm = algorithm;
+    seeds.push_back(harness::config_json(harness::new_run_config(o)).dump(2));
+  }
+  HostileFolder folder("config");
+  Counts counts;
+  for (std::size_t i = 0; i < inputs; ++i) {
+    const std::string input = file_input(m, seeds[m.below(seeds.size())]);
+    judge(counts, input, [&] {
+      const std::string path = folder.write(m, "config.json", input).string();
+      harness::config_from_json(core::read_json_file(path, "run configuration"), path);
+      return true;
+    });
+  }
+  return counts;
+}
+
+Counts fuzz_run_result(std::size_t inputs, std::uint64_t seed) {
+  Mutator m(seed);
+  harness::RunResult r;
+  r.algorithm = "local-search";
+  r.damage = "C";
+  r.seed = 3;
+  r.budget = "tests";
+  r.trials = r.planned_trials = 25;
+  r.robot_time_s = 325;
+  r.controller = hexapod::hexapod_platform().reference_controller();
+  r.best_trial = 7;
+  r.measured_displacement = 0.8;
+  r.true_displacement = 0.75;
+  r.reference_true_displacement = 0.2;
+  r.best_so_far = std::vector<harness::BestSoFar>{{1, 0.1, 0.12}, {7, 0.8, 0.75}};
+  r.tres_version = "fuzz";
+  r.finished = "2025-01-31T12:00:00Z";
+  const std::string valid = harness::result_json(r).dump(2);
+  HostileFolder folder("result");
+  Counts counts;
+  for (std::size_t i = 0; i < inputs; ++i) {
+    const std::string input = file_input(m, valid);
+    judge(counts, input, [&] {
+      folder.write(m, harness::kResultFile, input);
+      harness::read_result(folder.dir());
+      return true;
+    });
+  }
+  return counts;
+}
+
+Counts fuzz_ite_map(std::size_t inputs, std::uint64_t seed) {
+  Mutator m(seed);
+  const platform::Platform& hexapod = hexapod::hexapod_platform();
+  harness::IteMapFile map;
+  map.platform = hexapod.name();
+  map.self_model = hexapod.self_model_settings();
+  map.seed = 1;
+  map.cells = 2;
+  map.tres_version = "fuzz";
+  map.finished = "2025-01-31T12:00:00Z";
+  const std::vector<double> duty(hexapod.contact_feet().value_or(0), 0.5);
+  map.entries = {{hexapod.reference_controller(), 0.3, duty},
+                 {adaptation::Parameters(hexapod.parameter_count(), 0.5), 0.1, duty}};
+  const std::string valid = harness::ite_map_json(map).dump(1);
+  HostileFolder folder("map");
+  Counts counts;
+  for (std::size_t i = 0; i < inputs; ++i) {
+    const std::string input = file_input(m, valid);
+    judge(counts, input, [&] {
+      const std::string path = folder.write(m, "map.json", input).string();
+      harness::read_ite_map(path, hexapod);
+      harness::file_fingerprint(path);
+      return true;
+    });
+  }
+  return counts;
+}
+
+Counts fuzz_controllers_file(std::size_t inputs, std::uint64_t seed) {
+  Mutator m(seed);
+  const platform::Platform& hexapod = hexapod::hexapod_platform();
+  const json valid = {
+      {"controllers",
+       {{{"controller", hexapod.reference_controller()}, {"learned_on", "G"}},
+        {{"controller", adaptation::Parameters(hexapod.parameter_count(), 0.25)}}}}};
+  HostileFolder folder("controllers");
+  Counts counts;
+  for (std::size_t i = 0; i < inputs; ++i) {
+    const std::string input = file_input(m, valid.dump(1));
+    judge(counts, input, [&] {
+      harness::read_controllers_file(hexapod, folder.write(m, "controllers.json", input).string());
       return true;
     });
   }

@@ -1,10 +1,10 @@
 #pragma once
 // Fuzzing of every reader of outside input: the protocol's message parser, a real Server on
 // loopback, the damage parser (text and JSON file), the controller parser (text and JSON
-// file) and the journal reader. Inputs are random bytes and structured mutations of valid
-// inputs, drawn from a fixed seed so a failure is reproducible. Each input must get an
-// answer or an error message naming the problem; never a signal, a hang, an exception of
-// another kind, or a message quoting the JSON library's internals.
+// file), the journal reader and the readers of the files a user gives (fuzz_description...). Inputs
+// are random bytes and structured mutations of valid inputs, drawn from a fixed seed so a failure
+// is reproducible. Each input must get an answer or an error message naming the problem; never a
+// signal, a hang, an exception of another kind, or a message quoting the JSON library's internals.
 // Used by tests/fuzz_test.cpp (a few thousand inputs each) and tests/fuzz_main.cpp (tres_fuzz).
 #include <cstddef>
 #include <cstdint>
@@ -32,6 +32,14 @@ Counts fuzz_server(std::size_t inputs, std::uint64_t seed);
 Counts fuzz_damage(std::size_t inputs, std::uint64_t seed);
 Counts fuzz_controller(std::size_t inputs, std::uint64_t seed);
 Counts fuzz_journal(std::size_t inputs, std::uint64_t seed);
+// Files a user gives, mutated, and 1 time in 16 not a regular file (a link to /dev/zero, a
+// FIFO, a directory, a loop of links): a robot description (and its model), a run's
+// config.json and result.json, an IT&E map, a predefined-controllers file.
+Counts fuzz_description(std::size_t inputs, std::uint64_t seed);
+Counts fuzz_run_configuration(std::size_t inputs, std::uint64_t seed);
+Counts fuzz_run_result(std::size_t inputs, std::uint64_t seed);
+Counts fuzz_ite_map(std::size_t inputs, std::uint64_t seed);
+Counts fuzz_controllers_file(std::size_t inputs, std::uint64_t seed);
 
 // Random bytes and mutations, exposed for the tests of the fuzzer itself.
 class Mutator {

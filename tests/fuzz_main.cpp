@@ -1,9 +1,12 @@
 // tres_fuzz: many more fuzz inputs than the test suite runs, each target in a child process so
 // that a crash (a signal) or a hang is counted, not fatal. Prints one line per target:
 //   build/tres_fuzz [--protocol N] [--server N] [--damage N] [--controller N] [--journal N]
+//                   [--description N] [--config N] [--result N] [--map N] [--controllers N]
 //                   [--seed S]
 // Defaults: 100000 protocol lines to the parser and 100000 to a real server on loopback,
-// 10000 each of damage, controller and journal inputs. Exit status 1 when anything was bad.
+// 10000 each of damage, controller and journal inputs, and 10000 mutated files to each reader
+// of a file a user gives (a robot description, config.json, result.json, an IT&E map, a
+// predefined-controllers file). Exit status 1 when anything was bad.
 #include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -113,7 +116,12 @@ int main(int argc, char** argv) {
                                  {"server", 100000, tres::fuzz::fuzz_server},
                                  {"damage", 10000, tres::fuzz::fuzz_damage},
                                  {"controller", 10000, tres::fuzz::fuzz_controller},
-                                 {"journal", 10000, tres::fuzz::fuzz_journal}};
+                                 {"journal", 10000, tres::fuzz::fuzz_journal},
+                                 {"description", 10000, tres::fuzz::fuzz_description},
+                                 {"config", 10000, tres::fuzz::fuzz_run_configuration},
+                                 {"result", 10000, tres::fuzz::fuzz_run_result},
+                                 {"map", 10000, tres::fuzz::fuzz_ite_map},
+                                 {"controllers", 10000, tres::fuzz::fuzz_controllers_file}};
   std::uint64_t seed = 17;
   for (int i = 1; i < argc; ++i) {
     const std::string option = argv[i];

@@ -39,6 +39,26 @@ TEST(Fuzz, JournalReader) {
   expect_clean(fuzz_journal(1000, 5), 1000);
 }
 
+TEST(Fuzz, RobotDescriptionFiles) {
+  expect_clean(fuzz_description(300, 6), 300);
+}
+
+TEST(Fuzz, RunConfigurationFiles) {
+  expect_clean(fuzz_run_configuration(1000, 7), 1000);
+}
+
+TEST(Fuzz, RunResultFiles) {
+  expect_clean(fuzz_run_result(1000, 8), 1000);
+}
+
+TEST(Fuzz, IteMapFiles) {
+  expect_clean(fuzz_ite_map(1000, 9), 1000);
+}
+
+TEST(Fuzz, PredefinedControllersFiles) {
+  expect_clean(fuzz_controllers_file(1000, 10), 1000);
+}
+
 TEST(Fuzz, MutationsAreReproducibleFromTheSeed) {
   Mutator a(7), b(7), c(8);
   const std::string valid = R"({"type":"trial","trial_id":1,"parameters":[0.5]})";

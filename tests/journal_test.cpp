@@ -344,7 +344,6 @@ TEST_F(JournalTest, ACorruptActionLineIsRefusedWithItsNumber) {
   }
 }
 
-
 // --- the checksums (JournalChain) -------------------------------------------------------------
 
 // The journal's lines, each as written.
@@ -422,14 +421,14 @@ TEST_F(JournalChainTest, ReorderedOrRemovedLinesAreRefusedEvenRenumbered) {
   };
   expect_refused(joined({lines[0], renumbered(lines[2], 2), renumbered(lines[1], 3)}),
                  "line 2: its checksum does not match");
-  expect_refused(joined({lines[0], renumbered(lines[2], 2)}), "line 2: its checksum does not match");
+  expect_refused(joined({lines[0], renumbered(lines[2], 2)}),
+                 "line 2: its checksum does not match");
   expect_refused(joined({lines[0], lines[2]}), "line 2: 'trial_id' is 3, expected 2");
 }
 
 TEST_F(JournalChainTest, AnotherConfigurationIsRefused) {
   const std::string text = joined(recorded());
-  expect_refused(text, "line 1: it was recorded for another configuration",
-                 R"({"seed":2})");
+  expect_refused(text, "line 1: it was recorded for another configuration", R"({"seed":2})");
 }
 
 TEST_F(JournalChainTest, AJournalWithoutChecksumsIsRefusedWithHowToFinishIt) {

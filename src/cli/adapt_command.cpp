@@ -92,7 +92,9 @@ void add_adapt_command(CLI::App& app) {
                                       "it again with --resume)");
   auto* robot_timeout = cmd->add_option(
       "--robot-timeout", a->robot_timeout,
-      "Seconds to wait for a remote robot's answer to a trial before reconnecting [600]");
+      fmt::format("Seconds to wait for a remote robot's answer to a trial before reconnecting, "
+                  "at most {} [600]",
+                  kMaxRobotTimeout));
   cmd->add_flag("--render", a->render,
                 "Afterwards, draw the chosen gait next to the reference gait on the damaged robot: "
                 "render.mp4 and render.png in the run directory");

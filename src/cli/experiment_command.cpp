@@ -21,8 +21,10 @@ void add_experiment_command(CLI::App& app) {
       "60, 1000, 2e4, 1e5 evaluations; stopped runs continue");
   auto o = std::make_shared<AppendixEOptions>();
   auto threads = std::make_shared<long long>(0);
-  e->add_option("--runs", o->runs, "Runs per algorithm [40]");
-  e->add_option("--evaluations", o->evaluations, "Evaluations per run [100000]");
+  e->add_option("--runs", o->runs, "Runs per algorithm [40]")
+      ->check(core::whole_number<long long>(1, kMaxAppendixERuns));
+  e->add_option("--evaluations", o->evaluations, "Evaluations per run [100000]")
+      ->check(core::whole_number<long long>(1, kMaxAppendixEEvaluations));
   e->add_option("--seed", o->seed, "Seed of the experiment [1]")->check(core::seed_number());
   e->add_option("--out", o->out, "Directory (runs/ holds one file per finished run)")->required();
   e->add_option("--threads", *threads, "Worker threads (0: all cores; same result)")

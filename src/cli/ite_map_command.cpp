@@ -27,12 +27,15 @@ void add_ite_map_command(CLI::App& app) {
   a->options.platform = platforms::kDefaultPlatform;
   add_platform_option(*cmd, a->options.platform);
   cmd->add_option("--evaluations", a->options.evaluations, "Self-model evaluations in all")
-      ->required();
+      ->required()
+      ->check(core::whole_number<std::size_t>(1, experiments::kMaxMapEvaluations));
   cmd->add_option("--initial", a->options.initial,
-                  "Random controllers first (0: a tenth of the evaluations) [0]");
+                  "Random controllers first (0: a tenth of the evaluations) [0]")
+      ->check(core::whole_number<std::size_t>(0, experiments::kMaxMapEvaluations));
   cmd->add_option("--batch", a->options.batch,
                   "Controllers bred and evaluated together [200]; the map does not depend on "
-                  "--threads, it does on this");
+                  "--threads, it does on this")
+      ->check(core::whole_number<std::size_t>(1, experiments::kMaxMapBatch));
   cmd->add_option("--seed", a->options.seed, "Seed [1]")->check(core::seed_number());
   cmd->add_option("--out", a->out, "The file to write (JSON), e.g. data/ite-map-hexapod.json")
       ->required();

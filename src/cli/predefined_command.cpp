@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/algorithm_option.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/thread_cap.hpp"
@@ -32,16 +33,20 @@ void add_predefined_command(CLI::App& app) {
   };
   auto a = std::make_shared<Arguments>();
   learn->add_option("--out", a->out, "The file to write (JSON)")->required();
-  learn->add_option("--count", a->options.count, "Controllers to learn (one run each) [10]");
+  learn->add_option("--count", a->options.count, "Controllers to learn (one run each) [10]")
+      ->check(core::whole_number<long long>(1, experiments::kMaxPredefinedCount));
   learn->add_option("--seed", a->options.seed, "Seed: run i uses derive_seed(seed, i) [1]")
       ->check(core::seed_number());
   learn->add_option(
       "--preset", a->options.preset,
       fmt::format("T-Resilience preset of each learning run: {} [paper]", kPresetNames));
-  auto* population = learn->add_option("--population", a->population, "Override the preset");
-  auto* generations = learn->add_option("--generations", a->generations, "Override the preset");
+  auto* population = learn->add_option("--population", a->population, "Override the preset")
+                         ->check(algorithm_option_range("--population"));
+  auto* generations = learn->add_option("--generations", a->generations, "Override the preset")
+                          ->check(algorithm_option_range("--generations"));
   auto* transfer_every =
-      learn->add_option("--transfer-every", a->transfer_every, "Override the preset");
+      learn->add_option("--transfer-every", a->transfer_every, "Override the preset")
+          ->check(algorithm_option_range("--transfer-every"));
   learn->add_option("--threads", a->threads, "Worker threads (0: all cores; same result)")
       ->check(core::whole_number<long long>(0, core::kMaxThreads));
   learn->callback([=] {

@@ -83,7 +83,8 @@ inline OpenedInput open_input_file(const std::filesystem::path& path, const std:
   const std::string name = fmt::format("{} '{}'", what, path.string());
   // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused just below).
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) throw InputError(fmt::format("cannot open {}: {}", name, detail::open_problem(errno)));
+  if (fd < 0)
+    throw InputError(fmt::format("cannot open {}: {}", name, detail::open_problem(errno)));
   OpenedInput opened{input_file_detail::Descriptor(fd), 0};
   struct stat status {};
   if (::fstat(fd, &status) != 0)
@@ -95,8 +96,8 @@ inline OpenedInput open_input_file(const std::filesystem::path& path, const std:
                                  name, detail::kind_of(status.st_mode)));
   opened.size = static_cast<std::size_t>(status.st_size);
   if (opened.size > max_bytes)
-    throw InputError(fmt::format("{} is {} bytes; at most {} are read: give a smaller file",
-                                 name, opened.size, max_bytes));
+    throw InputError(fmt::format("{} is {} bytes; at most {} are read: give a smaller file", name,
+                                 opened.size, max_bytes));
   return opened;
 }
 
@@ -137,8 +138,8 @@ inline PathKind path_kind(const std::filesystem::path& path, const std::string& 
   struct stat status {};
   if (::stat(path.c_str(), &status) != 0) {
     if (errno == ENOENT) return PathKind::missing;
-    throw InputError(fmt::format("{} '{}': {}", what, path.string(),
-                                 input_file_detail::open_problem(errno)));
+    throw InputError(
+        fmt::format("{} '{}': {}", what, path.string(), input_file_detail::open_problem(errno)));
   }
   if (S_ISDIR(status.st_mode)) return PathKind::directory;
   if (S_ISREG(status.st_mode)) return PathKind::regular_file;

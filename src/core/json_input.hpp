@@ -35,7 +35,7 @@ class JsonError : public InputError {
 };
 
 struct JsonLimits {
-  std::size_t max_depth = 64;         // arrays and objects inside one another
+  std::size_t max_depth = 64;  // arrays and objects inside one another
   std::size_t max_bytes = kMaxInputFileBytes;
 };
 

@@ -20,9 +20,9 @@ class ThreadCap {
  public:
   explicit ThreadCap(long long threads) {
     if (threads < 0 || threads > kMaxThreads)
-      throw InputError(fmt::format(
-          "--threads must be 0 (all cores) or a number of threads up to {} (got {})", kMaxThreads,
-          threads));
+      throw InputError(
+          fmt::format("--threads must be 0 (all cores) or a number of threads up to {} (got {})",
+                      kMaxThreads, threads));
     if (threads > 0)
       control_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                        static_cast<std::size_t>(threads));

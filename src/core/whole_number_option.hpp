@@ -21,8 +21,8 @@ CLI::Validator whole_number(T minimum, T maximum) {
       [=](std::string& text) -> std::string {
         const std::optional<T> value = parse_integer<T>(text);
         if (value && *value >= minimum && *value <= maximum) return {};
-        return fmt::format("'{}' is not allowed: give a whole number from {} to {}", text,
-                           minimum, maximum);
+        return fmt::format("'{}' is not allowed: give a whole number from {} to {}", text, minimum,
+                           maximum);
       },
       fmt::format("{}..{}", minimum, maximum));
 }

@@ -15,6 +15,7 @@
 #include "baselines/local_search.hpp"
 #include "baselines/policy_gradient.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/parse.hpp"
 #include "core/rng.hpp"
 #include "harness/run_directory.hpp"
@@ -124,7 +125,7 @@ ordered_json run_task(const Task& task, const AppendixEOptions& o,
 
 // A finished run's file, when it is for these settings.
 std::optional<nlohmann::json> finished(const Task& task, const AppendixEOptions& o) {
-  if (!fs::exists(task.file)) return std::nullopt;
+  if (!core::path_exists(task.file)) return std::nullopt;
   const nlohmann::json j = core::read_json_file(task.file.string(), "appendix E run");
   if (j.value("seed", std::uint64_t{0}) != task.seed ||
       j.value("evaluations", 0LL) != o.evaluations)

@@ -17,6 +17,11 @@
 
 namespace tres::experiments {
 
+// The most runs per algorithm and evaluations per run: 10^7 evaluations is 100 times the
+// paper's, about three hours of one core per run.
+inline constexpr long long kMaxAppendixERuns = 1000;
+inline constexpr long long kMaxAppendixEEvaluations = 10'000'000;
+
 struct AppendixEOptions {
   std::string platform = platforms::kDefaultPlatform;  // whose self-model stands in for the robot
   long long runs = 40;                                 // per algorithm

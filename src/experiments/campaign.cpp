@@ -12,6 +12,7 @@
 #include <tbb/parallel_for_each.h>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/parse.hpp"
 #include "core/rng.hpp"
 #include "harness/adapt.hpp"
@@ -240,7 +241,7 @@ void prepare_directory(const fs::path& dir, const ordered_json& plan, const Clus
   std::string refusal;
   if (cluster.is_root()) {
     std::error_code error;
-    if (!fs::exists(file) && fs::exists(dir) && !harness::empty_directory(dir)) {
+    if (!core::path_exists(file) && core::path_exists(dir) && !harness::empty_directory(dir)) {
       refusal = fmt::format(
           "--out '{}' is not empty and holds no campaign ({} is missing): give a new or empty "
           "directory, or the directory of the campaign to continue",
@@ -250,7 +251,7 @@ void prepare_directory(const fs::path& dir, const ordered_json& plan, const Clus
       if (!error) fs::create_directories(dir / "logs", error);
       if (error)
         refusal = fmt::format("--out '{}': cannot create it ({})", dir.string(), error.message());
-      else if (!fs::exists(file))
+      else if (!core::path_exists(file))
         write_atomically(file, plan.dump(2) + "\n");
     }
   }
@@ -271,7 +272,7 @@ void prepare_directory(const fs::path& dir, const ordered_json& plan, const Clus
 harness::AdaptOptions adapt_options(const CampaignOptions& o, const CampaignRun& run,
                                     const fs::path& dir) {
   harness::AdaptOptions a;
-  if (fs::exists(dir / harness::kConfigFile)) {
+  if (core::path_exists(dir / harness::kConfigFile)) {
     a.resume = dir.string();
     return a;
   }
@@ -370,7 +371,7 @@ CampaignOutcome run_campaign(const CampaignOptions& o, const Cluster& cluster,
   // Runs side by side: each is parallel inside too, and oneTBB shares the cores among them.
   tbb::parallel_for_each(mine.begin(), mine.end(), [&](const CampaignRun* run) {
     const fs::path run_dir = dir / "runs" / run->name;
-    if (fs::exists(run_dir / harness::kResultFile)) {
+    if (core::path_exists(run_dir / harness::kResultFile)) {
       count(&CampaignOutcome::skipped);
       shown.report(*run, "already finished", std::nullopt);
       return;

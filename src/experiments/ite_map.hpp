@@ -10,11 +10,16 @@
 
 namespace tres::experiments {
 
+// The most self-model evaluations of a map (at about a millisecond each, a day of computing)
+// and the largest batch (bred and held in memory together).
+inline constexpr std::size_t kMaxMapEvaluations = 100'000'000;
+inline constexpr std::size_t kMaxMapBatch = 100'000;
+
 struct IteMapOptions {
   std::string platform;
-  std::size_t evaluations = 0;
-  std::size_t initial = 0;  // 0: a tenth of the evaluations (at least one batch)
-  std::size_t batch = 200;  // bred together, evaluated in parallel
+  std::size_t evaluations = 0;  // at most kMaxMapEvaluations
+  std::size_t initial = 0;      // 0: a tenth of the evaluations (at least one batch)
+  std::size_t batch = 200;      // bred together, evaluated in parallel
   std::uint64_t seed = 1;
 };
 

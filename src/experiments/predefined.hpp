@@ -16,6 +16,9 @@ namespace tres::experiments {
 
 inline constexpr const char* kPredefinedLearnedOn = "lose:1+lose:4";  // the two middle legs
 
+// The most controllers `tres predefined learn --count` learns: each is a T-Resilience run.
+inline constexpr long long kMaxPredefinedCount = 1000;
+
 struct PredefinedLearnOptions {
   std::string preset = "paper";  // tres adapt's T-Resilience presets
   std::optional<long long> population, generations, transfer_every;

@@ -131,9 +131,10 @@ AdaptConfig new_run_config(const AdaptOptions& o) {
   check_budget(config.budget);
   if (o.reset_time) {
     if (!std::isfinite(*o.reset_time) || *o.reset_time < 0 || *o.reset_time > kMaxResetTime)
-      throw core::InputError(fmt::format("--reset-time must be a number of seconds from 0 to {} "
-                                         "(got {})",
-                                         kMaxResetTime, *o.reset_time));
+      throw core::InputError(
+          fmt::format("--reset-time must be a number of seconds from 0 to {} "
+                      "(got {})",
+                      kMaxResetTime, *o.reset_time));
     config.robot.reset_time = *o.reset_time;
   }
   if (o.robot) {
@@ -275,8 +276,14 @@ AdaptConfig read_run_directory(const fs::path& dir) {
     throw core::InputError(
         fmt::format("--resume '{}': this run is finished ({} exists); start a new run instead",
                     dir.string(), kResultFile));
-  return config_from_json(core::read_json_file(config.string(), "run configuration"),
-                          config.string());
+  AdaptConfig read =
+      config_from_json(core::read_json_file(config.string(), "run configuration"), config.string());
+  if (const std::size_t trials = planned_trials(read); trials > kMaxTrials)
+    throw core::InputError(
+        fmt::format("--resume '{}': its {} plans {} robot trials; at most {} "
+                    "are allowed",
+                    dir.string(), kConfigFile, trials, kMaxTrials));
+  return read;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -551,9 +558,10 @@ void render_result(const AdaptOutcome& outcome, const AdaptConfig& config, std::
 
 AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
   const core::ThreadCap threads_cap(o.threads);  // before anything is written
-  if (o.robot_timeout && !(*o.robot_timeout > 0))
+  if (o.robot_timeout && !(*o.robot_timeout > 0 && *o.robot_timeout <= kMaxRobotTimeout))
     throw core::InputError(
-        fmt::format("--robot-timeout must be a number of seconds > 0 (got {})", *o.robot_timeout));
+        fmt::format("--robot-timeout must be a number of seconds > 0 and at most {} (got {})",
+                    kMaxRobotTimeout, *o.robot_timeout));
   AdaptConfig config;
   fs::path dir;
   std::string journal_tie;  // config.json's content, canonicalized: its JSON, compact, sorted

@@ -40,8 +40,9 @@ inline constexpr const char* kPresetNames = "paper | quick";
 // The most robot trials a run may plan: at about a second of robot time and 0.1 s of
 // computing each, more than a day of robot time; the journal stays under 1 GiB.
 inline constexpr std::size_t kMaxTrials = 100000;
-// The longest --reset-time: an hour between trials.
+// The longest --reset-time: an hour between trials; the longest --robot-timeout: a day.
 inline constexpr double kMaxResetTime = 3600;
+inline constexpr double kMaxRobotTimeout = 86400;
 
 // The one place presets are defined: "paper" is the paper's set-up (resilience::Params{}),
 // "quick" a run of about a minute on two cores with the same trial budget (25 + 1).

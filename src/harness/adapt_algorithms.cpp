@@ -12,6 +12,7 @@
 #include "baselines/trials.hpp"
 #include "core/error.hpp"
 #include "core/field_reader.hpp"
+#include "core/input_file.hpp"
 #include "core/parse.hpp"
 #include "harness/ite_adapter.hpp"
 #include "harness/predefined_controllers.hpp"
@@ -664,7 +665,7 @@ AlgorithmOutcome run_self_modeling(RunContext& run) {
 }  // namespace
 
 json read_predefined_file(const std::string& path) {
-  if (!fs::exists(path))
+  if (!core::path_exists(path))
     throw core::InputError(fmt::format(
         "--controllers '{}': there is no such file (make it with: tres predefined learn --out {})",
         path, path));
@@ -764,8 +765,7 @@ const std::vector<Algorithm>& algorithms() {
        .run = run_policy_gradient,
        .budget_variants = true,
        .options = {{"--iterations", "iterations (overrides the budget)", false, 1, 10000, true},
-                   {"--perturbations", "perturbations per iteration [15]", false, 1, 1000,
-                    true}}},
+                   {"--perturbations", "perturbations per iteration [15]", false, 1, 1000, true}}},
       {.name = "self-modeling",
        .title = "self-modeling (Bongard)",
        .configure = configure_self_modeling,

@@ -134,9 +134,10 @@ fs::path create_run_directory(const std::optional<std::string>& out, const std::
     const fs::path dir = attempt == 1 ? base : fmt::format("{}-{}", base, attempt);
     if (fs::create_directory(dir, error)) return dir;
     if (error)
-      throw core::InputError(fmt::format("cannot create the run directory '{}' ({}): give one "
-                                         "with --out",
-                                         dir.string(), error.message()));
+      throw core::InputError(
+          fmt::format("cannot create the run directory '{}' ({}): give one "
+                      "with --out",
+                      dir.string(), error.message()));
   }
 }
 

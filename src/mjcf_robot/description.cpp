@@ -29,7 +29,8 @@ struct Range {
   bool low_open, high_open;  // (low, ...: low itself is not allowed; ..., high): nor high
   const char* unit;
   bool holds(double v) const {
-    return std::isfinite(v) && (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
+    return std::isfinite(v) && (low_open ? v > low : v >= low) &&
+           (high_open ? v < high : v <= high);
   }
   std::string text() const {
     return fmt::format("a number in {}{}, {}{}{}", low_open ? "(" : "[", low, high,
@@ -119,7 +120,8 @@ ControllerSpec read_controller(const Reader& r) {
                "\"scale\": RADIANS}, ...]: an oscillator that drives nothing has no use");
     for (std::size_t k = 0; k < drives.size(); ++k) {
       const Reader d(drives[k], r.what(), fmt::format("{}drives[{}].", at, k));
-      Drive drive{d.get<std::string>("joint"), d.get<double>("sign"), d.number("scale", kDriveScale)};
+      Drive drive{d.get<std::string>("joint"), d.get<double>("sign"),
+                  d.number("scale", kDriveScale)};
       if (drive.sign != 1 && drive.sign != -1)
         d.refuse("sign", fmt::format("{}", drive.sign), "1 or -1");
       osc.drives.push_back(drive);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "mjcf_robot/file_platform.hpp"
 #include "robots_directory.hpp"
@@ -88,7 +89,7 @@ Choice choose(const std::string& name_or_path) {
 
 Choice reopen(const std::string& name, const std::optional<DescriptionFile>& file) {
   if (!file) return {unowned(find(name)), std::nullopt};
-  if (!fs::is_regular_file(file->path))
+  if (!core::path_exists(file->path))
     throw core::InputError(fmt::format(
         "the run's robot description '{}' is gone; put it back to resume the run", file->path));
   Choice choice = from_file(file->path);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/parse.hpp"
 #include "harness/adapt_algorithms.hpp"
 #include "harness/run_format.hpp"
@@ -114,13 +115,15 @@ RunRecord read_run(const fs::path& directory) {
   }
   platforms::Choice platform = platforms::choose(platforms::kDefaultPlatform);
   std::string damage_given;
-  if (fs::exists(directory / kConfigFile)) {
+  if (core::path_exists(directory / kConfigFile)) {
     const harness::RunLabels labels = harness::read_labels(directory);
     // The description file the run used while it is there; otherwise (results read in another
     // checkout) the platform by name, as a shipped description is found again under robots/.
-    platform = platforms::choose(labels.platform_file && fs::is_regular_file(*labels.platform_file)
-                                     ? *labels.platform_file
-                                     : labels.platform);
+    std::error_code ec;
+    platform =
+        platforms::choose(labels.platform_file && fs::is_regular_file(*labels.platform_file, ec)
+                              ? *labels.platform_file
+                              : labels.platform);
     damage_given = labels.damage_given;
     run.preset = labels.preset;
     if (labels.params) {
@@ -133,8 +136,8 @@ RunRecord read_run(const fs::path& directory) {
   run.group = case_group(*platform, damage_given, run.damage);
   if (run.preset.empty() && result.settings.contains("preset"))
     run.preset = result.settings.at("preset").get<std::string>();
-  if (fs::exists(directory / kParetoFile)) run.pareto = pareto_of(directory);
-  if (fs::exists(directory / kGroundTruthFile))
+  if (core::path_exists(directory / kParetoFile)) run.pareto = pareto_of(directory);
+  if (core::path_exists(directory / kGroundTruthFile))
     run.ground_truth = ground_truth_of(harness::read_ground_truth(directory));
   return run;
 }
@@ -167,7 +170,7 @@ void read_root(const fs::path& root, Campaign& campaign) {
   const std::size_t before =
       campaign.runs.size() + campaign.unfinished.size() + campaign.unreadable.size();
   for (const fs::path& directory : find_run_directories(root)) {
-    if (!fs::exists(directory / kResultFile)) {
+    if (!core::path_exists(directory / kResultFile)) {
       campaign.unfinished.push_back({directory, "unfinished (no result.json)"});
       continue;
     }
