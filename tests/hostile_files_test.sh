@@ -36,12 +36,12 @@ snapshot() { (cd "$1" && find . -type f -print0 | sort -z | xargs -0 sha256sum);
 
 mkfifo "$work/fifo.json"
 ln -s /dev/zero "$work/zero.json"
-ln -s "$work/loop-b" "$work/loop-a"
-ln -s "$work/loop-a" "$work/loop-b"
+ln -s "$work/loop-b.json" "$work/loop-a.json"
+ln -s "$work/loop-a.json" "$work/loop-b.json"
 mkdir "$work/dir.json"
 
 # --- every input file: a device, a FIFO, a directory, a loop of links -------------------------
-for file in zero.json fifo.json dir.json loop-a; do
+for file in zero.json fifo.json dir.json loop-a.json; do
   path="$work/$file"
   refused "controller file '$path'" eval --controller "$path"
   refused "'$path'" eval --platform "$path"
@@ -52,7 +52,7 @@ done
 refused "is a character device" eval --controller "$work/zero.json"
 refused "is a FIFO" eval --controller "$work/fifo.json"
 refused "is a directory" eval --platform "$work/dir.json"
-refused "a loop of symbolic links" eval --controller "$work/loop-a"
+refused "a loop of symbolic links" eval --controller "$work/loop-a.json"
 for kind in zero fifo dir; do
   refused "damage file '$work/$kind.json'" eval --damage "$work/$kind.json"
 done
@@ -130,9 +130,9 @@ refused "from 0 to 3600" adapt --damage C --reset-time 1e300 --out "$work/never"
 grep -q "10000" <<< "$("$tres" adapt --help)" || fail "adapt --help does not state the maximum"
 
 # --- paths that are loops of links -------------------------------------------------------------
-refused "--out '$work/loop-a': a loop of symbolic links" adapt --damage C --out "$work/loop-a"
-refused "--resume '$work/loop-a': a loop of symbolic links" adapt --resume "$work/loop-a"
-refused "campaign directory '$work/loop-a'" report "$work/loop-a"
+refused "--out '$work/loop-a.json': a loop of symbolic links" adapt --damage C --out "$work/loop-a.json"
+refused "--resume '$work/loop-a.json': a loop of symbolic links" adapt --resume "$work/loop-a.json"
+refused "campaign directory '$work/loop-a.json'" report "$work/loop-a.json"
 
 # --- a run directory: its files hostile, its journal edited ------------------------------------
 "$tres" adapt --damage C --algorithm local-search --trials 3 --out "$work/run" > /dev/null
