@@ -20,6 +20,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "adaptation/journal.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "harness/adapt_algorithms.hpp"
@@ -130,6 +131,7 @@ std::vector<json> journal_without_time(const fs::path& dir) {
   for (const std::string& line : lines(dir / "trials.jsonl")) {
     json entry = json::parse(line);
     entry.erase("time");
+    entry.erase("chain");  // of the line's time too
     result.push_back(entry);
   }
   return result;
@@ -393,8 +395,16 @@ TEST_F(AdaptTest, AJournalWithOneTrialTooManyIsRefusedAndTheDirectoryIsLeftAsItW
   extra["trial_id"] = entries.size() + 1;
   entries.push_back(extra.dump());
   {
+    // Checksums made again for this run's configuration, as a journal of this run with one
+    // trial too many would have them: what is refused is the count, not an edit.
+    adaptation::JournalChain chain(json::parse(read_text(dir / "config.json")).dump());
     std::ofstream out(dir / "trials.jsonl", std::ios::trunc);
-    for (const std::string& line : entries) out << line << "\n";
+    for (const std::string& line : entries) {
+      json entry = json::parse(line);
+      entry.erase("config");
+      entry.erase("chain");
+      out << chain.seal(entry.dump()) << "\n";
+    }
   }
   const std::string generations = read_text(dir / "generations.csv");
   const std::string transfers = read_text(dir / "transfers.jsonl");
@@ -529,14 +539,15 @@ TEST_F(AdaptTest, BadOptionsNameTheOption) {
   refused(o, "--resume");
   refused(o, "--damage");
 
-  // Through the command line as well.
+  // Through the command line as well: refused as it is read (tres exits 2), with the range.
   CLI::App app;
   cli::add_adapt_command(app);
   try {
     app.parse(fmt::format("adapt --damage C --population 2 --out {}", (root_ / "cli").string()));
     ADD_FAILURE() << "the command line was accepted";
-  } catch (const core::InputError& e) {
+  } catch (const CLI::ValidationError& e) {
     EXPECT_NE(std::string(e.what()).find("--population"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("from 4 to 10000"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(root_ / "cli"));
 }

@@ -435,6 +435,7 @@ TEST_F(JournalChainTest, AJournalWithoutChecksumsIsRefusedWithHowToFinishIt) {
   expect_refused(line(1) + line(2), "carried no checksums");
   expect_refused(line(1) + line(2), "finish the run with the release that started it");
   // A line without checksums after chained ones was not written by the journal.
+  fs::remove(path_);
   expect_refused(joined(recorded()) + line(4), "line 4: it has no checksums");
 }
 

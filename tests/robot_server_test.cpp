@@ -44,7 +44,8 @@ std::vector<json> journal(const fs::path& dir) {
   std::ifstream file(dir / "trials.jsonl");
   for (std::string line; std::getline(file, line);) {
     json entry = json::parse(line);
-    entry.erase("time");
+    // The checksums differ with the time and with the configuration (the robot's address).
+    for (const char* field : {"time", "chain", "config"}) entry.erase(field);
     entries.push_back(entry);
   }
   return entries;
