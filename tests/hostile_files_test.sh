@@ -126,6 +126,15 @@ refused "from 0 to 1024" adapt --damage C --threads 2147483647 --out "$work/neve
 refused "from 0 to 18446744073709551615" adapt --damage C --seed 18446744073709551616 \
   --out "$work/never"
 refused "from 0 to 3600" adapt --damage C --reset-time 1e300 --out "$work/never"
+# The other commands' sizes.
+refused "from 16 to 7680" render --width 2147483647 --out "$work/never.png"
+refused "from 0 to 10000" self-modeling --damage C --population 2147483647
+refused "from 1 to 1024" robot-server --max-connections 100000
+refused "not in range" robot-server --reset-time 1e300
+refused "from 1 to 100000000" ite-map --evaluations 1000000000000 --out "$work/never.json"
+refused "from 1 to 1000" experiment appendix-e --runs 2147483647 --out "$work/never"
+refused "from 1 to 1000" predefined learn --count 1000000 --out "$work/never.json"
+refused "from 4 to 10000" predefined learn --population 2147483648 --out "$work/never.json"
 [ -e "$work/never" ] && fail "a refused run created its directory"
 grep -q "10000" <<< "$("$tres" adapt --help)" || fail "adapt --help does not state the maximum"
 

@@ -64,10 +64,12 @@ void add_robot_server_command(CLI::App& app) {
   auto* token =
       cmd->add_option("--token", a->token, "Shared token every client's hello must carry");
   cmd->add_option_function<double>(
-      "--reset-time", [a](const double& seconds) { a->reset_time = seconds; },
-      "Robot time to put the robot back between trials [s] [the platform's: 10 for the hexapod]");
+         "--reset-time", [a](const double& seconds) { a->reset_time = seconds; },
+         "Robot time to put the robot back between trials [s] [the platform's: 10 for the hexapod]")
+      ->check(CLI::Range(0.0, harness::kMaxResetTime));
+  // Each client has a thread of its own: at most 1024.
   cmd->add_option("--max-connections", a->max_connections, "Clients served at once")
-      ->check(CLI::PositiveNumber)
+      ->check(core::whole_number<std::size_t>(1, 1024))
       ->capture_default_str();
   cmd->add_option("--idle-timeout", a->idle_timeout,
                   "Close a connection that sends no whole line for this long [s]; clients "

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/whole_number_option.hpp"
 #include "harness/platform_tools.hpp"
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/platform/controller_source.hpp"
@@ -83,11 +84,19 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Output file: .mp4, .gif, or .png (a strip of frames)")
       ->required();
-  cmd->add_option("--width", o->video.width, "Picture width [pixels], even")->capture_default_str();
-  cmd->add_option("--height", o->video.height, "Picture height [pixels], even")
+  // At most an 8K picture, 240 frames a second, 100 frames in a strip: beyond, the frames
+  // would not fit in memory.
+  cmd->add_option("--width", o->video.width, "Picture width [pixels], even")
+      ->check(core::whole_number(16, 7680))
       ->capture_default_str();
-  cmd->add_option("--fps", o->video.fps, "Frames per second of trial time")->capture_default_str();
+  cmd->add_option("--height", o->video.height, "Picture height [pixels], even")
+      ->check(core::whole_number(16, 4320))
+      ->capture_default_str();
+  cmd->add_option("--fps", o->video.fps, "Frames per second of trial time")
+      ->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
   cmd->add_option("--strip-frames", o->video.strip_frames, "Frames in a PNG strip")
+      ->check(core::whole_number(1, 100))
       ->capture_default_str();
   cmd->add_option("--platform", o->platform,
                   "Another platform (a robot description: FILE.json or a shipped name): the "

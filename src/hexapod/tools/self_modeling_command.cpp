@@ -103,13 +103,19 @@ void add_self_modeling_command(CLI::App& app) {
   cmd->add_option("--damage", o->damage, "The robot's damage, as for tres eval")->required();
   cmd->add_option("--budget", o->budget, "tests (25 actions, default) or time (11)");
   cmd->add_option("--seed", o->seed, "Seed of the run [1]")->check(core::seed_number());
-  cmd->add_option("--actions", o->actions, "Robot actions (overrides the budget)");
-  cmd->add_option("--generations", o->generations, "Model generations per action [80]");
-  cmd->add_option("--population", o->population, "Candidate models [36]");
+  // Sizes up to about 100 times the paper's: beyond, a run would take days.
+  cmd->add_option("--actions", o->actions, "Robot actions (overrides the budget)")
+      ->check(core::whole_number<long long>(0, 1000));
+  cmd->add_option("--generations", o->generations, "Model generations per action [80]")
+      ->check(core::whole_number<long long>(0, 10000));
+  cmd->add_option("--population", o->population, "Candidate models [36]")
+      ->check(core::whole_number<long long>(0, 10000));
   cmd->add_option("--controller-generations", o->controller_generations,
-                  "NSGA-II generations in the chosen model [1000]");
+                  "NSGA-II generations in the chosen model [1000]")
+      ->check(core::whole_number<long long>(0, 100000));
   cmd->add_option("--controller-population", o->controller_population,
-                  "NSGA-II population in the chosen model [100]");
+                  "NSGA-II population in the chosen model [100]")
+      ->check(core::whole_number<long long>(0, 10000));
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores; same result)")
       ->check(core::whole_number<long long>(0, core::kMaxThreads));
   cmd->add_flag("--noise-free", o->noise_free, "An ideal accelerometer (no noise or offset)");
