@@ -189,6 +189,17 @@ json.dump(c, open(sys.argv[1], "w"), indent=2)
 EOF
   refused_resume config-edited "recorded for another configuration"
 done
+# With no trial journaled yet, a changed config.json is a new run, but its numbers are still
+# checked: a time step of 1e-300 would make a trial last forever.
+stopped no-trials
+: > "$work/no-trials/trials.jsonl"
+python3 - "$work/no-trials/config.json" << 'EOF'
+import json, sys
+c = json.load(open(sys.argv[1]))
+c["robot"]["physics"]["timestep"] = 1e-300
+json.dump(c, open(sys.argv[1], "w"), indent=2)
+EOF
+refused_resume no-trials "field 'robot.physics.timestep' is 1e-300; it must be a number in [0.0001, 0.1]"
 stopped old-format
 python3 - "$work/old-format/trials.jsonl" << 'EOF'
 import json, sys

@@ -40,6 +40,11 @@ class FieldReader {
     return convert<T>(*node, dotted);
   }
 
+  // "WHAT: field 'PREFIX.FIELD' is WHY", for a value the caller refuses.
+  InputError bad(const std::string& field, const std::string& why) const {
+    return InputError(fmt::format("{}: field '{}{}' is {}", what_, prefix_, field, why));
+  }
+
  private:
   const nlohmann::json* locate(const std::string& dotted) const {
     const nlohmann::json* node = &root_;
@@ -89,9 +94,6 @@ class FieldReader {
     }
   }
 
-  InputError bad(const std::string& field, const std::string& why) const {
-    return InputError(fmt::format("{}: field '{}{}' is {}", what_, prefix_, field, why));
-  }
   const nlohmann::json& root_;
   std::string what_;
   std::string prefix_;  // where root_ sits in the file, e.g. "robot."

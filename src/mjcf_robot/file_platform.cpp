@@ -30,7 +30,7 @@ constexpr NumberField<SensorSpec> kSensorFields[] = {
     {"relative_noise_sd", &SensorSpec::relative_noise_sd},
     {"lost_tilt", &SensorSpec::lost_tilt}};
 constexpr NumberField<RobotPhysics> kPhysicsFields[] = {
-    {"timestep", &RobotPhysics::timestep},
+    {"timestep", &RobotPhysics::timestep, std::nullopt, 1e-4, 0.1},  // as a description's
     {"servo_velocity_gain", &RobotPhysics::servo_velocity_gain},
     {"friction_scale", &RobotPhysics::friction_scale},
     {"mass_spread", &RobotPhysics::mass_spread}};

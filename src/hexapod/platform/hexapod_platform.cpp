@@ -35,11 +35,15 @@ constexpr NumberField<SensorSpec> kSensorFields[] = {
     {"relative_noise_sd", &SensorSpec::relative_noise_sd},
     {"lost_tilt", &SensorSpec::lost_tilt}};
 constexpr NumberField<OdeSettings> kPhysicsFields[] = {
-    {"timestep", &OdeSettings::timestep},       {"contact_slip", &OdeSettings::contact_slip},
-    {"contact_erp", &OdeSettings::contact_erp}, {"contact_cfm", &OdeSettings::contact_cfm},
-    {"world_erp", &OdeSettings::world_erp},     {"world_cfm", &OdeSettings::world_cfm}};
+    // A time step below 0.1 ms would make a trial millions of steps long.
+    {"timestep", &OdeSettings::timestep, std::nullopt, 1e-4, 0.1},
+    {"contact_slip", &OdeSettings::contact_slip},
+    {"contact_erp", &OdeSettings::contact_erp},
+    {"contact_cfm", &OdeSettings::contact_cfm},
+    {"world_erp", &OdeSettings::world_erp},
+    {"world_cfm", &OdeSettings::world_cfm}};
 constexpr NumberField<MujocoSettings> kSelfModelFields[] = {
-    {"timestep", &MujocoSettings::timestep},
+    {"timestep", &MujocoSettings::timestep, std::nullopt, 1e-4, 0.1},
     {"servo_velocity_gain", &MujocoSettings::servo_velocity_gain},
     {"armature", &MujocoSettings::armature, 0.003}};
 
