@@ -153,6 +153,12 @@ cp -a "$work/run" "$work/run-fifo"
 rm "$work/run-fifo/result.json"
 mkfifo "$work/run-fifo/result.json"
 refused "is a FIFO" summarize "$work/run-fifo"
+mkdir -p "$work/campaign-fifo"
+cp -a "$work/run" "$work/campaign-fifo/run"
+rm "$work/campaign-fifo/run/config.json"
+mkfifo "$work/campaign-fifo/run/config.json"
+refused "run configuration '$work/campaign-fifo/run/config.json' is a FIFO" \
+  report "$work/campaign-fifo" --out "$work/report/report.md"
 
 # A stopped run: the finished one without its result.
 stopped() {  # stopped NAME: $work/NAME, the run as if stopped after its trials

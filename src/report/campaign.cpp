@@ -219,8 +219,11 @@ Campaign read_campaign(const std::vector<fs::path>& roots) {
                                               : fmt::format("{} directories", roots.size());
   if (campaign.runs.empty())
     throw core::InputError(
-        fmt::format("no finished run in {} ({} unfinished, {} unreadable): nothing to report",
-                    where, campaign.unfinished.size(), campaign.unreadable.size()));
+        fmt::format("no finished run in {} ({} unfinished, {} unreadable): nothing to report{}",
+                    where, campaign.unfinished.size(), campaign.unreadable.size(),
+                    campaign.unreadable.empty()
+                        ? ""
+                        : "; the first unreadable: " + campaign.unreadable.front().reason));
   std::sort(campaign.runs.begin(), campaign.runs.end(), [](const RunRecord& a, const RunRecord& b) {
     if (a.group != b.group) return group_before(a.group, b.group);
     return std::tie(a.variant, a.seed, a.directory) < std::tie(b.variant, b.seed, b.directory);
