@@ -1,8 +1,6 @@
 #include "harness/ite_map_file.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include <fmt/format.h>
 

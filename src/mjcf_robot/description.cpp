@@ -1,8 +1,6 @@
 #include "mjcf_robot/description.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <set>
 
 #include <fmt/format.h>
@@ -10,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/field_reader.hpp"
+#include "core/input_file.hpp"
 #include "core/json_input.hpp"
 #include "mjcf_robot/physics.hpp"
 

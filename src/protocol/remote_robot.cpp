@@ -1,8 +1,6 @@
 #include "protocol/remote_robot.hpp"
 
 #include <chrono>
-#include <fstream>
-#include <iterator>
 #include <thread>
 
 #include <fmt/format.h>
