@@ -361,7 +361,8 @@ TEST_F(RemoteAdaptTest, ARealRobotHasNoGroundTruth) {
 class PythonRobot {
  public:
   PythonRobot() {
-    const fs::path script = fs::path(__FILE__).parent_path().parent_path() / "examples/robot.py";
+    // TRES_SOURCE_DIR, not __FILE__: ccache may compile with relative paths.
+    const fs::path script = fs::path(TRES_SOURCE_DIR) / "examples/robot.py";
     int out[2];
     if (::pipe(out) != 0) throw std::runtime_error("pipe");
     pid_ = ::fork();
