@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <new>
 #include <stdexcept>
 #include <variant>
 #include <vector>
@@ -601,8 +602,16 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
   if (o.render && !platform_of(config).renderer())
     throw core::InputError(fmt::format("--render: the {} platform draws no trials; run without it",
                                        config.platform->name()));
-  AdaptOutcome outcome =
-      execute(dir, config, journal_tie, resuming, {o.robot_token, o.robot_timeout}, hooks);
+  AdaptOutcome outcome;
+  try {
+    outcome = execute(dir, config, journal_tie, resuming, {o.robot_token, o.robot_timeout}, hooks);
+  } catch (const std::bad_alloc&) {
+    throw core::InputError(fmt::format(
+        "not enough memory for this run of {} robot trials (at most {} are allowed, and smaller "
+        "sizes need less): start a new run with smaller sizes (tres adapt --help states each "
+        "one's maximum); the trials done are in {}",
+        planned_trials(config), kMaxTrials, dir.string()));
+  }
   if (o.render) render_result(outcome, config, hooks.progress);
   return outcome;
 }
