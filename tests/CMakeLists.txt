@@ -2,6 +2,7 @@ include(GoogleTest)
 # The fuzzers, shared by the test suite (few inputs) and tres_fuzz (many).
 add_library(tres_fuzzing STATIC fuzz.cpp)
 target_link_libraries(tres_fuzzing PUBLIC ${TRES_LIBRARIES})
+target_compile_definitions(tres_fuzzing PRIVATE TRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # One test binary: every *_test.cpp in this folder.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -24,6 +25,11 @@ set_tests_properties(Campaign.SameResultsOverTwoMpiRanks PROPERTIES TIMEOUT 600)
 add_test(NAME CommandLine.OptionsFilesAndRefusals
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/command_line_test.sh $<TARGET_FILE:tres>)
 set_tests_properties(CommandLine.OptionsFilesAndRefusals PROPERTIES TIMEOUT 300)
+
+# Hostile files and sizes through the program: exit status 2, the message, the run untouched.
+add_test(NAME CommandLine.HostileFilesAndSizes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_files_test.sh $<TARGET_FILE:tres>)
+set_tests_properties(CommandLine.HostileFilesAndSizes PROPERTIES TIMEOUT 300)
 
 # The rooms of src/ depend only downwards (README, "Where things are").
 add_test(NAME Layering.EveryIncludePointsDown

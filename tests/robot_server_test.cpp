@@ -44,7 +44,8 @@ std::vector<json> journal(const fs::path& dir) {
   std::ifstream file(dir / "trials.jsonl");
   for (std::string line; std::getline(file, line);) {
     json entry = json::parse(line);
-    entry.erase("time");
+    // The checksums differ with the time and with the configuration (the robot's address).
+    for (const char* field : {"time", "chain", "config"}) entry.erase(field);
     entries.push_back(entry);
   }
   return entries;
@@ -324,14 +325,14 @@ TEST_F(RemoteAdaptTest, AnActionWhoseAnswerWasLostIsNotRunAgain) {
   adaptation::ActionMeasurement lost;
   {
     const RunRobot robot = make_robot(config, dir, {});
-    adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl");
+    adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl", "a run");
     journal.act(4, 1);
     journal.act(13, 2);
     lost = robot.actions->act(25, 3);  // ran; its answer never reached the journal
   }
   EXPECT_EQ(server.server.requests_run(), 3u);
   const RunRobot robot = make_robot(config, dir, {});  // the resumed process
-  adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl");
+  adaptation::JournaledActionRobot journal(*robot.actions, dir / "actions.jsonl", "a run");
   journal.act(4, 1);
   journal.act(13, 2);
   const adaptation::ActionMeasurement third = journal.act(25, 3);
@@ -360,6 +361,7 @@ TEST_F(RemoteAdaptTest, ARealRobotHasNoGroundTruth) {
 class PythonRobot {
  public:
   PythonRobot() {
+    // TRES_SOURCE_DIR, not __FILE__: ccache may compile with relative paths.
     const fs::path script = fs::path(TRES_SOURCE_DIR) / "examples/robot.py";
     int out[2];
     if (::pipe(out) != 0) throw std::runtime_error("pipe");

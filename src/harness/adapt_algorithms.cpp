@@ -92,9 +92,9 @@ void check_algorithm_options(const AdaptOptions& o, const std::string& algorithm
       throw core::InputError(fmt::format("{} applies to --algorithm {} only, not to {}", flag,
                                          fmt::join(f->owners, ", "), algorithm));
     if (const long long* number = std::get_if<long long>(&value);
-        number && *number < f->option.minimum)
-      throw core::InputError(
-          fmt::format("{} must be at least {} (got {})", flag, f->option.minimum, *number));
+        number && (*number < f->option.minimum || *number > f->option.maximum))
+      throw core::InputError(fmt::format("{} must be at least {} and at most {} (got {})", flag,
+                                         f->option.minimum, f->option.maximum, *number));
   }
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/parse.hpp"
 #include "harness/adapt_algorithms.hpp"
 #include "harness/run_format.hpp"
@@ -36,15 +37,19 @@ bool is_run_directory(const fs::path& directory) {
 // Run directories directly under root, or one folder deeper (DIR/runs/<run>/).
 std::vector<fs::path> find_run_directories(const fs::path& root) {
   std::vector<fs::path> found;
-  for (const fs::directory_entry& child : fs::directory_iterator(root)) {
-    if (!child.is_directory()) continue;
+  std::error_code ec;  // an entry that cannot be told (a loop of links) is no run directory
+  const fs::directory_iterator children(root, ec);
+  if (ec)
+    throw core::InputError(
+        fmt::format("campaign directory '{}' cannot be listed ({})", root.string(), ec.message()));
+  for (const fs::directory_entry& child : children) {
+    if (!child.is_directory(ec)) continue;
     if (is_run_directory(child.path())) {
       found.push_back(child.path());
       continue;
     }
-    std::error_code ec;
     for (const fs::directory_entry& grandchild : fs::directory_iterator(child.path(), ec))
-      if (grandchild.is_directory() && is_run_directory(grandchild.path()))
+      if (grandchild.is_directory(ec) && is_run_directory(grandchild.path()))
         found.push_back(grandchild.path());
   }
   std::sort(found.begin(), found.end());
@@ -110,13 +115,15 @@ RunRecord read_run(const fs::path& directory) {
   }
   platforms::Choice platform = platforms::choose(platforms::kDefaultPlatform);
   std::string damage_given;
-  if (fs::exists(directory / kConfigFile)) {
+  if (core::path_exists(directory / kConfigFile)) {
     const harness::RunLabels labels = harness::read_labels(directory);
     // The description file the run used while it is there; otherwise (results read in another
     // checkout) the platform by name, as a shipped description is found again under robots/.
-    platform = platforms::choose(labels.platform_file && fs::is_regular_file(*labels.platform_file)
-                                     ? *labels.platform_file
-                                     : labels.platform);
+    std::error_code ec;
+    platform =
+        platforms::choose(labels.platform_file && fs::is_regular_file(*labels.platform_file, ec)
+                              ? *labels.platform_file
+                              : labels.platform);
     damage_given = labels.damage_given;
     run.preset = labels.preset;
     if (labels.params) {
@@ -129,8 +136,8 @@ RunRecord read_run(const fs::path& directory) {
   run.group = case_group(*platform, damage_given, run.damage);
   if (run.preset.empty() && result.settings.contains("preset"))
     run.preset = result.settings.at("preset").get<std::string>();
-  if (fs::exists(directory / kParetoFile)) run.pareto = pareto_of(directory);
-  if (fs::exists(directory / kGroundTruthFile))
+  if (core::path_exists(directory / kParetoFile)) run.pareto = pareto_of(directory);
+  if (core::path_exists(directory / kGroundTruthFile))
     run.ground_truth = ground_truth_of(harness::read_ground_truth(directory));
   return run;
 }
@@ -163,7 +170,7 @@ void read_root(const fs::path& root, Campaign& campaign) {
   const std::size_t before =
       campaign.runs.size() + campaign.unfinished.size() + campaign.unreadable.size();
   for (const fs::path& directory : find_run_directories(root)) {
-    if (!fs::exists(directory / kResultFile)) {
+    if (!core::path_exists(directory / kResultFile)) {
       campaign.unfinished.push_back({directory, "unfinished (no result.json)"});
       continue;
     }
@@ -212,8 +219,11 @@ Campaign read_campaign(const std::vector<fs::path>& roots) {
                                               : fmt::format("{} directories", roots.size());
   if (campaign.runs.empty())
     throw core::InputError(
-        fmt::format("no finished run in {} ({} unfinished, {} unreadable): nothing to report",
-                    where, campaign.unfinished.size(), campaign.unreadable.size()));
+        fmt::format("no finished run in {} ({} unfinished, {} unreadable): nothing to report{}",
+                    where, campaign.unfinished.size(), campaign.unreadable.size(),
+                    campaign.unreadable.empty()
+                        ? ""
+                        : "; the first unreadable: " + campaign.unreadable.front().reason));
   std::sort(campaign.runs.begin(), campaign.runs.end(), [](const RunRecord& a, const RunRecord& b) {
     if (a.group != b.group) return group_before(a.group, b.group);
     return std::tie(a.variant, a.seed, a.directory) < std::tie(b.variant, b.seed, b.directory);

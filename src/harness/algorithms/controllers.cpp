@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/parse.hpp"
 #include "harness/adapt_algorithms.hpp"
 #include "harness/algorithms/compared.hpp"
@@ -152,7 +153,7 @@ struct PredefinedControllers {
 }  // namespace
 
 json read_predefined_file(const std::string& path) {
-  if (!fs::exists(path))
+  if (!core::path_exists(path))
     throw core::InputError(fmt::format(
         "--controllers '{}': there is no such file (make it with: tres predefined learn --out {})",
         path, path));

@@ -15,7 +15,7 @@ struct LocalSearch {
 
   // A campaign may override it (for smoke tests).
   static inline const SizeOption<Params> kSizeOptions[] = {
-      {{"--trials", "robot trials in all (overrides the budget)", false, 1, true},
+      {{"--trials", "robot trials in all (overrides the budget)", false, 1, 100000, true},
        &Params::trials}};
 
   // Table 5 of the paper: tests 25 (time 50) trials.

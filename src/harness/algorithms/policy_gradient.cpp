@@ -18,8 +18,9 @@ struct PolicyGradient {
 
   // A campaign may override them (for smoke tests).
   static inline const SizeOption<Params> kSizeOptions[] = {
-      {{"--iterations", "iterations (overrides the budget)", false, 1, true}, &Params::iterations},
-      {{"--perturbations", "perturbations per iteration [15]", false, 1, true},
+      {{"--iterations", "iterations (overrides the budget)", false, 1, 10000, true},
+       &Params::iterations},
+      {{"--perturbations", "perturbations per iteration [15]", false, 1, 1000, true},
        &Params::perturbations}};
 
   // Table 5: 2 iterations of 15 perturbations, 30 trials (time: 4, 60). Appendix D.2's text

@@ -111,20 +111,20 @@ constexpr const char* kGenerationsHeader =
 
 // The options that resize the preset. A campaign may override them (for smoke tests).
 const SizeOption<resilience::Params> kSizeOptions[] = {
-    {{"--population", "population size (at least 4; overrides the preset)", false, 4, true},
+    {{"--population", "population size (at least 4; overrides the preset)", false, 4, 10000, true},
      &resilience::Params::population},
-    {{"--generations", "generations (overrides the preset)", false, 1, true},
+    {{"--generations", "generations (overrides the preset)", false, 1, 100000, true},
      &resilience::Params::generations},
     {{"--transfer-every",
       "a robot trial every this many generations, 1..generations (overrides the preset)", false, 1,
-      true},
+      100000, true},
      &resilience::Params::transfer_every}};
 const AlgorithmOption kOverlapOption = {
     "--overlap",
     "on: the robot runs each trial while evolution goes on, its measurement learned at the next "
     "transfer (the result still depends on the seed alone); off: evolution waits for each "
     "trial, as in the paper [on with --robot, off with the built-in robot]",
-    true, 1, true};
+    true, 1, 0, true};
 
 // What every member of the family records; `transferability` is left as it comes.
 TResilienceSettings read_family_config(const core::FieldReader& r, const AdaptConfig& c) {
