@@ -5,6 +5,7 @@
 #include <numbers>
 #include <numeric>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "core/rng.hpp"
@@ -112,7 +113,7 @@ CandidateSource toy_candidates() {
     std::vector<CandidateModel> out;
     for (std::size_t k = 0; k < kParameters; ++k) {
       std::vector<std::string> extended = items;
-      extended.push_back("p" + std::to_string(k));
+      extended.push_back(fmt::format("p{}", k));
       out.push_back({extended, std::make_shared<ToyModel>(static_cast<int>(k))});
     }
     return out;
