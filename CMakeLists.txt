@@ -26,6 +26,14 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)  # offscreen rendering (src/render)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
 
+# The program's shipped files in the build tree where the program finds them once installed
+# (src/platforms/shared_files.hpp): build/share/tres/{data,robots} link to the source tree.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/tres)
+foreach(folder data robots)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${PROJECT_BINARY_DIR}/share/tres/${folder}
+    SYMBOLIC)
+endforeach()
+
 # The rooms of src/, lowest first; dependencies point down only (tests/layering_test.py).
 # Generic libraries: they know nothing of robots.
 add_subdirectory(src/core)

@@ -9,13 +9,14 @@
 #include "core/error.hpp"
 #include "core/field_reader.hpp"
 #include "core/json_input.hpp"
+#include "platforms/shared_files.hpp"
 
 namespace tres::harness {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
 std::string default_ite_map_path(const std::string& platform) {
-  return fmt::format("data/ite-map-{}.json", platform);
+  return platforms::data_file(fmt::format("ite-map-{}.json", platform)).string();
 }
 
 ordered_json ite_map_json(const IteMapFile& m) {

@@ -27,8 +27,8 @@ struct IteMapFile {
   std::vector<ite::MapEntry> entries;
 };
 
-// Where a platform's shipped map is: data/ite-map-PLATFORM.json (relative to the working
-// directory, as the repository's root is where the program runs).
+// Where a platform's shipped map is: data/ite-map-PLATFORM.json among the program's shipped
+// files (platforms/shared_files.hpp), whatever the working directory.
 std::string default_ite_map_path(const std::string& platform);
 
 nlohmann::ordered_json ite_map_json(const IteMapFile& map);

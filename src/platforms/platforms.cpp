@@ -9,7 +9,7 @@
 #include "core/error.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "mjcf_robot/file_platform.hpp"
-#include "robots_directory.hpp"
+#include "platforms/shared_files.hpp"
 
 namespace tres::platforms {
 namespace {
@@ -21,13 +21,21 @@ bool is_path(const std::string& text) {
 }
 
 fs::path shipped(const std::string& name) {
-  return fs::path(kRobotsDirectory) / name / (name + ".json");
+  return robots_directory() / name / (name + ".json");
 }
 
+// The names of the shipped descriptions; none when the shipped files are not found (choosing
+// one by name then says where they were looked for).
 std::vector<std::string> shipped_names() {
   std::vector<std::string> names;
+  fs::path robots;
+  try {
+    robots = robots_directory();
+  } catch (const core::InputError&) {
+    return names;
+  }
   std::error_code error;
-  for (const auto& entry : fs::directory_iterator(kRobotsDirectory, error))
+  for (const auto& entry : fs::directory_iterator(robots, error))
     if (fs::is_regular_file(shipped(entry.path().filename().string())))
       names.push_back(entry.path().filename().string());
   std::sort(names.begin(), names.end());
