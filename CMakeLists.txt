@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# The libraries go into the Python module (a shared object) too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
+# The include folder of the libraries: src/ in the build tree, include/tres once installed.
+set(TRES_INCLUDE_DIRS $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tres>)
 
 # Every dependency is a Debian package (scripts/setup.sh installs them); none is optional.
 find_package(mujoco REQUIRED)
@@ -25,6 +31,13 @@ find_package(benchmark REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)  # offscreen rendering (src/render)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+# The Python module is built for Debian's python3, whatever python is first on PATH.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG REQUIRED)
 
 # The program's shipped files in the build tree where the program finds them once installed
 # (src/platforms/shared_files.hpp): build/share/tres/{data,robots} link to the source tree.
@@ -64,6 +77,8 @@ add_subdirectory(src/report)
 # The hexapod's own commands (eval, model, render, validate, self-modeling), over the harness.
 add_subdirectory(src/hexapod/tools)
 add_subdirectory(src/cli)
+# The Python module `tres`, over the harness and the platforms.
+add_subdirectory(src/python)
 
 # What tests and benchmarks link against.
 set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adaptation
@@ -73,3 +88,8 @@ set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adap
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# cmake --install: the program, its shipped files, the Python module, and for C++ users the
+# generic libraries, the adaptation layer and the platform interface as the CMake package
+# `tres` (cmake/tresConfig.cmake.in).
+include(cmake/install.cmake)

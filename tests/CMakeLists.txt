@@ -28,3 +28,15 @@ set_tests_properties(CommandLine.OptionsFilesAndRefusals PROPERTIES TIMEOUT 300)
 # The rooms of src/ depend only downwards (README, "Where things are").
 add_test(NAME Layering.EveryIncludePointsDown
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR}/src)
+
+# The Python module with pytest: platforms, runs, robots written in Python, resume, Ctrl-C.
+add_test(NAME Python.Module
+         COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(Python.Module PROPERTIES TIMEOUT 600
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRES_PROGRAM=$<TARGET_FILE:tres>")
+
+# cmake --install into a fresh prefix, then the program, the module and examples/cpp from it.
+add_test(NAME Install.ProgramModuleAndCppExample
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${Python_EXECUTABLE})
+set_tests_properties(Install.ProgramModuleAndCppExample PROPERTIES TIMEOUT 600)

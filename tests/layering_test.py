@@ -36,6 +36,8 @@ ALLOWED = {
                       "render", "hexapod/platform", "harness"],
     "cli": ["core", "stats", "adaptation", "protocol", "platform", "platforms", "harness",
             "experiments", "report", "hexapod/tools"],
+    # The Python module, over the harness like the command line.
+    "python": ["core", "adaptation", "platform", "platforms", "harness"],
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.MULTILINE)

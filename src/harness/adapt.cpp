@@ -142,6 +142,15 @@ AdaptConfig new_run_config(const AdaptOptions& o) {
     config.robot_address = protocol::parse_address(*o.robot).text();
     config.robot_session = new_robot_session();
   }
+  if (o.own_robot) {
+    if (o.robot)
+      throw core::InputError(
+          "a run has one robot: give either a remote robot (--robot) or your own, not both");
+    if (o.reset_time)
+      throw core::InputError(
+          "--reset-time cannot be given with your own robot: it reports its own trial durations");
+    config.own_robot = o.own_robot->name;
+  }
   algorithm.configure(o, config);
   return config;
 }
@@ -172,6 +181,7 @@ ordered_json config_json(const AdaptConfig& c) {
   j["robot"] = platform_of(c).robot_settings_json(c.robot);
   if (c.robot_address)
     j["remote_robot"] = {{"address", *c.robot_address}, {"session", c.robot_session}};
+  if (c.own_robot) j["own_robot"] = {{"name", *c.own_robot}};
   for (const auto& [key, value] : tail.items()) j[key] = value;
   return j;
 }
@@ -238,13 +248,49 @@ AdaptConfig config_from_json(const json& j, const std::string& what) {
     c.robot_address = r.get<std::string>("remote_robot.address");
     c.robot_session = r.get<std::string>("remote_robot.session");
   }
+  if (j.contains("own_robot")) c.own_robot = r.get<std::string>("own_robot.name");
   return c;
 }
 
 // ---------------------------------------------------------------------------------------
 // The robot
 
-RunRobot make_robot(const AdaptConfig& config, const fs::path& dir, const RobotLinkOptions& link) {
+namespace {
+
+// The caller's robot, shared with the caller.
+class BorrowedRobot final : public adaptation::Robot {
+ public:
+  explicit BorrowedRobot(std::shared_ptr<adaptation::Robot> robot) : robot_(std::move(robot)) {}
+  adaptation::Measurement trial(std::span<const double> parameters,
+                                std::uint64_t trial_id) override {
+    return robot_->trial(parameters, trial_id);
+  }
+
+ private:
+  std::shared_ptr<adaptation::Robot> robot_;
+};
+
+}  // namespace
+
+RunRobot make_robot(const AdaptConfig& config, const fs::path& dir, const RobotLinkOptions& link,
+                    const std::optional<OwnRobot>& own) {
+  if (config.own_robot) {
+    if (!own)
+      throw core::InputError(fmt::format(
+          "{} ran on its caller's own robot '{}': continue it from a program that gives that "
+          "robot again (in Python: tres.adapt(resume=DIR, robot=...))",
+          dir.string(), *config.own_robot));
+    RunRobot run;
+    run.robot = std::make_unique<BorrowedRobot>(own->robot);
+    run.description = fmt::format("your own robot '{}' (in-process)", *config.own_robot);
+    return run;
+  }
+  if (own)
+    throw core::InputError(
+        fmt::format("{} ran on {}: it cannot continue on another robot (start a new run for yours)",
+                    dir.string(),
+                    config.robot_address ? "the robot at " + *config.robot_address
+                                         : std::string("the built-in simulated robot")));
   return make_robot(platform_of(config),
                     {robot_spec(config), config.robot_address, config.robot_session}, dir, link);
 }
@@ -445,7 +491,8 @@ JournaledActions journaled_actions(const Algorithm& algorithm, TimedRobot& robot
 }
 
 AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resuming,
-                     const RobotLinkOptions& link, const AdaptHooks& hooks) {
+                     const RobotLinkOptions& link, const std::optional<OwnRobot>& own,
+                     const AdaptHooks& hooks) {
   const auto session_start = std::chrono::steady_clock::now();
   std::FILE* out = hooks.progress;
   const Algorithm& algorithm = find_algorithm(config.algorithm);
@@ -453,7 +500,7 @@ AdaptOutcome execute(const fs::path& dir, const AdaptConfig& config, bool resumi
 
   // The algorithm gets only the robot's measurements; ground truth is scored after the run.
   const platform::Platform& platform = platform_of(config);
-  const RunRobot robot = make_robot(config, dir, link);
+  const RunRobot robot = make_robot(config, dir, link, own);
   if (algorithm.one_leg_actions && !robot.actions)
     throw core::InputError(fmt::format(
         "--algorithm {} needs one-leg actions, which {} does not do (its hello does not declare "
@@ -579,7 +626,8 @@ AdaptOutcome run_adapt(const AdaptOptions& o, const AdaptHooks& hooks) {
   if (o.render && !platform_of(config).renderer())
     throw core::InputError(fmt::format("--render: the {} platform draws no trials; run without it",
                                        config.platform->name()));
-  AdaptOutcome outcome = execute(dir, config, resuming, {o.robot_token, o.robot_timeout}, hooks);
+  AdaptOutcome outcome =
+      execute(dir, config, resuming, {o.robot_token, o.robot_timeout}, o.own_robot, hooks);
   if (o.render) render_result(outcome, config, hooks.progress);
   return outcome;
 }

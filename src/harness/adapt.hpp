@@ -84,6 +84,9 @@ struct AdaptOptions {
   // stored in config.json, so they may be given again with --resume.
   std::optional<std::string> robot, robot_token;
   std::optional<double> robot_timeout;
+  // The caller's own robot instead of the built-in one (not with `robot`); given again with
+  // --resume of a run that had one.
+  std::optional<OwnRobot> own_robot;
   bool render = false;  // afterwards, draw the result next to the reference gait (render.*)
 
   void set(const std::string& flag, OptionValue value) { algorithm_options[flag] = value; }
@@ -116,6 +119,7 @@ struct AdaptConfig {
   regression::GpParams transferability;  // their Gaussian process
   std::optional<std::string> robot_address;  // tcp://HOST:PORT; empty: the built-in robot
   std::string robot_session;                 // the run's key in the remote robot's record
+  std::optional<std::string> own_robot;      // the caller's in-process robot's name (OwnRobot)
   self_modeling::Params self_modeling;       // self-modeling
   ite::MboaParams ite;                       // ite
   std::string ite_map;                       // ite: the behaviour map file
@@ -136,10 +140,10 @@ std::optional<double> true_displacement(const AdaptConfig& config,
                                         const adaptation::Parameters& parameters,
                                         std::uint64_t trial_id);
 
-// The run's robot (harness/robots.hpp) for `config`: the built-in simulated one or the remote
-// robot of config.robot_address.
+// The run's robot (harness/robots.hpp) for `config`: the built-in simulated one, the remote
+// robot of config.robot_address, or `own` (required when config.own_robot names one).
 RunRobot make_robot(const AdaptConfig& config, const std::filesystem::path& dir,
-                    const RobotLinkOptions& link);
+                    const RobotLinkOptions& link, const std::optional<OwnRobot>& own = {});
 
 // A new run's configuration; throws core::InputError naming the bad option.
 AdaptConfig new_run_config(const AdaptOptions& options);

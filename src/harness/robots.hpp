@@ -41,6 +41,14 @@ struct RobotLinkOptions {
   std::optional<double> reply_timeout;  // [s]
 };
 
+// A robot of the caller's, run in the same process instead of the built-in one (e.g. a robot
+// written in Python). config.json records its name, so that a resume asks for it again; the
+// harness cannot simulate it, so its runs have no ground truth.
+struct OwnRobot {
+  std::shared_ptr<adaptation::Robot> robot;
+  std::string name;  // one line: what the robot is
+};
+
 struct RunRobot {
   std::unique_ptr<adaptation::Robot> robot;
   // The same robot's one-leg actions (Bongard's self-modeling), owned by `robot`; nullptr

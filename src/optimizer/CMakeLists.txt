@@ -5,5 +5,5 @@ add_library(tres_optimizer STATIC
   variation.cpp
   zdt.cpp
 )
-target_include_directories(tres_optimizer PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(tres_optimizer PUBLIC ${TRES_INCLUDE_DIRS})
 target_link_libraries(tres_optimizer PUBLIC tres_core TBB::tbb)

@@ -1,3 +1,3 @@
 add_library(tres_regression STATIC gaussian_process.cpp linear_nu_svr.cpp)
-target_include_directories(tres_regression PUBLIC ${PROJECT_SOURCE_DIR}/src ${LIBSVM_INCLUDE_DIR})
+target_include_directories(tres_regression PUBLIC ${TRES_INCLUDE_DIRS} ${LIBSVM_INCLUDE_DIR})
 target_link_libraries(tres_regression PUBLIC tres_core TBB::tbb Eigen3::Eigen fmt::fmt ${LIBSVM_LIBRARY})
