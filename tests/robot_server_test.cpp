@@ -360,7 +360,8 @@ TEST_F(RemoteAdaptTest, ARealRobotHasNoGroundTruth) {
 class PythonRobot {
  public:
   PythonRobot() {
-    const fs::path script = fs::path(__FILE__).parent_path().parent_path() / "examples/robot.py";
+    // Not __FILE__: relative when ccache rewrites paths (base_dir).
+    const fs::path script = fs::path(TRES_SOURCE_DIR) / "examples/robot.py";
     int out[2];
     if (::pipe(out) != 0) throw std::runtime_error("pipe");
     pid_ = ::fork();
