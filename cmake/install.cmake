@@ -39,7 +39,8 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The module is built for this python3 (its minor version).
 math(EXPR TRES_PYTHON_NEXT_MINOR "${Python_VERSION_MINOR} + 1")
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}), \
-python3 (<< ${Python_VERSION_MAJOR}.${TRES_PYTHON_NEXT_MINOR}), ffmpeg, openmpi-bin, libgl1-mesa-dri")
+python3 (<< ${Python_VERSION_MAJOR}.${TRES_PYTHON_NEXT_MINOR}), python3-numpy, ffmpeg, openmpi-bin, \
+libgl1-mesa-dri")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 include(CPack)

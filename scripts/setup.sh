@@ -16,7 +16,7 @@ packages=(
   libegl-dev libegl1 libegl-mesa0 libgl-dev libopengl-dev libgl1-mesa-dri   # offscreen rendering (EGL, Mesa; CMake's FindOpenGL wants GLVND's libOpenGL)
   ffmpeg             # video and picture files of rendered trials
   python3 python3-matplotlib python3-scipy   # figures, statistics cross-checks
-  python3-dev pybind11-dev python3-pybind11 python3-pytest   # the Python module and its tests
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest   # the Python module, its tests
 )
 
 missing=()

@@ -3,6 +3,7 @@
 // and a platform's self-model, simulated robot, reference gait and damage cases for one trial.
 // The GIL is released while C++ computes; tres/__init__.py adds Ctrl-C and the Python API.
 #include <pybind11/functional.h>
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -214,8 +215,8 @@ class Platform {
   }
   std::string damage(const std::string& text) const { return choice_->parse_damage(text).text; }
 
-  // The undamaged self-model's prediction: F_self and the behaviour descriptor; None when the
-  // simulation diverged.
+  // The undamaged self-model's prediction: F_self and the behaviour descriptor (numpy); None
+  // when the simulation diverged.
   py::object self_model_trial(const std::vector<double>& controller) const {
     choice_->check_controller(controller);
     std::optional<adaptation::Prediction> prediction;
@@ -226,8 +227,17 @@ class Platform {
     if (!prediction) return py::none();
     py::dict answer;
     answer["displacement"] = prediction->performance;
-    answer["descriptor"] = prediction->descriptor;
+    answer["descriptor"] = descriptor_array(prediction->descriptor);
     return answer;
+  }
+
+  // A numpy array: a contact matrix as feet x control steps, any other descriptor flat.
+  py::array_t<double> descriptor_array(const std::vector<double>& descriptor) const {
+    py::array_t<double> array(static_cast<py::ssize_t>(descriptor.size()), descriptor.data());
+    const std::optional<std::size_t> feet = choice_->contact_feet();
+    if (!feet || *feet == 0 || descriptor.size() % *feet != 0) return array;
+    return array.reshape(
+        {static_cast<py::ssize_t>(*feet), static_cast<py::ssize_t>(descriptor.size() / *feet)});
   }
 
   platform::RobotSpec spec(const std::string& damage, std::uint64_t seed) const {

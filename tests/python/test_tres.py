@@ -50,7 +50,8 @@ def test_platform_gives_its_controller_damage_cases_and_self_model():
     assert cases["C"]["damage"] == hexapod.damage("C")
     trial = hexapod.self_model_trial(reference)
     assert trial["displacement"] > 0.1  # the tripod gait walks in the self-model
-    assert len(trial["descriptor"]) == 600  # 6 feet x 100 control steps
+    assert trial["descriptor"].shape == (6, 100)  # feet x control steps, contacts 0 or 1
+    assert set(trial["descriptor"].flatten()) == {0.0, 1.0}
     assert "quadruped" in tres.platforms() and "ite" in tres.algorithms()
 
 
