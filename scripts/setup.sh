@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git clang-format
+  file               # cpack -G DEB: dpkg-shlibdeps finds the run-time packages with it
   libmujoco-dev libqhull-dev   # self-model physics (its CMake package names qhull headers)
   libode-dev         # simulated robot physics
   libsvm-dev         # transferability regression
