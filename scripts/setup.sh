@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git clang-format
+  file               # cpack -G DEB: dpkg-shlibdeps finds the run-time packages with it
   libmujoco-dev libqhull-dev   # self-model physics (its CMake package names qhull headers)
   libode-dev         # simulated robot physics
   libsvm-dev         # transferability regression
@@ -16,6 +17,7 @@ packages=(
   libegl-dev libegl1 libegl-mesa0 libgl-dev libopengl-dev libgl1-mesa-dri   # offscreen rendering (EGL, Mesa; CMake's FindOpenGL wants GLVND's libOpenGL)
   ffmpeg             # video and picture files of rendered trials
   python3 python3-matplotlib python3-scipy   # figures, statistics cross-checks
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest   # the Python module, its tests
 )
 
 missing=()
