@@ -24,6 +24,7 @@
 #include "core/json_input.hpp"
 #include "harness/adapt.hpp"
 #include "harness/adapt_algorithms.hpp"
+#include "harness/algorithms/controllers.hpp"
 #include "harness/ite_map_file.hpp"
 #include "harness/run_format.hpp"
 #include "hexapod/controller.hpp"

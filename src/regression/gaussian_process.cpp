@@ -90,13 +90,8 @@ void GaussianProcess::fit(const std::vector<Row>& rows, std::span<const double> 
 
   const double signal = params_.signal_variance.value_or(
       std::max(params_.min_signal_variance, residuals.squaredNorm() / residuals.size()));
-  std::vector<double> lengths;
-  if (params_.length_scale) {
-    lengths = {*params_.length_scale};
-  } else {
-    const double base = base_length_scale(rows);
-    for (double f : params_.length_scale_factors) lengths.push_back(f * base);
-  }
+  const std::vector<double> lengths =
+      length_scales(params_.length_scale, params_.length_scale_factors, rows);
   std::optional<Fit> best;
   double best_length = 0;
   for (double length : lengths) {  // the first of equal likelihoods wins: deterministic

@@ -101,13 +101,8 @@ void GpClassifier::fit(const std::vector<Row>& rows, const std::vector<bool>& ou
   check_rows(rows, "Gaussian-process classifier");
   Eigen::VectorXd t(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i) t[static_cast<Eigen::Index>(i)] = outcomes[i];
-  std::vector<double> lengths;
-  if (params_.length_scale) {
-    lengths = {*params_.length_scale};
-  } else {
-    const double base = base_length_scale(rows);
-    for (double f : params_.length_scale_factors) lengths.push_back(f * base);
-  }
+  const std::vector<double> lengths =
+      length_scales(params_.length_scale, params_.length_scale_factors, rows);
   std::optional<Fit> best;
   double best_length = 0;
   for (double length : lengths) {  // the first of equal likelihoods wins: deterministic

@@ -31,6 +31,16 @@ double base_length_scale(const std::vector<Row>& rows) {
   return *middle;
 }
 
+std::vector<double> length_scales(const std::optional<double>& fixed,
+                                  const std::vector<double>& factors,
+                                  const std::vector<Row>& rows) {
+  if (fixed) return {*fixed};
+  const double base = base_length_scale(rows);
+  std::vector<double> lengths;
+  for (double f : factors) lengths.push_back(f * base);
+  return lengths;
+}
+
 void check_rows(const std::vector<Row>& rows, const char* who) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].size() != rows[0].size() || rows[i].empty())

@@ -16,6 +16,10 @@ double matern52(double r, double length, double signal);
 // The median of the distances between distinct rows, or (all rows equal) half the diagonal of
 // the unit cube of the rows' dimension: the base every length-scale factor multiplies.
 double base_length_scale(const std::vector<Row>& rows);
+// The length scales a fit chooses among: `fixed` alone, or each factor times
+// base_length_scale(rows).
+std::vector<double> length_scales(const std::optional<double>& fixed,
+                                  const std::vector<double>& factors, const std::vector<Row>& rows);
 // core::InputError (prefixed with `who`) unless the rows are non-empty, of one size and finite.
 void check_rows(const std::vector<Row>& rows, const char* who);
 
