@@ -1,6 +1,9 @@
 // The report's trials-to-quality curves: the best measured controller's ground truth after k
 // trials, by hand on three runs per algorithm, and the trials another algorithm needs to reach
-// the paper's T-Resilience median after 25.
+// the paper's T-Resilience median after 25; and the table of every algorithm against the
+// paper's T-Resilience, with its lost trials and the damage it inferred.
+#include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,6 +58,54 @@ TEST(TrialCurves, MedianOfTheBestSoFarAndTrialsToThePapersMedian) {
   EXPECT_DOUBLE_EQ(ite.after[24].median, 0.35);  // stopped runs keep their result
   EXPECT_EQ(ite.trials_to_tresilience, 2);
   EXPECT_FALSE(curve("local-search").trials_to_tresilience);
+}
+
+RunRecord scored(const std::string& algorithm, std::uint64_t seed, double distance,
+                 std::size_t lost, std::optional<std::string> inferred = std::nullopt) {
+  RunRecord r = run(algorithm, seed, {});
+  r.true_distance = distance;
+  r.reference_distance = 0.1;
+  r.trials = 10;
+  r.lost_trials = lost;
+  r.inferred_damage = std::move(inferred);
+  return r;
+}
+
+TEST(AgainstTResilience, MediansLostTrialsAndInferredDamageByHand) {
+  Campaign campaign;
+  campaign.runs = {
+      scored("t-resilience", 1, 0.20, 6),
+      scored("t-resilience", 2, 0.25, 5),
+      scored("t-resilience", 3, 0.30, 4),
+      scored("t-resilience-update", 1, 0.50, 2, kDamage),
+      scored("t-resilience-update", 2, 0.60, 1, "lose:2"),
+      scored("t-resilience-update", 3, 0.70, 0, kDamage),
+  };
+  const Analysis a = analyze(campaign);
+  ASSERT_EQ(a.against_tresilience.size(), 2u);
+  const AgainstTResilienceRow& paper = a.against_tresilience[0];
+  const AgainstTResilienceRow& update = a.against_tresilience[1];
+  EXPECT_EQ(paper.variant.algorithm, "t-resilience");
+  EXPECT_FALSE(paper.p_value);  // not against itself
+  EXPECT_EQ(paper.lost_trials, 15u);
+  EXPECT_EQ(paper.trials, 30u);
+  EXPECT_EQ(update.variant.algorithm, "t-resilience-update");
+  EXPECT_DOUBLE_EQ(update.median, 0.60);
+  EXPECT_DOUBLE_EQ(*update.tresilience_median, 0.25);
+  EXPECT_DOUBLE_EQ(*update.reference, 0.1);
+  // Every update run beats every paper run: exact two-sided rank-sum p of 3 against 3 with no
+  // ties, 2 / C(6, 3).
+  ASSERT_TRUE(update.p_value);
+  EXPECT_DOUBLE_EQ(*update.p_value, 0.1);
+  EXPECT_EQ(update.lost_trials, 3u);
+  EXPECT_EQ(update.inferring_runs, 3u);
+  EXPECT_EQ(update.inferred_true, 2u);
+}
+
+TEST(AgainstTResilience, NoTableWithoutAnAlgorithmAfterThePaper) {
+  Campaign campaign;
+  campaign.runs = {scored("t-resilience", 1, 0.2, 0), scored("local-search", 1, 0.1, 0)};
+  EXPECT_TRUE(analyze(campaign).against_tresilience.empty());
 }
 
 }  // namespace

@@ -162,10 +162,11 @@ class ChainCheck {
 
 // The entries of the journal at `path`; `chain` is moved past its last line.
 template <class Entry>
-std::vector<Entry> read_entries(const std::filesystem::path& path, JournalChain& chain) {
+std::vector<Entry> read_entries(const std::filesystem::path& path, JournalChain* chain) {
   const char* what = noun(static_cast<const Entry*>(nullptr));
   std::vector<Entry> entries;
-  ChainCheck check(chain, path);
+  std::optional<ChainCheck> check;
+  if (chain) check.emplace(*chain, path);
   if (!core::path_exists(path)) return entries;
   const std::string text = core::read_input_file(path, "the journal", core::kMaxJournalBytes);
   std::size_t start = 0, number = 0;
@@ -182,11 +183,11 @@ std::vector<Entry> read_entries(const std::filesystem::path& path, JournalChain&
     Entry entry;
     entry.trial_id = number;
     parse_entry(LineFields(json, path, number), entry);
-    check.follow(json, number);
+    if (check) check->follow(json, number);
     entries.push_back(std::move(entry));
     start = end + 1;
   }
-  check.finish();
+  if (check) check->finish();
   return entries;
 }
 
@@ -256,12 +257,15 @@ std::optional<std::string> JournalChain::follow(const Json& line) {
 
 std::vector<JournalEntry> read_journal(const std::filesystem::path& path, std::string_view tie) {
   JournalChain chain(tie);
-  return read_entries<JournalEntry>(path, chain);
+  return read_entries<JournalEntry>(path, &chain);
+}
+std::vector<JournalEntry> read_finished_journal(const std::filesystem::path& path) {
+  return read_entries<JournalEntry>(path, nullptr);
 }
 std::vector<ActionJournalEntry> read_action_journal(const std::filesystem::path& path,
                                                     std::string_view tie) {
   JournalChain chain(tie);
-  return read_entries<ActionJournalEntry>(path, chain);
+  return read_entries<ActionJournalEntry>(path, &chain);
 }
 
 std::string journal_line(const JournalEntry& entry, const std::string& time) {
@@ -330,7 +334,7 @@ JournalFile<Entry>::JournalFile(std::filesystem::path path, std::string_view tie
   // Read first: a journal that cannot be read is refused before anything touches it.
   {
     JournalChain check(tie);
-    read_entries<Entry>(path_, check);
+    read_entries<Entry>(path_, &check);
   }
   appender_ = std::make_unique<LineAppender>(path_, /*truncate=*/false, /*sync=*/true);
   if (::flock(appender_->fd(), LOCK_EX | LOCK_NB) != 0) {
@@ -340,7 +344,7 @@ JournalFile<Entry>::JournalFile(std::filesystem::path path, std::string_view tie
     throw std::runtime_error(core::system_error_text("cannot lock", path_));
   }
   // Read again under the lock: another process may have appended in between.
-  entries_ = read_entries<Entry>(path_, chain_);
+  entries_ = read_entries<Entry>(path_, &chain_);
   opened_with_ = entries_.size();
 }
 

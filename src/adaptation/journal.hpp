@@ -76,6 +76,9 @@ class JournalChain {
 std::vector<JournalEntry> read_journal(const std::filesystem::path& path, std::string_view tie);
 std::vector<ActionJournalEntry> read_action_journal(const std::filesystem::path& path,
                                                     std::string_view tie);
+// A finished run's journal, for readers that never append to it (a report): each line's fields
+// checked as above, its checksums not, so runs written before lines carried them are read too.
+std::vector<JournalEntry> read_finished_journal(const std::filesystem::path& path);
 
 // The journal line of one entry, without the newline and without checksums (JournalChain::seal
 // adds them); `time` is written when not empty.

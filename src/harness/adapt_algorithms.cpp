@@ -55,6 +55,12 @@ bool has_budget_variants(const std::string& name) {
   return false;
 }
 
+bool is_paper_algorithm(const std::string& name) {
+  for (const Algorithm& a : algorithms())
+    if (name == a.name) return a.campaign.paper;
+  return false;
+}
+
 std::string algorithm_label(const std::string& name) {
   for (const Algorithm& a : algorithms())
     if (name == a.name) return a.label;

@@ -154,6 +154,8 @@ std::string algorithm_names();  // "t-resilience | local-search | ..."
 bool has_budget_variants(const std::string& algorithm);
 // The report's label of `algorithm`; an unknown name is its own label.
 std::string algorithm_label(const std::string& algorithm);
+// Whether `algorithm` is one of the paper's (CampaignIdentity::paper); false for unknown names.
+bool is_paper_algorithm(const std::string& algorithm);
 
 // Every algorithm option once, with the algorithms that declare it (in table order).
 struct AlgorithmFlag {

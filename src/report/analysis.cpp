@@ -361,6 +361,56 @@ std::vector<TrialCurve> trial_curves(const Campaign& campaign, const Analysis& a
   return curves;
 }
 
+bool after_the_paper(const Variant& v) {
+  return is_compared(v) && !harness::is_paper_algorithm(v.algorithm);
+}
+
+// The paper's T-Resilience first, then the others in their order.
+std::vector<Variant> paper_first(std::vector<Variant> variants) {
+  std::stable_partition(variants.begin(), variants.end(),
+                        [](const Variant& v) { return v == kTResilience; });
+  return variants;
+}
+
+std::vector<AgainstTResilienceRow> against_tresilience(const Campaign& campaign,
+                                                       const Analysis& a) {
+  std::vector<AgainstTResilienceRow> rows;
+  const bool any_after_the_paper =
+      std::any_of(campaign.runs.begin(), campaign.runs.end(),
+                  [](const RunRecord& r) { return after_the_paper(r.variant); });
+  if (!any_after_the_paper) return rows;
+  for (const std::string& group : a.groups) {
+    const std::vector<double> ours = distances_of(a, group, kTResilience);
+    const auto reference = std::find_if(a.reference.begin(), a.reference.end(),
+                                        [&](const ReferenceRow& r) { return r.group == group; });
+    for (const Variant& variant : paper_first(a.box_variants)) {
+      const std::vector<double> theirs = distances_of(a, group, variant);
+      if (theirs.empty()) continue;
+      AgainstTResilienceRow row;
+      row.group = group;
+      row.variant = variant;
+      row.runs = theirs.size();
+      row.median = stats::median(theirs);
+      row.tresilience_median = median_or_none(ours);
+      if (variant != kTResilience) row.p_value = rank_sum_p(theirs, ours);
+      if (reference != a.reference.end()) row.reference = reference->true_distance;
+      for (const RunRecord& run : campaign.runs) {
+        if (run.group != group || run.variant != variant) continue;
+        if (run.lost_trials) {
+          row.trials += static_cast<std::size_t>(run.trials);
+          row.lost_trials += *run.lost_trials;
+        }
+        if (run.inferred_damage) {
+          ++row.inferring_runs;
+          row.inferred_true += *run.inferred_damage == run.damage;
+        }
+      }
+      rows.push_back(std::move(row));
+    }
+  }
+  return rows;
+}
+
 }  // namespace
 
 Analysis analyze(const Campaign& campaign) {
@@ -376,6 +426,7 @@ Analysis analyze(const Campaign& campaign) {
   a.signed_rank = signed_rank_summary(a);
   a.trajectories = trajectory_panels(campaign, a);
   a.trial_curves = trial_curves(campaign, a);
+  a.against_tresilience = against_tresilience(campaign, a);
   std::set<std::string> presets;
   for (const RunRecord& run : campaign.runs)
     if (!run.preset.empty()) presets.insert(run.preset);

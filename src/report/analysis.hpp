@@ -123,6 +123,21 @@ struct TrialCurve {
   std::optional<int> trials_to_tresilience;
 };
 
+// Beyond the paper: one variant in one group against the paper's T-Resilience and the
+// reference gait, with how blind its robot was (trials whose tracking was lost) and, for a
+// self-model update, how often the damage it inferred is the run's true damage.
+struct AgainstTResilienceRow {
+  std::string group;
+  Variant variant;
+  std::size_t runs = 0;  // with a ground truth
+  double median = 0;
+  std::optional<double> tresilience_median;           // none: no T-Resilience runs in the group
+  std::optional<double> p_value;                      // rank-sum against T-Resilience's runs
+  std::optional<double> reference;                    // the reference gait's ground truth
+  std::size_t trials = 0, lost_trials = 0;            // over the runs with a journal
+  std::size_t inferring_runs = 0, inferred_true = 0;  // runs that infer a damage; right ones
+};
+
 struct Analysis {
   std::vector<std::string> groups;
   std::vector<Variant> box_variants;
@@ -133,9 +148,10 @@ struct Analysis {
   std::vector<std::string> duration_groups;  // the groups Fig. 12 pools
   std::vector<PredefinedPanel> predefined;
   SignedRankSummary signed_rank;
-  std::vector<TrajectoryPanel> trajectories;  // groups with a ground_truth.json only
-  std::vector<TrialCurve> trial_curves;       // groups and variants with best_so_far
-  std::vector<std::string> presets;           // distinct, sorted
+  std::vector<TrajectoryPanel> trajectories;               // groups with a ground_truth.json only
+  std::vector<TrialCurve> trial_curves;                    // groups and variants with best_so_far
+  std::vector<AgainstTResilienceRow> against_tresilience;  // when a variant is after the paper
+  std::vector<std::string> presets;                        // distinct, sorted
 };
 
 Analysis analyze(const Campaign& campaign);

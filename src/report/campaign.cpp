@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "adaptation/journal.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/parse.hpp"
@@ -27,6 +28,7 @@ using harness::kConfigFile;
 using harness::kGroundTruthFile;
 using harness::kParetoFile;
 using harness::kResultFile;
+using harness::kTrialsFile;
 
 bool is_run_directory(const fs::path& directory) {
   std::error_code ec;
@@ -84,6 +86,26 @@ std::vector<ParetoPoint> pareto_of(const fs::path& directory) {
   return front;
 }
 
+std::size_t count_lost_trials(const fs::path& directory) {
+  const std::vector<adaptation::JournalEntry> trials =
+      adaptation::read_finished_journal(directory / kTrialsFile);
+  return static_cast<std::size_t>(std::count_if(trials.begin(), trials.end(), [](const auto& t) {
+    return !t.measurement.performance.has_value();
+  }));
+}
+
+// The damage a self-model update ended with, in the platform's canonical text, so that the
+// report can score it against the run's damage.
+std::optional<std::string> inferred_damage_of(const harness::RunResult& result,
+                                              const platform::Platform& platform) {
+  const auto field = result.details.find(harness::kInferredDamageField);
+  if (field == result.details.end()) return std::nullopt;
+  if (!field->is_string())
+    throw core::InputError(
+        fmt::format("{}: '{}' is not a damage text", kResultFile, harness::kInferredDamageField));
+  return platform.parse_damage(field->get<std::string>()).text;
+}
+
 RunRecord read_run(const fs::path& directory) {
   const harness::RunResult result = harness::read_result(directory);
   RunRecord run;
@@ -134,6 +156,8 @@ RunRecord read_run(const fs::path& directory) {
     }
   }
   run.group = case_group(*platform, damage_given, run.damage);
+  run.inferred_damage = inferred_damage_of(result, *platform);
+  if (core::path_exists(directory / kTrialsFile)) run.lost_trials = count_lost_trials(directory);
   if (run.preset.empty() && result.settings.contains("preset"))
     run.preset = result.settings.at("preset").get<std::string>();
   if (core::path_exists(directory / kParetoFile)) run.pareto = pareto_of(directory);

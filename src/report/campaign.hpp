@@ -2,6 +2,7 @@
 // Gathering a campaign's data for `tres report`: every run directory under one or more
 // campaign directories (DIR/<run>/ or DIR/<folder>/<run>/), read once into plain records. Nothing
 // here computes a statistic or writes a file.
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -67,6 +68,8 @@ struct RunRecord {
   std::vector<ParetoPoint> pareto;                    // T-Resilience runs
   std::optional<std::vector<BestSoFar>> best_so_far;  // none: not recorded (older runs)
   std::optional<GroundTruthRecord> ground_truth;
+  std::optional<std::size_t> lost_trials;      // trials whose tracking was lost; none: no journal
+  std::optional<std::string> inferred_damage;  // a self-model update's last model, canonical
 };
 
 // A directory that looks like a run (it has a config.json) but cannot be used.

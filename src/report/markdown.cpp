@@ -459,6 +459,40 @@ std::string trials_to_quality(const Analysis& a, const std::vector<FigureStatus>
          "\n";
 }
 
+std::string share_text(std::size_t part, std::size_t whole) {
+  if (whole == 0) return "\u2014";
+  return fmt::format("{:.0f}% ({} of {})", 100.0 * static_cast<double>(part) / whole, part, whole);
+}
+
+std::string against_tresilience(const Analysis& a) {
+  if (a.against_tresilience.empty()) return "";
+  std::string text =
+      "## Beyond the paper: every algorithm against the paper's T-Resilience\n\n"
+      "Median ground truth of each algorithm's runs against the paper's T-Resilience in the "
+      "same case (two-sided Wilcoxon rank-sum p) and against the reference gait; the share of "
+      "all robot trials whose tracking the robot's own sensors lost (those trials gave no "
+      "measured distance); and, for the self-model update, the runs whose last model's damage "
+      "is the run's true damage (the algorithm inferred it from its trials; the report scores "
+      "it).\n\n";
+  Rows rows;
+  const auto metres = [](std::optional<double> x) {
+    return x ? fmt::format("{:.3f}", *x) : std::string("\u2014");
+  };
+  for (const AgainstTResilienceRow& r : a.against_tresilience)
+    rows.push_back({r.group, variant_label(r.variant), fmt::format("{}", r.runs),
+                    fmt::format("{:.3f}", r.median), metres(r.tresilience_median),
+                    r.p_value ? p_text(r.p_value) : std::string("\u2014"), metres(r.reference),
+                    share_text(r.lost_trials, r.trials),
+                    r.inferring_runs ? fmt::format("{} of {}", r.inferred_true, r.inferring_runs)
+                                     : std::string("\u2014")});
+  return text +
+         markdown_table({"case", "algorithm", "runs", "median (m)", "T-Resilience's median (m)",
+                         "p against T-Resilience", "reference gait (m)", "trials lost",
+                         "damage inferred right"},
+                        rows) +
+         "\n";
+}
+
 std::string skipped(const Campaign& campaign) {
   std::string text = "## Unfinished and unreadable runs\n\n";
   if (campaign.unfinished.empty() && campaign.unreadable.empty()) return text + "None.\n";
@@ -476,7 +510,7 @@ std::string markdown(const Campaign& campaign, const Analysis& a,
   return header(campaign, a, command) + runs_per_cell(campaign, a) + table2(a) + fig9(a, figures) +
          fig10(a, figures) + table3(a) + table5(a) + fig11(a, figures) + fig12(a, figures) +
          table6(a) + signed_rank(a) + pareto(figures) + trials_to_quality(a, figures) +
-         skipped(campaign);
+         against_tresilience(a) + skipped(campaign);
 }
 
 }  // namespace tres::report
