@@ -6,7 +6,7 @@
 # run it again after an interruption and finished runs are kept, stopped ones resumed.
 #   usage: scripts/fewer-trials.sh [PRESET] [REPLICATES] [OUT]
 #   e.g.   scripts/fewer-trials.sh quick 10 runs/fewer-trials-quick
-# IT&E needs its map first (data/ite-map-hexapod.json; `tres ite-map`, README).
+# IT&E needs its map first (data/ite-map-hexapod.json; `tres ite-map`, docs/algorithms.md).
 set -euo pipefail
 preset=${1:-quick}
 replicates=${2:-10}

@@ -31,7 +31,7 @@ add_test(NAME CommandLine.HostileFilesAndSizes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_files_test.sh $<TARGET_FILE:tres>)
 set_tests_properties(CommandLine.HostileFilesAndSizes PROPERTIES TIMEOUT 300)
 
-# The rooms of src/ depend only downwards (README, "Where things are").
+# The rooms of src/ depend only downwards (docs/development.md, "Where things are").
 add_test(NAME Layering.EveryIncludePointsDown
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR}/src)
 
@@ -46,3 +46,9 @@ add_test(NAME Install.ProgramModuleAndCppExample
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${Python_EXECUTABLE})
 set_tests_properties(Install.ProgramModuleAndCppExample PROPERTIES TIMEOUT 600)
+
+# The documentation: every relative link resolves, and the README shows CI's test command.
+add_test(NAME Docs.EveryLocalLinkExists
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py links ${PROJECT_SOURCE_DIR})
+add_test(NAME Docs.ReadmeShowsTheCiTestCommand
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py ci-command ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The layering of src/ (README, "Where things are"): every room may include only the rooms
+"""The layering of src/ (docs/development.md, "Where things are"): every room may include only the rooms
 listed for it here, so dependencies point down. Fails naming each include that points up or
 sideways, and each folder under src/ that is not a room."""
 import pathlib

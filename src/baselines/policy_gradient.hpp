@@ -7,7 +7,7 @@
 // c_j is left unchanged when A0_j > max(A+_j, A-_j); otherwise it moves by `step` towards the
 // better of A+_j and A-_j, clamped to [0, 1] (the paper's fixed per-parameter step on the
 // 5-level grid; Kohl & Stone's normalisation of the adjustment vector to length eta is not
-// used, see README "policy gradient").
+// used, see docs/algorithms.md, "Policy gradient").
 //
 // Decisions the paper leaves open:
 // - A lost trial (no performance) gives no number to average: it enters no average. A group

@@ -2,8 +2,9 @@
 // `tres adapt`: an adaptation algorithm (T-Resilience or one of the paper's compared
 // algorithms, see adapt_algorithms.hpp and harness/algorithms/) on a platform's damaged robot
 // (src/platform), as a library function so tests can drive it. The harness owns the run directory
-// (config.json, trials.jsonl, result.json, and each algorithm's own files; README.md, section "tres
-// adapt") and the ground truth; the algorithm sees only an adaptation::Robot (and a self-model).
+// (config.json, trials.jsonl, result.json, and each algorithm's own files;
+// docs/run-directory.md) and the ground truth; the algorithm sees only an adaptation::Robot (and
+// a self-model).
 #include <array>
 #include <cstdint>
 #include <cstdio>

@@ -1,5 +1,5 @@
 #pragma once
-// The run directory of `tres adapt` (README, "tres adapt"), file by file, as C++ types with one
+// The run directory of `tres adapt` (docs/run-directory.md), file by file, as C++ types with one
 // writer and one reader each: the harness writes them, `tres report`, `tres summarize` and
 // `tres campaign` read them. config.json is AdaptConfig's (adapt.hpp: config_json and
 // config_from_json); trials.jsonl and actions.jsonl are the journals (src/adaptation). Readers

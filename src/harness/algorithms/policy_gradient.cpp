@@ -24,7 +24,7 @@ struct PolicyGradient {
        &Params::perturbations}};
 
   // Table 5: 2 iterations of 15 perturbations, 30 trials (time: 4, 60). Appendix D.2's text
-  // swaps the two names; README, "policy gradient", says why Table 5 is followed.
+  // swaps the two names; docs/algorithms.md, "Policy gradient", says why Table 5 is followed.
   static Params for_budget(const std::string& budget) {
     Params p;
     p.iterations = budget == "tests" ? 2 : 4;

@@ -24,7 +24,7 @@ using nlohmann::ordered_json;
 resilience::Params preset_params(const std::string& preset) {
   check_preset(preset);
   if (preset == "quick") {
-    // About a minute on two cores, still 25 + 1 trials (measured: README, "tres adapt").
+    // About a minute on two cores, still 25 + 1 trials (measured: docs/adapt.md, "Timing").
     resilience::Params p;
     p.population = 40;
     p.generations = 200;
