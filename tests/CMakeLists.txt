@@ -52,3 +52,7 @@ add_test(NAME Docs.EveryLocalLinkExists
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py links ${PROJECT_SOURCE_DIR})
 add_test(NAME Docs.ReadmeShowsTheCiTestCommand
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py ci-command ${PROJECT_SOURCE_DIR})
+# The option tables of docs/ are what `tres help-markdown` prints (scripts/update-option-tables.py).
+add_test(NAME Docs.OptionTablesAreTheProgramsOwn
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/update-option-tables.py --check
+                 --tres $<TARGET_FILE:tres>)

@@ -4,6 +4,7 @@ add_library(tres_cli STATIC
   campaign_command.cpp
   experiment_command.cpp
   ite_map_command.cpp
+  help_markdown_command.cpp
   model_command.cpp
   predefined_command.cpp
   report_command.cpp

@@ -13,5 +13,7 @@ void add_robot_server_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_predefined_command(CLI::App& app);
 void add_summarize_command(CLI::App& app);
+// Reads the other commands at run time: any place among them.
+void add_help_markdown_command(CLI::App& app);
 
 }  // namespace tres::cli

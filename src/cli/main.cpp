@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   tres::cli::add_ite_map_command(app);
   tres::cli::add_summarize_command(app);
   tres::cli::add_model_command(app);
+  tres::cli::add_help_markdown_command(app);
   tres::hexapod::tools::add_commands(app);  // the hexapod's own: eval, render, ...
   try {
     app.parse(argc, argv);
