@@ -21,24 +21,24 @@ void trial(benchmark::State& state, const Engine& engine) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// The self-model and the robot every result was measured with before issue 18 (6 ms step,
+// The self-model and the robot every result was measured with before 2026-12-18 (6 ms step,
 // armature 0.003; a 1 ms ODE step): the baselines of the ratios in docs/self-model.md.
-constexpr MujocoSettings kSelfModelBeforeIssue18{
+constexpr MujocoSettings kEarlierSelfModel{
     .timestep = 0.006, .servo_velocity_gain = 0.5, .armature = 0.003};
-constexpr double kRobotStepBeforeIssue18 = 0.001;
+constexpr double kEarlierRobotStep = 0.001;
 
 void BM_SelfModelTrial(benchmark::State& state) {
   trial(state, MujocoHexapod(paper_hexapod()));
 }
 void BM_SelfModelTrialBefore(benchmark::State& state) {
-  trial(state, MujocoHexapod(paper_hexapod(), {}, kSelfModelBeforeIssue18));
+  trial(state, MujocoHexapod(paper_hexapod(), {}, kEarlierSelfModel));
 }
 void BM_RobotTrial(benchmark::State& state) {
   trial(state, OdeHexapod(paper_hexapod(), {}));
 }
 void BM_RobotTrialBefore(benchmark::State& state) {
   OdeSettings before;
-  before.timestep = kRobotStepBeforeIssue18;
+  before.timestep = kEarlierRobotStep;
   trial(state, OdeHexapod(paper_hexapod(), {}, before));
 }
 

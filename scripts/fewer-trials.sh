@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 20: the paper's T-Resilience against its variants (GP transferability, chosen
+# The paper's T-Resilience against its variants (GP transferability, chosen
 # transfers, learning from lost trials, early stopping), Intelligent Trial and Error and local
 # search, on the damage cases B-F, several seeds each, then the report (its "trials to
 # quality" figure and table answer how many trials each needs). It is one `tres campaign`:

@@ -5,7 +5,7 @@
 # 25 random controllers measured, docs/bring-your-own-robot.md, and T-Resilience learns from
 # none);
 # then a summary table. Interrupted runs are resumed, finished ones kept, so the script can be
-# run again until it completes (issue 19, "What it must show").
+# run again until it completes.
 #   usage: scripts/quality-quadruped.sh [SEEDS] [OUT] [CASES]
 #   e.g.   scripts/quality-quadruped.sh "1 2 3 4 5" runs/quality-quadruped
 #   smoke test (seconds): TR_EXTRA="--population 8 --generations 8 --transfer-every 8" \

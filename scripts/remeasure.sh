@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Re-measures every committed result with the current physics, part by part, replacing the
-# old one in docs/results (issue 18: the results there are the current code's). A part's old
+# old one in docs/results (the results there are the current code's). A part's old
 # directory is removed when the part starts ("PART started" in docs/results/REMEASURED); a
 # stopped part resumes from its run directories' journals when the script is run again, and a
 # finished part ("PART done") is skipped. So the script can be run, stopped and run again,

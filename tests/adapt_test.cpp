@@ -383,7 +383,7 @@ TEST_F(AdaptTest, OverlapIsTheDefaultForARemoteRobotOnly) {
   EXPECT_FALSE(t_resilience_settings(new_run_config(remote)).params.overlap);
 }
 
-// Issue "Hostile input", item 7: a journal with one trial more than the run plans is refused,
+// Hostile input: a journal with one trial more than the run plans is refused,
 // and the run's derived files are left byte for byte (they were rewritten before the refusal).
 TEST_F(AdaptTest, AJournalWithOneTrialTooManyIsRefusedAndTheDirectoryIsLeftAsItWas) {
   const fs::path dir = stopped_run("stopped", 2);
@@ -422,7 +422,7 @@ TEST_F(AdaptTest, AJournalWithOneTrialTooManyIsRefusedAndTheDirectoryIsLeftAsItW
   EXPECT_FALSE(fs::exists(dir / "result.json"));
 }
 
-// Issue "Hostile input", items 4 and 9: "--seed -1" does not wrap to 2^64 - 1, and the header
+// Hostile input: "--seed -1" does not wrap to 2^64 - 1, and the header
 // says when the options resized the preset.
 TEST_F(AdaptTest, ANegativeSeedIsRefusedAndAResizedPresetIsSaid) {
   CLI::App app;

@@ -230,7 +230,7 @@ TEST_F(CampaignTest, TinyCampaignOfEveryAlgorithmGivesACompleteReport) {
   report::expect_every_table_and_figure(r, root_);
 }
 
-// Issue "Hostile input", item 9: an unrelated directory is not taken for a campaign, and a bad
+// Hostile input: an unrelated directory is not taken for a campaign, and a bad
 // override is refused before any run starts.
 TEST_F(CampaignTest, RefusesANonEmptyUnrelatedDirectoryAndBadOverridesBeforeRunning) {
   fs::create_directories(root_);

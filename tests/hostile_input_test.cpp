@@ -1,4 +1,4 @@
-// Issue 17, "Hostile input": one regression test per item, with the inputs quoted there.
+// Hostile input: one regression test per kind of hostile input, with a typical input of each.
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -360,7 +360,7 @@ TEST(HostileInput, Item10ARecordFileThatDoesNotReadIsRefusedWithItsLine) {
   fs::remove(record);
 }
 
-// --- the rest of the issue -----------------------------------------------------------------
+// --- messages, sizes and the rest ---------------------------------------------------------
 
 TEST(HostileInput, MessagesNameTheProblemNotTheLibrary) {
   const fs::path dir = temp_path("damage-dir.json");

@@ -397,7 +397,7 @@ TEST_F(JournalChainTest, EveryLineCarriesItsChecksums) {
 
 TEST_F(JournalChainTest, AnEditedValueIsRefused) {
   std::vector<std::string> lines = recorded();
-  // The case: a lost trial's performance changed from null to 9.99.
+  // A lost trial's performance changed from null to 9.99: an edit that parses.
   const std::size_t at = lines[1].find("\"performance\":null");
   ASSERT_NE(at, std::string::npos) << lines[1];
   lines[1].replace(at, 18, "\"performance\":9.99");
