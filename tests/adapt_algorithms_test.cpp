@@ -124,6 +124,24 @@ class AdaptAlgorithmsTest : public ::testing::Test {
     return path;
   }
 
+  // A run of `algorithm` on case C, in root_/NAME, as small as its declarations allow and
+  // still making at least two trials: every whole-number option at max(its minimum, 2), a
+  // quick preset, a small controllers file, and the time budget (self-modeling's 11 actions).
+  AdaptOptions small_run(const Algorithm& algorithm) const {
+    AdaptOptions o = options(algorithm.name, algorithm.name);
+    if (algorithm.budget_variants) o.budget = "time";
+    for (const AlgorithmOption& option : algorithm.options) {
+      const std::string flag = option.flag;
+      if (!option.text)
+        o.set(flag, std::max(option.minimum, 2LL));
+      else if (flag == "--preset")
+        o.set(flag, "quick");
+      else if (flag == "--controllers")
+        o.set(flag, controllers_file().string());
+    }
+    return o;
+  }
+
   fs::path root_;
 };
 
@@ -147,24 +165,14 @@ TEST_F(AdaptAlgorithmsTest, TrialBudgetsAreTable5s) {
   EXPECT_FALSE(fs::exists(root_ / "unused"));
 }
 
+// Every algorithm of the registry, each at small sizes: a complete run directory and
+// result.json, the result being the best trial journaled.
 TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
-  struct Case {
-    AdaptOptions o;
-    std::size_t trials;
-  };
-  std::vector<Case> cases;
-  cases.push_back({options("local-search", "ls"), 3});
-  cases.back().o.set("--trials", 3);
-  cases.push_back({options("policy-gradient", "pg"), 4});
-  cases.back().o.set("--iterations", 2);
-  cases.back().o.set("--perturbations", 2);
-  cases.back().o.budget = "time";
-  cases.push_back({options("reference", "ref"), 1});
-  cases.push_back({options("predefined", "pre"), 2});
-  cases.back().o.set("--controllers", controllers_file().string());
-  for (const Case& c : cases) {
-    SCOPED_TRACE(*c.o.algorithm);
-    const AdaptOutcome outcome = run_adapt(c.o, quiet());
+  ASSERT_GE(algorithms().size(), 14u);
+  for (const Algorithm& algorithm : algorithms()) {
+    SCOPED_TRACE(algorithm.name);
+    const AdaptOptions o = small_run(algorithm);
+    const AdaptOutcome outcome = run_adapt(o, quiet());
     const fs::path dir = outcome.directory;
     const json result = read_json(dir / "result.json");
     EXPECT_EQ(result, outcome.result);
@@ -174,36 +182,47 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
           "true_displacement", "reference_true_displacement", "tres_version", "wall_time_s",
           "finished"})
       EXPECT_TRUE(result.contains(field)) << field;
-    EXPECT_EQ(result["algorithm"], *c.o.algorithm);
-    EXPECT_EQ(result["budget"], c.o.budget.value_or("tests"));
-    EXPECT_EQ(result["trials"], c.trials);
-    EXPECT_EQ(result["planned_trials"], c.trials);
-    EXPECT_EQ(line_count(dir / "trials.jsonl"), c.trials);
-    EXPECT_EQ(outcome.recorded, c.trials);
-    EXPECT_DOUBLE_EQ(result["robot_time_s"].get<double>(), c.trials * 13.0);
+    EXPECT_EQ(result["algorithm"], algorithm.name);
+    EXPECT_EQ(result["budget"], o.budget.value_or("tests"));
+    const std::size_t trials = result["trials"], planned = result["planned_trials"];
+    EXPECT_GE(trials, 1u);
+    // Only an algorithm with a stopping rule makes fewer trials than it planned.
+    if (!result.contains("stopped") && !result.value("stopped_early", false)) {
+      EXPECT_EQ(trials, planned);
+    }
+    EXPECT_LE(trials, planned);
+    // Every trial is journaled: gait trials in trials.jsonl, one-leg actions in actions.jsonl.
+    const std::size_t gait_trials = line_count(dir / "trials.jsonl");
+    EXPECT_EQ(gait_trials + (algorithm.one_leg_actions ? line_count(dir / "actions.jsonl") : 0),
+              trials);
+    EXPECT_EQ(outcome.recorded, gait_trials);
+    if (!algorithm.one_leg_actions) {  // one-leg actions take their own robot time
+      EXPECT_DOUBLE_EQ(result["robot_time_s"].get<double>(), trials * 13.0);
+    }
     EXPECT_NEAR(result["reference_true_displacement"].get<double>(), 0.112, 0.005);  // Table 2
     // The result is the best measured trial, as journaled.
-    const std::size_t best = result["best_trial"];
     std::istringstream journal(read_text(dir / "trials.jsonl"));
-    std::string line;
-    for (std::size_t i = 0; i < best; ++i) std::getline(journal, line);
-    const json trial = json::parse(line);
-    EXPECT_EQ(trial["parameters"], result["controller"]);
-    EXPECT_EQ(trial["performance"], result["measured_displacement"]);
+    bool found = false;
+    for (std::string line; std::getline(journal, line);) {
+      const json trial = json::parse(line);
+      if (trial["trial_id"] != result["best_trial"]) continue;
+      found = true;
+      EXPECT_EQ(trial["parameters"], result["controller"]);
+      EXPECT_EQ(trial["performance"], result["measured_displacement"]);
+    }
+    EXPECT_TRUE(found) << "the best trial is not in trials.jsonl";
     const json config = read_json(dir / "config.json");
-    EXPECT_EQ(config["algorithm"], *c.o.algorithm);
-    EXPECT_EQ(config["planned_trials"], c.trials);
-    EXPECT_EQ(config_from_json(config, "config.json").algorithm, *c.o.algorithm);
-    EXPECT_FALSE(fs::exists(dir / "generations.csv"));
-    EXPECT_FALSE(fs::exists(dir / "pareto.json"));
+    EXPECT_EQ(config["algorithm"], algorithm.name);
+    EXPECT_EQ(config["planned_trials"], planned);
+    EXPECT_EQ(config_from_json(config, "config.json").algorithm, algorithm.name);
   }
   // The reference run is the reference gait, and its ground truth is the reference's.
-  const json reference = read_json(root_ / "ref" / "result.json");
+  const json reference = read_json(root_ / "reference" / "result.json");
   EXPECT_EQ(reference["controller"], json(hexapod::hexapod_platform().reference_controller()));
   EXPECT_EQ(reference["true_displacement"], reference["reference_true_displacement"]);
   // Every predefined candidate has its ground truth (the report's Fig. 11): the chosen one's is
   // the result's, the reference gait's (the file's first) the reference's.
-  const json predefined = read_json(root_ / "pre" / "result.json");
+  const json predefined = read_json(root_ / "predefined" / "result.json");
   ASSERT_EQ(predefined["candidates"].size(), 2u);
   const json& chosen = predefined["candidates"][predefined["best_trial"].get<int>() - 1];
   EXPECT_EQ(chosen["true_displacement"], predefined["true_displacement"]);
@@ -220,7 +239,13 @@ TEST_F(AdaptAlgorithmsTest, EveryAlgorithmWritesACompleteRun) {
             std::get<hexapod::Rollout>(learned_for.last().outcome).x_displacement);
   EXPECT_NE(predefined["candidates"][0]["learned_true_displacement"],
             predefined["candidates"][0]["true_displacement"]);
-  EXPECT_EQ(read_json(root_ / "pg" / "result.json")["iterations"].size(), 2u);
+  EXPECT_EQ(read_json(root_ / "policy-gradient" / "result.json")["iterations"].size(), 2u);
+  // Only T-Resilience's family writes its generations and final front.
+  for (const Algorithm& algorithm : algorithms()) {
+    const bool family = std::string(algorithm.name).starts_with("t-resilience");
+    EXPECT_EQ(fs::exists(root_ / algorithm.name / "generations.csv"), family) << algorithm.name;
+    EXPECT_EQ(fs::exists(root_ / algorithm.name / "pareto.json"), family) << algorithm.name;
+  }
 }
 
 TEST_F(AdaptAlgorithmsTest, SelfModelingRunsItsActionsThenOneGaitTrialAndResumes) {

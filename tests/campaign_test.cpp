@@ -212,18 +212,26 @@ TEST_F(CampaignTest, RefusesADirectoryHoldingAnotherCampaign) {
   EXPECT_FALSE(fs::exists(root_ / "runs" / "B-t-resilience-r1")) << "nothing was run";
 }
 
-// End to end as a user runs it: a campaign of every algorithm on a case where the paper ran
-// them all (B) and on G, every run shrunk, then its report.
-TEST_F(CampaignTest, TinyCampaignOfEveryAlgorithmGivesACompleteReport) {
+// End to end as a user runs it: a campaign of every algorithm of the registry but
+// self-modeling (whose quick preset still makes its 25 or 11 one-leg actions a run: its runs
+// are tested by tres adapt's tests) on a case where the paper ran them all (B) and on G, every
+// run shrunk, then its report.
+TEST_F(CampaignTest, TinyCampaignOfEveryAlgorithmButSelfModelingGivesACompleteReport) {
   CampaignOptions o = tiny();
   o.cases = "B,G";
-  o.algorithms = "t-resilience,local-search,policy-gradient,reference,predefined";
+  std::vector<std::string> names;
+  std::size_t after_the_paper = 0;  // each runs on every case
+  for (const harness::Algorithm& algorithm : harness::algorithms()) {
+    if (std::string(algorithm.name) != "self-modeling") names.push_back(algorithm.name);
+    if (!algorithm.campaign.paper) ++after_the_paper;
+  }
+  o.algorithms = fmt::format("{}", fmt::join(names, ","));
   o.overrides.set("--trials", 3);
   o.overrides.set("--iterations", 1);
   o.overrides.set("--perturbations", 2);
   const CampaignOutcome outcome = run_campaign(o, Cluster{}, nullptr);
   EXPECT_EQ(outcome.failed, 0u);
-  EXPECT_EQ(outcome.finished, (1 + 2 + 2 + 1) + (1 + 1 + 1));
+  EXPECT_EQ(outcome.finished, (1 + 2 + 2 + 1) + (1 + 1 + 1) + 2 * after_the_paper);
   const report::ReportOutcome r = report::write_report({{root_}, std::nullopt});
   EXPECT_EQ(r.runs, outcome.finished);
   EXPECT_EQ(r.unfinished, 0u);
