@@ -55,7 +55,6 @@ void add_campaign_command(CLI::App& app) {
   }
   cmd->add_option("--threads", o->threads, "Worker threads per rank (0: all cores)")
       ->check(core::whole_number<long long>(0, core::kMaxThreads))
-      ->check(core::whole_number<long long>(0, core::kMaxThreads))
       ->capture_default_str();
   cmd->callback([o] {
     const core::ThreadCap threads_cap(o->threads);
