@@ -2,7 +2,8 @@
 # Commands as a user types them, where the command line itself does the work: an algorithm's
 # text option given to tres campaign reaches its runs; tres model writes a described robot's
 # compiled model and refuses standard output for it; tres summarize labels runs by preset; tres
-# report reads runs of a shipped description made in another checkout.
+# report reads runs of a shipped description made in another checkout; tres help-markdown prints
+# a command's options as a Markdown table.
 #   usage: command_line_test.sh TRES_BINARY
 set -euo pipefail
 tres=$1
@@ -47,4 +48,12 @@ grep -q '/elsewhere/' "$work"/campaign/runs/*/config.json || fail "the test did 
 "$tres" report "$work/campaign" --out "$work/moved/report.md" > "$work/report.log" 2>&1 ||
   fail "tres report refused runs whose description moved: $(tail -3 "$work/report.log")"
 grep -q "short-shin" "$work/moved/report.md" || fail "the report lacks the case"
-echo "command line: campaign text option, model, summarize, report as expected"
+# A command's options as Markdown, a subcommand's too; a command that is not there is refused.
+"$tres" help-markdown validate timestep > "$work/options.md"
+grep -q '^| `--controllers` | `INT' "$work/options.md" || fail "no row for --controllers: $(head -3 "$work/options.md")"
+if "$tres" help-markdown validate nothing > /dev/null 2> "$work/help-refusal.log"; then
+  fail "tres help-markdown printed a command that does not exist"
+fi
+grep -q "'nothing' is no command of tres validate" "$work/help-refusal.log" ||
+  fail "no actionable refusal: $(cat "$work/help-refusal.log")"
+echo "command line: campaign text option, model, summarize, report, help-markdown as expected"
