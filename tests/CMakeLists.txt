@@ -127,16 +127,20 @@ add_test(NAME Install.ProgramModuleAndCppExample
                  ${PROJECT_SOURCE_DIR} ${Python_EXECUTABLE})
 set_tests_properties(Install.ProgramModuleAndCppExample PROPERTIES TIMEOUT 600 LABELS install)
 
-# The documentation: every relative link resolves, and the README shows CI's test command.
+# The documentation: every relative link resolves, every page is reached from the README, and
+# the README shows CI's test command.
 add_test(NAME Docs.EveryLocalLinkExists
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py links ${PROJECT_SOURCE_DIR})
+add_test(NAME Docs.EveryPageIsReachedFromTheReadme
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py reachable ${PROJECT_SOURCE_DIR})
 add_test(NAME Docs.ReadmeShowsTheCiTestCommand
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py ci-command ${PROJECT_SOURCE_DIR})
 # The option tables of docs/ are what `tres help-markdown` prints (scripts/update-option-tables.py).
 add_test(NAME Docs.OptionTablesAreTheProgramsOwn
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/update-option-tables.py --check
                  --tres $<TARGET_FILE:tres>)
-set_tests_properties(Docs.EveryLocalLinkExists Docs.ReadmeShowsTheCiTestCommand
+set_tests_properties(Docs.EveryLocalLinkExists Docs.EveryPageIsReachedFromTheReadme
+  Docs.ReadmeShowsTheCiTestCommand
   Docs.OptionTablesAreTheProgramsOwn PROPERTIES LABELS structure)
 
 # Every test has a room's label, and the slow ones listed above are labelled slow.

@@ -2,6 +2,8 @@
 """Checks of the documentation, each named on the command line:
   links ROOT       every relative link of README.md and of the pages under docs/ points to a
                    file or folder that exists (fails naming each page, line and link);
+  reachable ROOT   every page of docs/ and every README.md under docs/results (the pages
+                   people write; tres writes the reports) is reached from README.md by links;
   ci-command ROOT  the README shows, as a command of its own, exactly the test command .ci/run
                    runs (the README's two commands are what CI checks)."""
 import pathlib
@@ -30,6 +32,25 @@ def check_links(root):
     return not failures
 
 
+def check_reachable(root):
+    pages = sorted((root / "docs").glob("*.md")) + sorted((root / "docs").rglob("README.md"))
+    reached, todo = set(), [(root / "README.md").resolve()]
+    while todo:
+        page = todo.pop()
+        if page in reached or page.suffix != ".md" or not page.is_file():
+            continue
+        reached.add(page)
+        for match in LINK.finditer(page.read_text(encoding="utf-8")):
+            target = match.group(1).split("#", 1)[0]
+            if target and not target.startswith(EXTERNAL):
+                path = (page.parent / target).resolve()
+                todo.append(path / "README.md" if path.is_dir() else path)
+    missing = [f"{page.relative_to(root)}: no link leads there from README.md"
+               for page in pages if page.resolve() not in reached]
+    print("\n".join(missing + [f"{len(pages)} written pages under docs/, {len(missing)} not reached"]))
+    return not missing
+
+
 def check_ci_command(root):
     commands = [line for line in (root / ".ci" / "run").read_text().splitlines()
                 if line and not line.startswith(("#", "set ", "cd "))]
@@ -44,7 +65,7 @@ def check_ci_command(root):
     return True
 
 
-CHECKS = {"links": check_links, "ci-command": check_ci_command}
+CHECKS = {"links": check_links, "reachable": check_reachable, "ci-command": check_ci_command}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[1] not in CHECKS:
