@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Issue 20: the paper's T-Resilience against its variants (GP transferability, chosen
+# The paper's T-Resilience against its variants (GP transferability, chosen
 # transfers, learning from lost trials, early stopping), Intelligent Trial and Error and local
 # search, on the damage cases B-F, several seeds each, then the report (its "trials to
 # quality" figure and table answer how many trials each needs). It is one `tres campaign`:
 # run it again after an interruption and finished runs are kept, stopped ones resumed.
 #   usage: scripts/fewer-trials.sh [PRESET] [REPLICATES] [OUT]
 #   e.g.   scripts/fewer-trials.sh quick 10 runs/fewer-trials-quick
-# IT&E needs its map first (data/ite-map-hexapod.json; `tres ite-map`, README).
+# IT&E needs its map first (data/ite-map-hexapod.json; `tres ite-map`, docs/algorithms.md).
 set -euo pipefail
 preset=${1:-quick}
 replicates=${2:-10}
