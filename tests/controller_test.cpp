@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "harness/platform_tools.hpp"
 #include "hexapod/controller.hpp"
+#include "hexapod/platform/bindings.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
 
 namespace tres::hexapod {
 namespace {
@@ -41,6 +44,11 @@ TEST(Controller, RandomControllersUseTheFiveLevelsAndDependOnTheSeed) {
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
   for (double p : a.parameters) EXPECT_DOUBLE_EQ(std::fmod(p, 0.25), 0.0) << p;
+}
+
+// --controller as the command line reads it for the hexapod.
+Controller parse_controller_list(const std::string& text) {
+  return to_controller(harness::platform_controller(hexapod_platform(), text));
 }
 
 TEST(Controller, ParsesTwentyFourNumbersAndRefusesOthers) {

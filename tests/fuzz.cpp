@@ -26,10 +26,11 @@
 #include "harness/adapt_algorithms.hpp"
 #include "harness/algorithms/controllers.hpp"
 #include "harness/ite_map_file.hpp"
+#include "harness/platform_tools.hpp"
 #include "harness/run_format.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/damage.hpp"
-#include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/bindings.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "mjcf_robot/description.hpp"
 #include "protocol/connection.hpp"
@@ -531,9 +532,12 @@ Counts fuzz_controller(std::size_t inputs, std::uint64_t seed) {
     const std::string input =
         as_json ? next_input(m, json_seeds, 256) : next_input(m, text_seeds, 160);
     judge(counts, input, [&] {
-      const hexapod::Controller c = as_json ? hexapod::load_controller(file.write(input).string())
-                                            : hexapod::parse_controller_list(input);
-      if (hexapod::parse_controller_list(hexapod::to_string(c)) != c)
+      const auto read = [](const std::string& text) {
+        return hexapod::to_controller(
+            harness::platform_controller(hexapod::hexapod_platform(), text));
+      };
+      const hexapod::Controller c = as_json ? read(file.write(input).string()) : read(input);
+      if (read(hexapod::to_string(c)) != c)
         counts.add_bad(input, "accepted, but does not read back from its canonical form");
       return true;
     });

@@ -19,10 +19,12 @@
 #include "core/error.hpp"
 #include "core/json_input.hpp"
 #include "core/parse.hpp"
+#include "harness/platform_tools.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/ode_robot.hpp"
-#include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/bindings.hpp"
+#include "hexapod/platform/hexapod_platform.hpp"
 #include "protocol/connection.hpp"
 #include "protocol/messages.hpp"
 #include "protocol/remote_robot.hpp"
@@ -386,11 +388,14 @@ TEST(HostileInput, MessagesNameTheProblemNotTheLibrary) {
 
 TEST(HostileInput, ControllersWithATrailingCommaOrHexFloatsAreRefused) {
   const std::string reference = hexapod::to_string(hexapod::reference_gait());
-  std::string message = message_of([&] { hexapod::parse_controller_list(reference + ","); });
+  const auto parse_controller_list = [](const std::string& text) {
+    return hexapod::to_controller(harness::platform_controller(hexapod::hexapod_platform(), text));
+  };
+  std::string message = message_of([&] { parse_controller_list(reference + ","); });
   EXPECT_NE(message.find("parameter 24 is empty"), std::string::npos) << message;
   std::string hex = reference;
   hex.replace(hex.find(",0.5,"), 5, ",0x1p-1,");
-  message = message_of([&] { hexapod::parse_controller_list(hex); });
+  message = message_of([&] { parse_controller_list(hex); });
   EXPECT_NE(message.find("'0x1p-1', not a decimal number"), std::string::npos) << message;
   EXPECT_EQ(core::parse_number("0x1p-1"), std::nullopt);
   EXPECT_EQ(core::parse_number(" 0.5 "), 0.5);
@@ -398,7 +403,7 @@ TEST(HostileInput, ControllersWithATrailingCommaOrHexFloatsAreRefused) {
   EXPECT_EQ(core::parse_number("+-0.25"), std::nullopt);
   EXPECT_EQ(core::parse_number("0.5,"), std::nullopt);
   // The same list without them still reads.
-  EXPECT_EQ(hexapod::parse_controller_list(reference), hexapod::reference_gait());
+  EXPECT_EQ(parse_controller_list(reference), hexapod::reference_gait());
 }
 
 TEST(HostileInput, JournalLinesGoThroughTheReader) {

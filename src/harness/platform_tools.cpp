@@ -31,6 +31,12 @@ adaptation::Parameters list_of(const platform::Platform& platform, const std::st
   while (true) {
     const std::size_t comma = text.find(',', start);
     const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    // Every comma separates two numbers: "0,...,1," is refused, not read as one number fewer.
+    if (item.find_first_not_of(" \t") == std::string::npos)
+      throw core::InputError(
+          fmt::format("--controller: parameter {} is empty (two commas in a row, or one at an "
+                      "end?); give {} numbers separated by commas",
+                      p.size(), platform.parameter_count()));
     const std::optional<double> value = core::parse_number(item);
     if (!value)
       throw core::InputError(
@@ -140,6 +146,12 @@ adaptation::Parameters platform_controller(const platform::Platform& platform,
   }
   platform.check_controller(p);
   return p;
+}
+
+std::string controller_syntax(const platform::Platform& platform) {
+  const std::size_t n = platform.parameter_count();
+  return fmt::format("reference | random:SEED | FILE.json | \"c0,...,c{}\" ({} numbers in [0, 1])",
+                     n - 1, n);
 }
 
 void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {

@@ -15,6 +15,8 @@ namespace tres::harness {
 // or {"controller": [...]}) or "c0,...,cN-1"; core::InputError saying what is allowed.
 adaptation::Parameters platform_controller(const platform::Platform& platform,
                                            const std::string& text);
+// Those forms for --help: reference | random:SEED | FILE.json | "c0,...,c23" (24 numbers ...).
+std::string controller_syntax(const platform::Platform& platform);
 // `parameter_count` values, each one of `levels` evenly spaced in [0, 1], drawn from `seed`.
 adaptation::Parameters random_parameters(std::size_t parameter_count, int levels,
                                          std::uint64_t seed);

@@ -12,5 +12,5 @@ add_library(tres_hexapod STATIC
 )
 target_include_directories(tres_hexapod PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tres_hexapod
-  PUBLIC tres_core fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC tres_legged tres_core fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE mujoco::mujoco PkgConfig::ODE)

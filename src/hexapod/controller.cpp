@@ -2,13 +2,11 @@
 
 #include <cmath>
 #include <numbers>
-#include <optional>
 
 #include <fmt/format.h>
 
-#include "core/error.hpp"
-#include "core/parse.hpp"
 #include "core/rng.hpp"
+#include "legged/controller_parameters.hpp"
 
 namespace tres::hexapod {
 
@@ -49,44 +47,7 @@ Controller random_controller(std::uint64_t seed) {
 }
 
 void validate(const Controller& c) {
-  for (int i = 0; i < kControllerParameters; ++i) {
-    const double p = c.parameters[i];
-    if (!std::isfinite(p) || p < 0.0 || p > 1.0)
-      throw core::InputError(fmt::format(
-          "controller parameter {} is {}; every parameter must be a number in [0, 1]", i, p));
-  }
-}
-
-Controller parse_controller_list(const std::string& text) {
-  Controller c;
-  std::size_t start = 0;
-  int count = 0;
-  // Every comma separates two numbers: "0,...,1," is refused (std::getline dropped the empty
-  // last item, and with it the sign that the list was cut or mistyped).
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (item.find_first_not_of(" \t") == std::string::npos)
-      throw core::InputError(fmt::format(
-          "controller parameter {} is empty (two commas in a row, or one at an end?); give {} "
-          "numbers separated by commas",
-          count, kControllerParameters));
-    if (count == kControllerParameters)
-      throw core::InputError(
-          fmt::format("a controller has {} parameters; more were given", kControllerParameters));
-    const std::optional<double> value = core::parse_number(item);
-    if (!value)
-      throw core::InputError(fmt::format("controller parameter {} is '{}', not a decimal number",
-                                         count, item.substr(0, 40)));
-    c.parameters[count++] = *value;
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (count != kControllerParameters)
-    throw core::InputError(
-        fmt::format("a controller has {} parameters; {} were given", kControllerParameters, count));
-  validate(c);
-  return c;
+  legged::check_unit_parameters(c.parameters);
 }
 
 std::string to_string(const Controller& c) {

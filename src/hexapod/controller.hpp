@@ -41,8 +41,7 @@ Controller random_controller(std::uint64_t seed);
 // Throws core::InputError unless every parameter is finite and in [0, 1].
 void validate(const Controller& controller);
 
-// "c0,c1,...,c23" (24 numbers separated by commas); throws core::InputError with the reason.
-Controller parse_controller_list(const std::string& text);
+// "c0,c1,...,c23": the parameters separated by commas (harness::platform_controller reads it).
 std::string to_string(const Controller& controller);
 
 }  // namespace tres::hexapod

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hexapod/controller.hpp"
+#include "legged/trial_schedule.hpp"
 
 namespace tres::hexapod {
 
@@ -44,11 +45,7 @@ struct Rollout {
 
 inline constexpr double kTippedOverTilt = std::numbers::pi / 3;
 
-// The physics blew up (non-finite state, or a body thrown off): there is no number to report.
-struct Divergence {
-  double time = 0;  // trial time when it was detected [s]
-  std::string reason;
-};
+using legged::Divergence;
 
 using RolloutOutcome = std::variant<Rollout, Divergence>;
 

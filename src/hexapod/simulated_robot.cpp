@@ -1,7 +1,6 @@
 #include "hexapod/simulated_robot.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
@@ -64,9 +63,7 @@ OnboardReading SimulatedRobot::run(const Controller& controller, std::uint64_t t
 
 std::optional<std::string> tracking_lost(const Rollout& r, const SensorSpec& sensors) {
   if (r.body_touched_ground) return "tracking lost: the body touched the floor";
-  if (r.max_tilt > sensors.lost_tilt)
-    return fmt::format("tracking lost: the body tilted {:.0f} degrees",
-                       r.max_tilt * 180 / std::numbers::pi);
+  if (r.max_tilt > sensors.lost_tilt) return legged::tilt_text(r.max_tilt);
   return std::nullopt;
 }
 
@@ -75,8 +72,7 @@ OnboardReading read_sensors(const RolloutOutcome& outcome, const SensorSpec& sen
   OnboardReading reading;
   reading.duration = kTrialDuration + sensors.reset_time;
   if (const auto* failure = std::get_if<Divergence>(&outcome)) {
-    reading.lost_reason =
-        fmt::format("simulation diverged at t = {:.2f} s: {}", failure->time, failure->reason);
+    reading.lost_reason = legged::divergence_text(failure->time, failure->reason);
     return reading;
   }
   const Rollout& r = std::get<Rollout>(outcome);
@@ -84,10 +80,7 @@ OnboardReading read_sensors(const RolloutOutcome& outcome, const SensorSpec& sen
     reading.lost_reason = std::move(*lost);
     return reading;
   }
-  core::Rng rng(noise_seed);
-  const double relative = rng.normal(0.0, sensors.relative_noise_sd);
-  const double absolute = rng.normal(0.0, sensors.noise_sd);
-  reading.displacement = r.x_displacement * (1.0 + relative) + absolute;
+  reading.displacement = legged::odometry_estimate(r.x_displacement, sensors.odometry, noise_seed);
   return reading;
 }
 

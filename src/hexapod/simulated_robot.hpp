@@ -10,15 +10,15 @@
 #include <vector>
 
 #include "hexapod/ode_robot.hpp"
+#include "legged/odometry.hpp"
 
 namespace tres::hexapod {
 
 struct SensorSpec {
-  double noise_sd = 0.02;           // additive noise of the displacement estimate [m]
-  double relative_noise_sd = 0.05;  // noise proportional to the displacement
-  double lost_tilt = 0.52;          // beyond ~30 degrees of tilt the camera loses track [rad]
-  double reset_time = 10.0;         // putting the robot back between trials [s]
-  double action_reset_time = 1.0;   // bringing the leg back to rest after a one-leg action [s]
+  legged::OdometryNoise odometry;  // of the displacement estimate
+  double lost_tilt = 0.52;         // beyond ~30 degrees of tilt the camera loses track [rad]
+  double reset_time = 10.0;        // putting the robot back between trials [s]
+  double action_reset_time = 1.0;  // bringing the leg back to rest after a one-leg action [s]
 };
 
 // The on-board 3-axis accelerometer at the body centre (the paper's ADXL345), in g. Datasheet

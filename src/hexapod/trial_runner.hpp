@@ -1,8 +1,9 @@
 #pragma once
-// The trial schedule shared by both engines: settle, then 100 control steps of 30 ms, the
-// servo law every physics step, and the recording of poses and contacts. An engine supplies
-// only its physics through the HexapodPhysics interface below, so the two engines run the
-// same experiment by construction.
+// The hexapod's trial, the same for both engines: the legged platforms' schedule
+// (legged/trial_schedule.hpp) with 100 control steps of 30 ms, the servo law every physics
+// step, and the recording of poses and contacts. An engine supplies only its physics through
+// the HexapodPhysics interface below, so the two engines run the same experiment by
+// construction.
 #include <fmt/format.h>
 #include <algorithm>
 #include <array>
@@ -14,6 +15,7 @@
 #include "hexapod/body_plan.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/rollout.hpp"
+#include "legged/trial_schedule.hpp"
 
 namespace tres::hexapod {
 
@@ -57,10 +59,7 @@ inline int substeps_per_control_period(double timestep) {
   return static_cast<int>(std::lround(steps));
 }
 
-// The authors' servo law: v = gain (target - q), bounded.
-inline double servo_velocity(const ServoSpec& servo, double target, double q) {
-  return std::clamp(servo.position_gain * (target - q), -servo.max_speed, servo.max_speed);
-}
+using legged::servo_velocity;
 
 // Records Rollout::poses: frame k shows the physics step nearest to trial time k / rate.
 class PoseRecorder {
@@ -69,7 +68,7 @@ class PoseRecorder {
     if (!(frame_rate > 0) || !std::isfinite(frame_rate))
       throw core::InputError(
           fmt::format("frame rate {} is not allowed: it must be a positive number", frame_rate));
-    frames_ = static_cast<int>(std::floor(kTrialDuration * frame_rate + 1e-9)) + 1;
+    frames_ = legged::frame_count(kTrialDuration, frame_rate);
   }
 
   // Called with the trial's physics steps done so far: 0 at the start, then after each step.
@@ -93,80 +92,91 @@ class PoseRecorder {
   int frames_ = 0, next_ = 0;
 };
 
+// A trial of the hexapod on physics P as legged::drive_trial runs it: the servo law on every
+// present joint, the recording of tilt, floor contacts, poses and the trajectory.
+template <HexapodPhysics P>
+class HexapodTrial {
+ public:
+  HexapodTrial(P& physics, const BodyPlan& plan, const Controller& controller,
+               const TrialSchedule& schedule)
+      : physics_(physics), plan_(plan), controller_(controller), schedule_(schedule) {}
+
+  JointTargets targets(double t) const { return joint_targets(controller_, t); }
+  void drive(const JointTargets& targets, bool trial_started) {
+    const ServoSpec& servo = plan_.servo;
+    for (int leg = 0; leg < kLegs; ++leg) {
+      if (!plan_.legs[leg].present) continue;
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        const int i = leg * kJointsPerLeg + j;
+        const JointCondition condition = plan_.legs[leg].joints[j].condition;
+        const double q = physics_.joint_angle(i);
+        if (!trial_started || condition == JointCondition::working)
+          physics_.drive(i, servo_velocity(servo, targets[i], q), servo.max_torque);
+        else if (condition == JointCondition::unpowered)
+          physics_.drive(i, 0.0, 0.0);
+        else
+          physics_.drive(i, servo_velocity(servo, hold_[i], q), schedule_.blocked_torque);
+      }
+    }
+  }
+  void step() { physics_.step(); }
+  const char* diverged() const {
+    if (const char* engine_alarm = physics_.failure()) return engine_alarm;
+    const BodyState b = physics_.body_state();
+    return legged::body_diverged(b.position.x, b.position.y, b.position.z, b.up_z, b.speed);
+  }
+  // Where the trial starts, and where blocked joints stay.
+  void start() {
+    start_ = physics_.body_state();
+    r_.start = {start_.position.x, start_.position.y, start_.yaw};
+    for (int i = 0; i < kJoints; ++i)
+      if (plan_.legs[i / kJointsPerLeg].present) hold_[i] = physics_.joint_angle(i);
+    if (schedule_.pose_frame_rate) {
+      recorder_.emplace(*schedule_.pose_frame_rate, physics_.timestep());
+      recorder_->after_step(physics_, plan_, 0, r_.poses);
+    }
+  }
+  void after_physics_step(int steps) {
+    const BodyState b = physics_.body_state();
+    r_.max_tilt = std::max(r_.max_tilt, std::acos(std::clamp(b.up_z, -1.0, 1.0)));
+    r_.body_touched_ground = r_.body_touched_ground || physics_.body_touches_floor();
+    if (recorder_) recorder_->after_step(physics_, plan_, steps, r_.poses);
+  }
+  void after_control_step(int step) {
+    const BodyState b = physics_.body_state();
+    r_.trajectory[step] = {b.position.x - start_.position.x, b.position.y - start_.position.y,
+                           b.yaw};
+    for (int leg = 0; leg < kLegs; ++leg)
+      r_.contacts[leg][step] = plan_.legs[leg].present && physics_.foot_touches_floor(leg) ? 1 : 0;
+  }
+
+  Rollout finish() {
+    r_.x_displacement = r_.trajectory.back().x;
+    r_.tipped_over = r_.max_tilt > kTippedOverTilt;
+    return std::move(r_);
+  }
+
+ private:
+  P& physics_;
+  const BodyPlan& plan_;
+  const Controller& controller_;
+  const TrialSchedule& schedule_;
+  JointTargets hold_{};  // where blocked joints stay, read when the trial starts
+  BodyState start_;
+  std::optional<PoseRecorder> recorder_;
+  Rollout r_;
+};
+
 template <HexapodPhysics P>
 RolloutOutcome run_trial(P& physics, const BodyPlan& plan, const Controller& controller,
                          const TrialSchedule& schedule = {}) {
-  const ServoSpec& servo = plan.servo;
   const int substeps = substeps_per_control_period(physics.timestep());
-  JointTargets hold{};  // where blocked joints stay, read when the trial starts
-
-  auto drive_all = [&](const JointTargets& targets, bool trial_started) {
-    for (int leg = 0; leg < kLegs; ++leg) {
-      if (!plan.legs[leg].present) continue;
-      for (int j = 0; j < kJointsPerLeg; ++j) {
-        const int i = leg * kJointsPerLeg + j;
-        const JointCondition condition = plan.legs[leg].joints[j].condition;
-        const double q = physics.joint_angle(i);
-        if (!trial_started || condition == JointCondition::working)
-          physics.drive(i, servo_velocity(servo, targets[i], q), servo.max_torque);
-        else if (condition == JointCondition::unpowered)
-          physics.drive(i, 0.0, 0.0);
-        else
-          physics.drive(i, servo_velocity(servo, hold[i], q), schedule.blocked_torque);
-      }
-    }
-  };
-  auto diverged = [&]() -> const char* {
-    if (const char* engine_alarm = physics.failure()) return engine_alarm;
-    const BodyState b = physics.body_state();
-    if (!std::isfinite(b.position.x + b.position.y + b.position.z + b.up_z + b.speed))
-      return "non-finite body state";
-    if (std::abs(b.position.x) > 50 || std::abs(b.position.y) > 50 || b.position.z > 10 ||
-        b.position.z < -1 || b.speed > 30)
-      return "body thrown off";
-    return nullptr;
-  };
-
-  // Settling: the servos bring the legs to the t = 0 targets, the robot comes to rest.
-  const JointTargets initial = joint_targets(controller, 0.0);
-  const int settle_steps = static_cast<int>(std::lround(schedule.settle_time / physics.timestep()));
-  for (int s = 0; s < settle_steps; ++s) {
-    drive_all(initial, false);
-    physics.step();
-  }
-  if (const char* why = diverged()) return Divergence{0.0, fmt::format("while settling: {}", why)};
-
-  Rollout r;
-  const BodyState start = physics.body_state();
-  r.start = {start.position.x, start.position.y, start.yaw};
-  for (int i = 0; i < kJoints; ++i)
-    if (plan.legs[i / kJointsPerLeg].present) hold[i] = physics.joint_angle(i);
-  std::optional<PoseRecorder> recorder;
-  if (schedule.pose_frame_rate) {
-    recorder.emplace(*schedule.pose_frame_rate, physics.timestep());
-    recorder->after_step(physics, plan, 0, r.poses);
-  }
-
-  for (int step = 0; step < kControlSteps; ++step) {
-    const JointTargets targets = joint_targets(controller, step * kControlPeriod);
-    for (int s = 0; s < substeps; ++s) {
-      drive_all(targets, true);
-      physics.step();
-      const BodyState b = physics.body_state();
-      r.max_tilt = std::max(r.max_tilt, std::acos(std::clamp(b.up_z, -1.0, 1.0)));
-      r.body_touched_ground = r.body_touched_ground || physics.body_touches_floor();
-      if (recorder) recorder->after_step(physics, plan, step * substeps + s + 1, r.poses);
-    }
-    const double t = (step + 1) * kControlPeriod;
-    if (const char* why = diverged()) return Divergence{t, why};
-    const BodyState b = physics.body_state();
-    r.trajectory[step] = {b.position.x - start.position.x, b.position.y - start.position.y, b.yaw};
-    for (int leg = 0; leg < kLegs; ++leg)
-      r.contacts[leg][step] = plan.legs[leg].present && physics.foot_touches_floor(leg) ? 1 : 0;
-  }
-  r.x_displacement = r.trajectory.back().x;
-  r.tipped_over = r.max_tilt > kTippedOverTilt;
-  return r;
+  HexapodTrial<P> trial(physics, plan, controller, schedule);
+  if (auto divergence = legged::drive_trial(
+          trial, {legged::settle_steps(schedule.settle_time, physics.timestep()), kControlSteps,
+                  substeps, kControlPeriod}))
+    return std::move(*divergence);
+  return trial.finish();
 }
 
 }  // namespace tres::hexapod

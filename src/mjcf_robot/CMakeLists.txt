@@ -9,5 +9,5 @@ add_library(tres_mjcf_robot STATIC
 )
 target_include_directories(tres_mjcf_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tres_mjcf_robot
-  PUBLIC tres_platform tres_adaptation tres_core fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC tres_platform tres_legged tres_adaptation tres_core fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE tres_render mujoco::mujoco)

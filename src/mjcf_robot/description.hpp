@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "legged/odometry.hpp"
+
 namespace tres::mjcf_robot {
 
 // One joint an oscillator drives: target += sign * scale * gamma(t).
@@ -72,8 +74,7 @@ struct TrackingLoss {
 };
 
 struct SensorSpec {
-  double noise_sd = 0.02;           // additive noise of the displacement estimate [m]
-  double relative_noise_sd = 0.05;  // noise proportional to the displacement
+  legged::OdometryNoise odometry;  // of the displacement estimate
   TrackingLoss lost_when;
 };
 

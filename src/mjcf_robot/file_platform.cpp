@@ -11,6 +11,8 @@
 #include "core/field_reader.hpp"
 #include "core/number_fields.hpp"
 #include "core/rng.hpp"
+#include "legged/controller_parameters.hpp"
+#include "legged/odometry.hpp"
 #include "mjcf_robot/damage.hpp"
 #include "mjcf_robot/physics.hpp"
 #include "mjcf_robot/render.hpp"
@@ -26,8 +28,6 @@ using nlohmann::ordered_json;
 using core::NumberField;
 using core::numbers_json;
 using core::read_numbers;
-constexpr NumberField<SensorSpec> kSensorFields[] = {
-    {"noise_sd", &SensorSpec::noise_sd}, {"relative_noise_sd", &SensorSpec::relative_noise_sd}};
 constexpr NumberField<RobotPhysics> kPhysicsFields[] = {
     {"timestep", &RobotPhysics::timestep, std::nullopt, 1e-4, 0.1},  // as a description's
     {"servo_velocity_gain", &RobotPhysics::servo_velocity_gain},
@@ -41,7 +41,7 @@ ordered_json physics_json(const RobotPhysics& p) {
 }
 
 ordered_json sensors_json(const SensorSpec& s) {
-  ordered_json j = numbers_json(s, kSensorFields);
+  ordered_json j = legged::odometry_noise_json(s.odometry);
   j["lost_when"] = tracking_json(s.lost_when);
   return j;
 }
@@ -50,7 +50,8 @@ ordered_json sensors_json(const SensorSpec& s) {
 // root body's floor contact too.
 SensorSpec read_sensor_spec(const core::FieldReader& r, const std::string& object,
                             const Description& robot) {
-  SensorSpec s = read_numbers(r, object, kSensorFields);
+  SensorSpec s;
+  s.odometry = legged::read_odometry_noise(r, object);
   if (const auto lost_when = r.find<json>(object + "lost_when"))
     s.lost_when = read_tracking(*lost_when, r.what(), object + "lost_when");
   else
@@ -95,10 +96,6 @@ struct RobotParts {
   RobotPhysics physics;
 };
 
-double degrees(double radians) {
-  return radians * 180 / std::numbers::pi;
-}
-
 // Why the odometry lost track of this trial, if it did (TrackingLoss).
 std::optional<std::string> tracking_lost(const Trial& r, const Sensors& sensors) {
   const TrackingLoss& when = sensors.spec.lost_when;
@@ -107,12 +104,11 @@ std::optional<std::string> tracking_lost(const Trial& r, const Sensors& sensors)
       return fmt::format("tracking lost: {} touched the floor", part_text(part));
   if (when.upside_down && r.max_tilt > std::numbers::pi / 2)
     return fmt::format("tracking lost: the body turned upside down (tilted {:.0f} degrees)",
-                       degrees(r.max_tilt));
-  if (when.tilt_above && r.max_tilt > *when.tilt_above)
-    return fmt::format("tracking lost: the body tilted {:.0f} degrees", degrees(r.max_tilt));
+                       legged::degrees(r.max_tilt));
+  if (when.tilt_above && r.max_tilt > *when.tilt_above) return legged::tilt_text(r.max_tilt);
   if (when.turn_rate_above && r.max_turn_rate > *when.turn_rate_above)
     return fmt::format("tracking lost: the body shook, turning {:.0f} degrees/s",
-                       degrees(r.max_turn_rate));
+                       legged::degrees(r.max_turn_rate));
   return std::nullopt;
 }
 
@@ -123,8 +119,7 @@ adaptation::Measurement read_sensors(const Outcome& outcome, const Sensors& sens
   adaptation::Measurement m;
   m.duration = duration;
   if (const auto* failure = std::get_if<Divergence>(&outcome)) {
-    m.lost_reason =
-        fmt::format("simulation diverged at t = {:.2f} s: {}", failure->time, failure->reason);
+    m.lost_reason = legged::divergence_text(failure->time, failure->reason);
     return m;
   }
   const Trial& r = std::get<Trial>(outcome);
@@ -132,11 +127,7 @@ adaptation::Measurement read_sensors(const Outcome& outcome, const Sensors& sens
     m.lost_reason = *lost;
     return m;
   }
-  const SensorSpec& spec = sensors.spec;
-  core::Rng rng(noise_seed);
-  const double relative = rng.normal(0.0, spec.relative_noise_sd);
-  const double absolute = rng.normal(0.0, spec.noise_sd);
-  m.performance = r.displacement * (1.0 + relative) + absolute;
+  m.performance = legged::odometry_estimate(r.displacement, sensors.spec.odometry, noise_seed);
   return m;
 }
 
@@ -223,14 +214,7 @@ class Platform final : public FilePlatform, public platform::Renderer {
     return robot_.reference_controller;
   }
   void check_controller(std::span<const double> parameters) const override {
-    if (parameters.size() != parameter_count())
-      throw core::InputError(fmt::format("a {} controller has {} parameters, not {}", name(),
-                                         parameter_count(), parameters.size()));
-    for (std::size_t i = 0; i < parameters.size(); ++i)
-      if (!std::isfinite(parameters[i]) || parameters[i] < 0 || parameters[i] > 1)
-        throw core::InputError(
-            fmt::format("controller parameter {} is {}; every parameter must be a number in [0, 1]",
-                        i, parameters[i]));
+    legged::check_controller_parameters(parameters, parameter_count(), name());
   }
   std::string controller_text(std::span<const double> parameters) const override {
     check_controller(parameters);

@@ -632,102 +632,126 @@ std::vector<double> joint_targets(const Description& robot, const Layout& layout
   return targets;
 }
 
-Outcome run_trial(const Machine& machine, const Description& robot,
-                  std::span<const double> parameters, std::optional<double> frame_rate) {
-  Simulation sim(machine);
-  const Layout& l = machine.layout;
-  const ServoSpec& servo = robot.servo;
-  const double control_step = robot.controller.control_step;
-  const int substeps = physics_steps_per_control_step(sim.timestep(), control_step, "the trial");
-  std::vector<double> hold(l.joints.size(), 0.0);
+namespace {
 
-  auto drive_all = [&](const std::vector<double>& targets, bool trial_started) {
+// A trial of a described robot as legged::drive_trial runs it: each servo kind's law, the
+// recording of tilt, turn rate, floor contacts, frames and the trajectory along the forward
+// axis.
+class FileTrial {
+ public:
+  FileTrial(const Machine& machine, const Description& robot, std::span<const double> parameters,
+            std::optional<double> frame_rate)
+      : sim_(machine),
+        machine_(machine),
+        robot_(robot),
+        parameters_(parameters),
+        frame_rate_(frame_rate),
+        hold_(machine.layout.joints.size(), 0.0) {}
+
+  double timestep() const { return sim_.timestep(); }
+  std::vector<double> targets(double t) const {
+    return joint_targets(robot_, machine_.layout, parameters_, t);
+  }
+  void drive(const std::vector<double>& targets, bool trial_started) {
+    const Layout& l = machine_.layout;
+    const ServoSpec& servo = robot_.servo;
     for (std::size_t i = 0; i < l.joints.size(); ++i) {
       const ServoJoint& j = l.joints[i];
-      const JointCondition c = trial_started ? machine.conditions[i]
-                               : machine.conditions[i] == JointCondition::lost
+      const JointCondition c = trial_started ? machine_.conditions[i]
+                               : machine_.conditions[i] == JointCondition::lost
                                    ? JointCondition::lost
                                    : JointCondition::working;
       if (c == JointCondition::lost) {
-        sim.idle(j);
+        sim_.idle(j);
       } else if (servo.kind == ServoKind::actuators) {
         if (c == JointCondition::working)
-          sim.target(j, targets[i]);
+          sim_.target(j, targets[i]);
         else
-          sim.target(j, c == JointCondition::blocked ? hold[i] : 0.0);
+          sim_.target(j, c == JointCondition::blocked ? hold_[i] : 0.0);
       } else if (c == JointCondition::working) {
-        const double q = sim.angle(j);
-        sim.torque(
-            j,
-            std::clamp(servo.position_gain * (targets[i] - q), -servo.max_speed, servo.max_speed),
-            servo.max_torque);
+        sim_.torque(j, legged::servo_velocity(servo, targets[i], sim_.angle(j)), servo.max_torque);
       } else if (c == JointCondition::unpowered) {
-        sim.torque(j, 0.0, 0.0);
+        sim_.torque(j, 0.0, 0.0);
       } else {
-        const double q = sim.angle(j);
-        sim.torque(
-            j, std::clamp(servo.position_gain * (hold[i] - q), -servo.max_speed, servo.max_speed),
-            servo.blocked_torque);
+        sim_.torque(j, legged::servo_velocity(servo, hold_[i], sim_.angle(j)),
+                    servo.blocked_torque);
       }
     }
-  };
-  auto diverged = [&]() -> const char* {
-    if (const char* alarm = sim.failure()) return alarm;
-    const BodyState b = sim.body();
-    if (!std::isfinite(b.p[0] + b.p[1] + b.p[2] + b.up_z + b.speed)) return "non-finite body state";
-    if (std::abs(b.p[0]) > 50 || std::abs(b.p[1]) > 50 || b.p[2] > 10 || b.p[2] < -1 ||
-        b.speed > 30)
-      return "body thrown off";
-    return nullptr;
-  };
-
-  const std::vector<double> initial = joint_targets(robot, l, parameters, 0.0);
-  const int settle_steps = static_cast<int>(std::lround(robot.trial.settle_time / sim.timestep()));
-  for (int s = 0; s < settle_steps; ++s) {
-    drive_all(initial, false);
-    sim.step();
   }
-  if (const char* why = diverged()) return Divergence{0.0, fmt::format("while settling: {}", why)};
-
-  Trial r;
-  const BodyState start = sim.body();
-  for (std::size_t i = 0; i < l.joints.size(); ++i) hold[i] = sim.angle(l.joints[i]);
-  const int steps = robot.control_steps();
-  r.contacts.assign(l.feet.size(), std::vector<std::uint8_t>(steps, 0));
-  r.touched_floor.assign(sim.floor_contacts().size(), 0);
-  std::array<double, 4> last_orientation = sim.orientation();
-  const int a = robot.forward_axis, side = 1 - a;
-  const double s = robot.forward_sign, side_sign = a == 0 ? s : -s;  // left = up x forward
-  const int frames =
-      frame_rate ? static_cast<int>(std::floor(robot.trial.duration * *frame_rate + 1e-9)) + 1 : 0;
-  auto record = [&](int physics_steps) {
-    const double t = physics_steps * sim.timestep();
-    while (static_cast<int>(r.frames.size()) < frames &&
-           t >= static_cast<double>(r.frames.size()) / *frame_rate - sim.timestep() / 2)
-      r.frames.push_back(sim.qpos());
-  };
-  record(0);
-  for (int step = 0; step < steps; ++step) {
-    const std::vector<double> targets = joint_targets(robot, l, parameters, step * control_step);
-    for (int k = 0; k < substeps; ++k) {
-      drive_all(targets, true);
-      sim.step();
-      r.max_tilt = std::max(r.max_tilt, std::acos(std::clamp(sim.body().up_z, -1.0, 1.0)));
-      for (std::size_t g = 0; g < r.touched_floor.size(); ++g)
-        r.touched_floor[g] |= sim.floor_contacts()[g];
-      record(step * substeps + k + 1);
-    }
-    if (const char* why = diverged()) return Divergence{(step + 1) * control_step, why};
-    const BodyState b = sim.body();
-    r.max_turn_rate =
-        std::max(r.max_turn_rate, turn_between(last_orientation, sim.orientation()) / control_step);
-    last_orientation = sim.orientation();
-    r.trajectory.push_back(
-        {s * (b.p[a] - start.p[a]), side_sign * (b.p[side] - start.p[side]), sim.yaw(robot)});
-    for (std::size_t f = 0; f < l.feet.size(); ++f) r.contacts[f][step] = sim.feet()[f];
+  void step() { sim_.step(); }
+  const char* diverged() const {
+    if (const char* alarm = sim_.failure()) return alarm;
+    const BodyState b = sim_.body();
+    return legged::body_diverged(b.p[0], b.p[1], b.p[2], b.up_z, b.speed);
   }
-  r.displacement = r.trajectory.back().x;
-  return r;
+  // Where the trial starts, where blocked joints stay, and the records made empty.
+  void start() {
+    const Layout& l = machine_.layout;
+    start_ = sim_.body();
+    for (std::size_t i = 0; i < l.joints.size(); ++i) hold_[i] = sim_.angle(l.joints[i]);
+    r_.contacts.assign(l.feet.size(), std::vector<std::uint8_t>(robot_.control_steps(), 0));
+    r_.touched_floor.assign(sim_.floor_contacts().size(), 0);
+    last_orientation_ = sim_.orientation();
+    frames_ = frame_rate_ ? legged::frame_count(robot_.trial.duration, *frame_rate_) : 0;
+    record(0);
+  }
+  void after_physics_step(int steps) {
+    r_.max_tilt = std::max(r_.max_tilt, std::acos(std::clamp(sim_.body().up_z, -1.0, 1.0)));
+    for (std::size_t g = 0; g < r_.touched_floor.size(); ++g)
+      r_.touched_floor[g] |= sim_.floor_contacts()[g];
+    record(steps);
+  }
+  void after_control_step(int step) {
+    const double control_step = robot_.controller.control_step;
+    const int a = robot_.forward_axis, side = 1 - a;
+    const double s = robot_.forward_sign, side_sign = a == 0 ? s : -s;  // left = up x forward
+    const BodyState b = sim_.body();
+    r_.max_turn_rate = std::max(r_.max_turn_rate,
+                                turn_between(last_orientation_, sim_.orientation()) / control_step);
+    last_orientation_ = sim_.orientation();
+    r_.trajectory.push_back(
+        {s * (b.p[a] - start_.p[a]), side_sign * (b.p[side] - start_.p[side]), sim_.yaw(robot_)});
+    for (std::size_t f = 0; f < machine_.layout.feet.size(); ++f)
+      r_.contacts[f][step] = sim_.feet()[f];
+  }
+
+  Trial finish() {
+    r_.displacement = r_.trajectory.back().x;
+    return std::move(r_);
+  }
+
+ private:
+  void record(int physics_steps) {
+    const double t = physics_steps * sim_.timestep();
+    while (static_cast<int>(r_.frames.size()) < frames_ &&
+           t >= static_cast<double>(r_.frames.size()) / *frame_rate_ - sim_.timestep() / 2)
+      r_.frames.push_back(sim_.qpos());
+  }
+
+  Simulation sim_;
+  const Machine& machine_;
+  const Description& robot_;
+  std::span<const double> parameters_;
+  std::optional<double> frame_rate_;
+  std::vector<double> hold_;  // where blocked joints stay, read when the trial starts
+  BodyState start_{};
+  std::array<double, 4> last_orientation_{};
+  int frames_ = 0;
+  Trial r_;
+};
+
+}  // namespace
+
+Outcome run_trial(const Machine& machine, const Description& robot,
+                  std::span<const double> parameters, std::optional<double> frame_rate) {
+  FileTrial trial(machine, robot, parameters, frame_rate);
+  const double control_step = robot.controller.control_step;
+  const int substeps = physics_steps_per_control_step(trial.timestep(), control_step, "the trial");
+  if (auto divergence = legged::drive_trial(
+          trial, {legged::settle_steps(robot.trial.settle_time, trial.timestep()),
+                  robot.control_steps(), substeps, control_step}))
+    return std::move(*divergence);
+  return trial.finish();
 }
 
 }  // namespace tres::mjcf_robot

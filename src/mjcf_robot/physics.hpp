@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "legged/trial_schedule.hpp"
 #include "mjcf_robot/damage.hpp"
 #include "mjcf_robot/description.hpp"
 
@@ -105,10 +106,7 @@ struct Trial {
   std::vector<std::vector<double>> frames;
 };
 
-struct Divergence {
-  double time = 0;
-  std::string reason;
-};
+using legged::Divergence;
 
 using Outcome = std::variant<Trial, Divergence>;
 

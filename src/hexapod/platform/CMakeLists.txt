@@ -1,7 +1,6 @@
 # The hexapod as a platform: src/hexapod and src/render behind the platform interface.
 add_library(tres_hexapod_platform STATIC
   bindings.cpp
-  controller_source.cpp
   hexapod_platform.cpp
   render_trial.cpp
   rollout_json.cpp

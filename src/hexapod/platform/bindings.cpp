@@ -5,17 +5,14 @@
 
 #include <fmt/format.h>
 
-#include "core/error.hpp"
+#include "legged/controller_parameters.hpp"
 
 namespace tres::hexapod {
 
 hexapod::Controller to_controller(std::span<const double> parameters) {
-  if (parameters.size() != hexapod::kControllerParameters)
-    throw core::InputError(fmt::format("a hexapod controller has {} parameters, not {}",
-                                       hexapod::kControllerParameters, parameters.size()));
+  legged::check_controller_parameters(parameters, hexapod::kControllerParameters, "hexapod");
   hexapod::Controller controller;
   std::copy(parameters.begin(), parameters.end(), controller.parameters.begin());
-  hexapod::validate(controller);
   return controller;
 }
 

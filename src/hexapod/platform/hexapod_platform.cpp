@@ -18,6 +18,7 @@
 #include "hexapod/platform/render_trial.hpp"
 #include "hexapod/platform/self_modeling.hpp"
 #include "hexapod/simulated_robot.hpp"
+#include "legged/odometry.hpp"
 
 namespace tres::hexapod {
 namespace {
@@ -30,10 +31,19 @@ using nlohmann::ordered_json;
 using core::NumberField;
 using core::numbers_json;
 using core::read_numbers;
-constexpr NumberField<SensorSpec> kSensorFields[] = {
-    {"noise_sd", &SensorSpec::noise_sd},
-    {"relative_noise_sd", &SensorSpec::relative_noise_sd},
-    {"lost_tilt", &SensorSpec::lost_tilt}};
+constexpr NumberField<SensorSpec> kTrackingFields[] = {{"lost_tilt", &SensorSpec::lost_tilt}};
+
+ordered_json sensors_json(const SensorSpec& s) {
+  ordered_json j = legged::odometry_noise_json(s.odometry);
+  j.update(numbers_json(s, kTrackingFields));
+  return j;
+}
+
+SensorSpec read_sensor_spec(const core::FieldReader& r, const std::string& object) {
+  SensorSpec s;
+  s.odometry = legged::read_odometry_noise(r, object);
+  return read_numbers(r, object, kTrackingFields, s);
+}
 constexpr NumberField<OdeSettings> kPhysicsFields[] = {
     // A time step below 0.1 ms would make a trial millions of steps long.
     {"timestep", &OdeSettings::timestep, std::nullopt, 1e-4, 0.1},
@@ -59,8 +69,7 @@ RobotParts robot_of(const platform::RobotSpec& spec) {
   const json fields = spec.settings.fields;
   const core::FieldReader r(fields, "the robot's settings");
   RobotParts robot{damage_from_json(spec.damage.json), spec.sensor_seed,
-                   read_numbers(r, "sensors.", kSensorFields),
-                   read_numbers(r, "physics.", kPhysicsFields)};
+                   read_sensor_spec(r, "sensors."), read_numbers(r, "physics.", kPhysicsFields)};
   robot.sensors.reset_time = spec.settings.reset_time;
   return robot;
 }
@@ -225,7 +234,7 @@ class HexapodPlatform final : public platform::Platform,
 
   platform::RobotSettings robot_settings() const override {
     return {SensorSpec{}.reset_time,
-            {{"sensors", numbers_json(SensorSpec{}, kSensorFields)},
+            {{"sensors", sensors_json(SensorSpec{})},
              {"physics", numbers_json(OdeSettings{}, kPhysicsFields)}}};
   }
   ordered_json robot_settings_json(const platform::RobotSettings& s) const override {
@@ -238,7 +247,7 @@ class HexapodPlatform final : public platform::Platform,
     const core::FieldReader r(j, what, "robot.");
     return {
         r.get<double>("reset_time"),
-        {{"sensors", numbers_json(read_numbers(r, "sensors.", kSensorFields), kSensorFields)},
+        {{"sensors", sensors_json(read_sensor_spec(r, "sensors."))},
          {"physics", numbers_json(read_numbers(r, "physics.", kPhysicsFields), kPhysicsFields)}}};
   }
   platform::SimulatedRobot simulated_robot(const platform::RobotSpec& spec) const override {
@@ -283,7 +292,7 @@ class HexapodPlatform final : public platform::Platform,
     spec.sensor_seed = r.get<std::uint64_t>("sensor_seed");
     spec.settings.reset_time = r.get<double>("sensors.reset_time");
     spec.settings.fields = {
-        {"sensors", numbers_json(read_numbers(r, "sensors.", kSensorFields), kSensorFields)},
+        {"sensors", sensors_json(read_sensor_spec(r, "sensors."))},
         {"physics", numbers_json(read_numbers(r, "physics.", kPhysicsFields), kPhysicsFields)}};
     return spec;
   }

@@ -14,7 +14,7 @@
 #include "harness/adapt.hpp"
 #include "harness/platform_tools.hpp"
 #include "hexapod/mujoco_self_model.hpp"
-#include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/bindings.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/platform/rollout_json.hpp"
 #include "hexapod/simulated_robot.hpp"
@@ -159,7 +159,8 @@ void run_eval(const EvalOptions& o) {
     return harness::eval_on_platform(
         {o.platform, o.controller, o.damage, o.on, o.seed, o.json, o.table});
   if (o.table) return print_table(o);
-  const Controller controller = load_controller(o.controller);
+  const Controller controller =
+      to_controller(harness::platform_controller(hexapod_platform(), o.controller));
   const Damage damage = parse_damage(o.damage);
   if (o.on == "self-model") {
     if (!damage.none())
@@ -177,7 +178,7 @@ void add_eval_command(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "Run one 3 s trial of a controller and report it");
   cmd->add_option("--controller", options->controller,
-                  std::string("Controller: ") + kControllerHelp)
+                  "Controller: " + harness::controller_syntax(hexapod_platform()))
       ->capture_default_str();
   cmd->add_option("--damage", options->damage,
                   "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "

@@ -9,7 +9,7 @@
 #include "core/whole_number_option.hpp"
 #include "harness/platform_tools.hpp"
 #include "hexapod/mujoco_self_model.hpp"
-#include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/bindings.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/platform/render_trial.hpp"
 #include "hexapod/tools/commands.hpp"
@@ -40,7 +40,8 @@ void run_render(const RenderOptions& o) {
   if (o.platform != kPlatformName)
     return harness::render_on_platform(
         {o.platform, o.controller, o.damage, "robot", 1, false, false}, o.out);
-  const Controller controller = load_controller(o.controller);
+  const Controller controller =
+      to_controller(harness::platform_controller(hexapod_platform(), o.controller));
   const Damage damage = parse_damage(o.damage);
   const Engine engine = o.on == "robot" ? Engine::robot : Engine::self_model;
   if (engine == Engine::self_model && !damage.none())
@@ -73,7 +74,8 @@ void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render", "Draw one 3 s trial offscreen to an MP4 or GIF video, or a PNG strip of frames");
-  cmd->add_option("--controller", o->controller, std::string("Controller: ") + kControllerHelp)
+  cmd->add_option("--controller", o->controller,
+                  "Controller: " + harness::controller_syntax(hexapod_platform()))
       ->capture_default_str();
   cmd->add_option("--damage", o->damage,
                   "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "
