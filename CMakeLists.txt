@@ -63,11 +63,13 @@ add_subdirectory(src/ite)
 add_subdirectory(src/protocol)
 # What the program needs of a kind of robot.
 add_subdirectory(src/platform)
+# Drawing, knowing no robot.
+add_subdirectory(src/render)
 # What every legged platform has; the hexapod, its drawing, and the hexapod as a platform:
 # they know nothing of algorithms.
 add_subdirectory(src/legged)
 add_subdirectory(src/hexapod)
-add_subdirectory(src/render)
+add_subdirectory(src/hexapod/render)
 add_subdirectory(src/hexapod/platform)
 # Any legged robot described by a file next to its MJCF model, as a platform.
 add_subdirectory(src/mjcf_robot)
@@ -84,7 +86,7 @@ add_subdirectory(src/python)
 
 # What tests and benchmarks link against.
 set(TRES_LIBRARIES tres_core tres_stats tres_optimizer tres_regression tres_adaptation
-  tres_resilience tres_baselines tres_ite tres_self_modeling tres_protocol tres_legged tres_hexapod tres_render
+  tres_resilience tres_baselines tres_ite tres_self_modeling tres_protocol tres_legged tres_hexapod tres_render tres_hexapod_render
   tres_hexapod_platform tres_mjcf_robot tres_platforms tres_harness tres_experiments tres_report tres_hexapod_tools tres_cli)
 
 enable_testing()

@@ -23,9 +23,11 @@ ALLOWED = {
     # What every legged platform has (odometry, trial schedule, controller rule).
     "legged": ["core"],
     "hexapod": ["core", "legged"],
-    "render": ["core", "hexapod"],
+    # Drawing knows no robot; the hexapod's drawing is its own room.
+    "render": ["core"],
+    "hexapod/render": ["core", "legged", "hexapod", "render"],
     "hexapod/platform": ["core", "adaptation", "self_modeling", "platform", "legged", "hexapod",
-                         "render"],
+                         "hexapod/render", "render"],
     "harness": ["core", "stats", "optimizer", "regression", "adaptation", "resilience",
                 "baselines", "ite", "self_modeling", "protocol", "platform", "platforms"],
     # A robot described by a file (JSON next to its MJCF): a platform of its own.
@@ -36,7 +38,7 @@ ALLOWED = {
     "report": ["core", "stats", "platform", "platforms", "harness"],
     # The hexapod's own commands, over the harness like the generic ones.
     "hexapod/tools": ["core", "stats", "adaptation", "self_modeling", "platform", "hexapod",
-                      "render", "hexapod/platform", "harness"],
+                      "hexapod/render", "render", "hexapod/platform", "harness"],
     "cli": ["core", "stats", "adaptation", "protocol", "platform", "platforms", "harness",
             "experiments", "report", "hexapod/tools"],
     # The Python module, over the harness like the command line.

@@ -14,10 +14,10 @@
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/ode_robot.hpp"
 #include "hexapod/platform/render_trial.hpp"
+#include "hexapod/render/replay.hpp"
+#include "hexapod/render/trial_video.hpp"
 #include "render/ffmpeg.hpp"
 #include "render/offscreen_context.hpp"
-#include "render/replay.hpp"
-#include "render/trial_video.hpp"
 
 namespace tres::render {
 namespace {

@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include "render/ffmpeg.hpp"
+#include "render/mujoco_view.hpp"
 #include "render/offscreen_context.hpp"
 
 namespace tres::mjcf_robot {
@@ -29,37 +30,19 @@ struct Panel {
   std::vector<std::vector<double>> frames;
 };
 
-// MuJoCo's renderer on a copy of the robot's model, bound to the current offscreen context.
+// A copy of the robot's model posed from a panel's frames on the generic view, the camera
+// following the root body at a distance made for the robot's size.
 class Painter {
  public:
-  explicit Painter(const Machine& machine) : model_(mj_copyModel(nullptr, machine.model.get())) {
-    mjModel* m = model_.get();
-    m->vis.global.offwidth = kWidth;
-    m->vis.global.offheight = kHeight;
-    m->vis.quality.shadowsize = 1024;  // software OpenGL: about 5 times cheaper (src/render)
-    m->vis.quality.offsamples = 0;
-    data_ = mj_makeData(m);
-    mjv_defaultScene(&scene_);
-    mjv_defaultCamera(&camera_);
-    mjv_defaultOption(&option_);
-    mjr_defaultContext(&context_);
-    mjv_makeScene(m, &scene_, 2000);
-    mjr_makeContext(m, &context_, mjFONTSCALE_150);
-    mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-    if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < kWidth ||
-        context_.offHeight < kHeight) {
-      free();
-      throw render::OffscreenUnavailable(
-          fmt::format("the OpenGL context has no {}x{} offscreen buffer", kWidth, kHeight));
-    }
-    camera_.type = mjCAMERA_FREE;
-    radius_ = robot_radius(machine);
-    camera_.distance = kDistanceRadii * radius_;
-    camera_.azimuth = 60;
-    camera_.elevation = -25;
-    root_ = machine.layout.root_body;
+  explicit Painter(const Machine& machine)
+      : model_(mj_copyModel(nullptr, machine.model.get())),
+        radius_(robot_radius(machine)),
+        view_(model_.get(), kWidth, kHeight, kDistanceRadii * radius_),
+        data_(mj_makeData(model_.get())),
+        root_(machine.layout.root_body) {
+    if (!data_) throw std::runtime_error("MuJoCo: cannot allocate data for the robot's model");
   }
-  ~Painter() { free(); }
+  ~Painter() { mj_deleteData(data_); }
   Painter(const Painter&) = delete;
   Painter& operator=(const Painter&) = delete;
 
@@ -69,41 +52,20 @@ class Painter {
     mj_forward(model_.get(), data_);
     const mjtNum* p = data_->xpos + 3 * root_;
     if (k == 0) std::copy(p, p + 3, start_);
-    camera_.lookat[0] = p[0];
-    camera_.lookat[1] = p[1];
-    camera_.lookat[2] = kLookAtRadii * radius_;
-    mjv_updateScene(model_.get(), data_, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+    view_.update(data_, p[0], p[1], kLookAtRadii * radius_);
     const mjrRect viewport{0, 0, kWidth, kHeight};
-    mjr_render(viewport, &scene_, &context_);
+    view_.render(viewport);
     const int a = robot.forward_axis;
-    const double distance = robot.forward_sign * (p[a] - start_[a]);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport,
-                fmt::format("{}\ntime\ndistance", panel.title).c_str(),
-                fmt::format(" \n{:.2f} s\n{:+.3f} m", k / kFps, distance).c_str(), &context_);
-    render::Image image(kWidth, kHeight);
-    std::vector<std::uint8_t> bottom_up(image.rgb.size());
-    mjr_readPixels(bottom_up.data(), nullptr, viewport, &context_);
-    const std::size_t row = static_cast<std::size_t>(kWidth) * 3;
-    for (int y = 0; y < kHeight; ++y)
-      std::memcpy(image.row(y), bottom_up.data() + (kHeight - 1 - y) * row, row);
-    return image;
+    view_.overlay_panel(viewport, panel.title, k / kFps, robot.forward_sign * (p[a] - start_[a]));
+    return view_.capture();
   }
 
  private:
-  void free() {
-    mjr_freeContext(&context_);
-    mjv_freeScene(&scene_);
-    if (data_) mj_deleteData(data_);
-    data_ = nullptr;
-  }
   ModelPtr model_;
-  mjData* data_ = nullptr;
-  mjvScene scene_;
-  mjvCamera camera_;
-  mjvOption option_;
-  mjrContext context_;
-  int root_ = 0;
-  double radius_ = 0;
+  double radius_;
+  render::MujocoView view_;
+  mjData* data_;
+  int root_;
   mjtNum start_[3] = {0, 0, 0};
 };
 

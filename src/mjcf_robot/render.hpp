@@ -1,5 +1,5 @@
 #pragma once
-// Drawing a described robot's trials (src/render's offscreen context and ffmpeg): the chosen
+// Drawing a described robot's trials (src/render's offscreen context, view and ffmpeg): the chosen
 // controller next to the reference controller on the same damaged robot, as the hexapod's
 // `tres adapt --render` draws them, with a camera that follows each robot.
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-// Drawing trials for people to watch (src/render does the drawing). The robot's trials are
+// Drawing trials for people to watch (src/hexapod/render does the drawing). The robot's trials are
 // replayed from the ground-truth poses of the simulated robot: harness business, used after
 // an algorithm has finished or by `tres render`, never by an algorithm.
 #include <cstdint>
@@ -9,7 +9,7 @@
 #include "hexapod/controller.hpp"
 #include "hexapod/damage.hpp"
 #include "hexapod/ode_robot.hpp"
-#include "render/trial_video.hpp"
+#include "hexapod/render/trial_video.hpp"
 
 namespace tres::hexapod {
 

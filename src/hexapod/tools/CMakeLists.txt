@@ -8,5 +8,5 @@ add_library(tres_hexapod_tools STATIC
   validate_command.cpp
 )
 target_include_directories(tres_hexapod_tools PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tres_hexapod_tools PUBLIC tres_hexapod_platform tres_hexapod tres_render
+target_link_libraries(tres_hexapod_tools PUBLIC tres_hexapod_platform tres_hexapod tres_hexapod_render tres_render
   tres_harness tres_stats tres_core CLI11::CLI11 fmt::fmt TBB::tbb)

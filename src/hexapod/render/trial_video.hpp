@@ -1,9 +1,9 @@
 #pragma once
-// Recorded trials drawn offscreen with MuJoCo's renderer and written by ffmpeg: an MP4 or GIF
-// of the whole trial, or a PNG strip of frames. One panel per trial, side by side in a video
+// The hexapod's recorded trials drawn offscreen (src/render's view) and written by ffmpeg: an MP4
+// or GIF of the whole trial, or a PNG strip of frames. One panel per trial, side by side in a video
 // (stacked in a strip: one row per trial, time running left to right), each with a camera
 // that follows its robot, the ground grid, the start line, the path of the body on the floor,
-// and the damaged parts coloured (replay.hpp).
+// and the damaged parts coloured (replay.hpp). Namespace render, as the generic drawing's.
 #include <filesystem>
 #include <span>
 #include <string>

@@ -1,4 +1,4 @@
-#include "render/replay.hpp"
+#include "hexapod/render/replay.hpp"
 
 #include <algorithm>
 #include <stdexcept>

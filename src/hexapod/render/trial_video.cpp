@@ -1,4 +1,4 @@
-#include "render/trial_video.hpp"
+#include "hexapod/render/trial_video.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,15 +9,15 @@
 #include <mujoco/mujoco.h>
 
 #include "core/error.hpp"
+#include "hexapod/render/replay.hpp"
+#include "render/mujoco_view.hpp"
 #include "render/offscreen_context.hpp"
-#include "render/replay.hpp"
 
 namespace tres::render {
 namespace {
 
 using hexapod::RobotPose;
 
-constexpr int kMaxGeoms = 2000;
 constexpr double kGridStep = 0.1;       // ground grid spacing [m]
 constexpr double kGridReach = 1.5;      // grid drawn this far around the body [m]
 constexpr double kPathRadius = 0.004;   // body path on the floor [m]
@@ -26,42 +26,12 @@ const float kGridColour[4] = {0.55f, 0.55f, 0.58f, 1};
 const float kStartColour[4] = {0.10f, 0.60f, 0.20f, 1};
 const float kPathColour[4] = {0.15f, 0.35f, 0.90f, 1};
 
-// The model's renderer objects, bound to the offscreen context current in this thread.
+// The hexapod's scene on the generic view: the damaged robot replayed, with the ground grid,
+// the start line and the body's path drawn as decorations.
 class SceneRenderer {
  public:
   SceneRenderer(const hexapod::MujocoHexapod& robot, int frame_width, int frame_height)
-      : replay_(robot), width_(frame_width), height_(frame_height) {
-    mjModel* m = replay_.model();
-    m->vis.global.offwidth = frame_width;
-    m->vis.global.offheight = frame_height;
-    // Software OpenGL (Mesa's llvmpipe) is the common case here: a 1024 shadow map instead
-    // of MuJoCo's 4096 and no multisampling make a frame about 5 times cheaper (measured:
-    // 0.5 s to 0.07 s of CPU per 640x480 frame), at the price of some aliasing far away.
-    m->vis.quality.shadowsize = 1024;
-    m->vis.quality.offsamples = 0;
-    m->vis.headlight.ambient[0] = m->vis.headlight.ambient[1] = m->vis.headlight.ambient[2] = 0.3f;
-    m->vis.headlight.diffuse[0] = m->vis.headlight.diffuse[1] = m->vis.headlight.diffuse[2] = 0.6f;
-    mjv_defaultScene(&scene_);
-    mjv_defaultCamera(&camera_);
-    mjv_defaultOption(&option_);
-    mjr_defaultContext(&context_);
-    mjv_makeScene(m, &scene_, kMaxGeoms);
-    mjr_makeContext(m, &context_, frame_height >= 400 ? mjFONTSCALE_150 : mjFONTSCALE_100);
-    mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-    if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < frame_width ||
-        context_.offHeight < frame_height) {
-      free();
-      throw OffscreenUnavailable(
-          fmt::format("the OpenGL context has no {}x{} offscreen buffer", width_, height_));
-    }
-    camera_.type = mjCAMERA_FREE;
-    camera_.distance = 1.0;
-    camera_.azimuth = 60;  // from behind the robot's right side: it walks to the right
-    camera_.elevation = -25;
-  }
-  ~SceneRenderer() { free(); }
-  SceneRenderer(const SceneRenderer&) = delete;
-  SceneRenderer& operator=(const SceneRenderer&) = delete;
+      : replay_(robot), view_(lit(replay_.model()), frame_width, frame_height, 1.0) {}
 
   const PoseReplay& replay() const { return replay_; }
 
@@ -71,48 +41,27 @@ class SceneRenderer {
     const RobotPose& pose = panel.poses.at(k);
     replay_.show(pose);
     const auto body = replay_.body_position();
-    camera_.lookat[0] = body[0];
-    camera_.lookat[1] = body[1];
-    camera_.lookat[2] = 0.05;
-    mjv_updateScene(replay_.model(), replay_.data(), &option_, nullptr, &camera_, mjCAT_ALL,
-                    &scene_);
+    view_.update(replay_.data(), body[0], body[1], 0.05);
     add_grid(body[0], body[1]);
     add_start_line(panel.start_x, body[1]);
     add_path(panel.poses, k);
-    mjr_render(viewport, &scene_, &context_);
-    const double distance = pose.position[0] - panel.start_x;
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport,
-                fmt::format("{}\ntime\ndistance", panel.title).c_str(),
-                fmt::format(" \n{:.2f} s\n{:+.3f} m", pose.time, distance).c_str(), &context_);
-    if (!bottom_lines.empty())
-      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
-                  fmt::format("{}", fmt::join(bottom_lines, "\n")).c_str(), nullptr, &context_);
+    view_.render(viewport);
+    view_.overlay_panel(viewport, panel.title, pose.time, pose.position[0] - panel.start_x);
+    view_.overlay_bottom(viewport, bottom_lines);
   }
 
-  // The whole offscreen frame, top row first.
-  Image capture() {
-    Image image(width_, height_);
-    std::vector<std::uint8_t> bottom_up(image.rgb.size());
-    mjr_readPixels(bottom_up.data(), nullptr, {0, 0, width_, height_}, &context_);
-    const std::size_t row = static_cast<std::size_t>(width_) * 3;
-    for (int y = 0; y < height_; ++y)
-      std::memcpy(image.row(y), bottom_up.data() + (height_ - 1 - y) * row, row);
-    return image;
-  }
+  Image capture() { return view_.capture(); }
 
  private:
-  void free() {
-    mjr_freeContext(&context_);
-    mjv_freeScene(&scene_);
-  }
-
-  mjvGeom* new_geom() {
-    if (scene_.ngeom >= scene_.maxgeom) return nullptr;  // scene full: drop decorations
-    return &scene_.geoms[scene_.ngeom++];
+  // A brighter headlight than MuJoCo's default, set before the view is made.
+  static mjModel* lit(mjModel* m) {
+    m->vis.headlight.ambient[0] = m->vis.headlight.ambient[1] = m->vis.headlight.ambient[2] = 0.3f;
+    m->vis.headlight.diffuse[0] = m->vis.headlight.diffuse[1] = m->vis.headlight.diffuse[2] = 0.6f;
+    return m;
   }
 
   void add_box(double x, double y, double half_x, double half_y, const float colour[4]) {
-    mjvGeom* g = new_geom();
+    mjvGeom* g = view_.new_geom();  // none: the scene is full, drop decorations
     if (!g) return;
     const mjtNum size[3] = {half_x, half_y, 0.0005};
     const mjtNum pos[3] = {x, y, 0.0005};
@@ -134,7 +83,7 @@ class SceneRenderer {
   void add_start_line(double x, double y) {
     add_box(x, y, 0.004, kGridReach, kStartColour);
     // Raised a little above the grid so that it shows over it.
-    scene_.geoms[scene_.ngeom - 1].pos[2] = 0.0008;
+    view_.scene().geoms[view_.scene().ngeom - 1].pos[2] = 0.0008;
   }
 
   // The body's path on the floor, from the start to frame k.
@@ -145,7 +94,7 @@ class SceneRenderer {
       const double dx = to.position[0] - from->position[0], dy = to.position[1] - from->position[1];
       if (std::hypot(dx, dy) < kPathSpacing && i != k) continue;
       if (std::hypot(dx, dy) < 1e-9) continue;
-      mjvGeom* g = new_geom();
+      mjvGeom* g = view_.new_geom();  // none: the scene is full, drop decorations
       if (!g) return;
       mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, kPathColour);
       mjv_makeConnector(g, mjGEOM_CAPSULE, kPathRadius, from->position[0], from->position[1], 0.001,
@@ -156,11 +105,7 @@ class SceneRenderer {
   }
 
   PoseReplay replay_;
-  int width_, height_;
-  mjvScene scene_;
-  mjvCamera camera_;
-  mjvOption option_;
-  mjrContext context_;
+  MujocoView view_;
 };
 
 std::size_t frame_count(std::span<const TrialPanel> panels) {
