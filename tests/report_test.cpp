@@ -393,6 +393,35 @@ TEST(ReportGroups, CaseLettersFromWhatWasTypedOrTheCanonicalDamage) {
   EXPECT_TRUE(group_before("A", "B"));
 }
 
+// The titles and the published results come from the runs' platform: the hexapod's are the
+// paper's; a described robot's case "B" is its own, with no paper beside it.
+TEST(ReportPlatform, CaseTitlesAndPublishedResultsAreTheRunsPlatforms) {
+  const fs::path root = fresh_directory("platform");
+  CampaignWriter writer{root};
+  writer.add_run({"t-resilience", "", "B", "unpower:4", 1, 0.3});
+  const Analysis hexapod = analyze(read_campaign({root}));
+  EXPECT_EQ(group_title(hexapod, "B"), "Middle left leg not powered (case B)");
+  ASSERT_TRUE(hexapod.published);
+  EXPECT_EQ(hexapod.published->reference.at("B").first, 0.26);
+
+  const fs::path described = fresh_directory("platform-described");
+  CampaignWriter{described}.add_run(
+      {"t-resilience", "", "B", "unpower:leg4_j0+unpower:leg4_j1+unpower:leg4_j2", 1, 0.3});
+  const fs::path config = described / "runs" / "t-resilience-B-1" / "config.json";
+  json labels = json::parse(read_text(config));
+  labels["platform"] = "hexapod-mjcf";
+  write_json(config, labels);
+  const Campaign campaign = read_campaign({described});
+  const Analysis a = analyze(campaign);
+  EXPECT_EQ(group_title(a, "B"), "Middle left leg not powered");
+  EXPECT_FALSE(a.published);
+  const std::string text = markdown(campaign, a, {}, "tres report");
+  EXPECT_EQ(text.find("Koos"), std::string::npos);
+  EXPECT_EQ(text.find("Paper:"), std::string::npos) << text;
+  fs::remove_all(root);
+  fs::remove_all(described);
+}
+
 TEST(ReportBoxStats, WhiskersStopAtOneAndAHalfBoxLengths) {
   const BoxStats box = box_stats({1, 2, 3, 4, 100});
   EXPECT_DOUBLE_EQ(box.quartiles.median, 3);

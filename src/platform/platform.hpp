@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/robot.hpp"
+#include "platform/published_results.hpp"
 #include "self_modeling/self_modeling.hpp"
 
 namespace tres::platform {
@@ -169,6 +170,7 @@ class Platform {
 
   // Optional capabilities: nullptr when the platform has none.
   virtual const OneLegActions* one_leg_actions() const { return nullptr; }
+  virtual std::shared_ptr<const PublishedResults> published_results() const { return nullptr; }
   virtual const Renderer* renderer() const { return nullptr; }
   // The self-model with `damage` as a MuJoCo file; empty when the platform is not MuJoCo's.
   virtual std::optional<ModelFile> mujoco_model(const Damage& /*damage*/) const {

@@ -117,12 +117,14 @@ ComparisonTable comparison_table(const Campaign& campaign, const Analysis& a) {
   return table;
 }
 
-// Fig. 12 pools the paper's cases A-D (where every algorithm ran) when the campaign has them.
+// Fig. 12 pools the published cases where every algorithm ran when the campaign has them.
 std::vector<std::string> duration_groups(const Analysis& a) {
-  std::vector<std::string> paper;
-  for (const std::string& g : a.groups)
-    if (g == "A" || g == "B" || g == "C" || g == "D") paper.push_back(g);
-  return paper.empty() ? a.groups : paper;
+  std::vector<std::string> published;
+  if (a.published)
+    for (const std::string& g : a.groups)
+      if (std::ranges::find(a.published->duration_cases, g) != a.published->duration_cases.end())
+        published.push_back(g);
+  return published.empty() ? a.groups : published;
 }
 
 std::vector<DurationRow> duration_rows(const Campaign& campaign, const Analysis& a) {
@@ -366,6 +368,8 @@ std::vector<TrialCurve> trial_curves(const Campaign& campaign, const Analysis& a
 Analysis analyze(const Campaign& campaign) {
   Analysis a;
   a.groups = groups(campaign);
+  for (const RunRecord& run : campaign.runs) a.titles.emplace(run.group, run.title);
+  a.published = campaign.published;
   a.box_variants = box_plot_variants(campaign);
   a.cells = cells(campaign);
   a.reference = reference_rows(campaign, a);

@@ -4,6 +4,7 @@
 // writes a file; the markdown, the CSV tables and the figures' data are made from these.
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -125,6 +126,8 @@ struct TrialCurve {
 
 struct Analysis {
   std::vector<std::string> groups;
+  std::map<std::string, std::string> titles;  // of each group, as its runs' platform names it
+  std::shared_ptr<const platform::PublishedResults> published;  // Campaign::published
   std::vector<Variant> box_variants;
   std::map<std::pair<std::string, Variant>, Cell> cells;
   std::vector<ReferenceRow> reference;

@@ -134,6 +134,10 @@ RunRecord read_run(const fs::path& directory) {
     }
   }
   run.group = case_group(*platform, damage_given, run.damage);
+  run.title = run.damage;
+  for (const platform::NamedCase& c : platform->named_cases())
+    if (c.name == run.group) run.title = c.title;
+  run.published = platform->published_results();
   if (run.preset.empty() && result.settings.contains("preset"))
     run.preset = result.settings.at("preset").get<std::string>();
   if (core::path_exists(directory / kParetoFile)) run.pareto = pareto_of(directory);
@@ -213,7 +217,7 @@ void refuse_repeated_runs(const std::vector<RunRecord>& runs) {
 
 Campaign read_campaign(const std::vector<fs::path>& roots) {
   if (roots.empty()) throw core::InputError("no campaign directory given");
-  Campaign campaign{roots, {}, {}, {}};
+  Campaign campaign{roots, {}, {}, {}, nullptr};
   for (const fs::path& root : roots) read_root(root, campaign);
   const std::string where = roots.size() == 1 ? fmt::format("'{}'", roots.front().string())
                                               : fmt::format("{} directories", roots.size());
@@ -229,6 +233,9 @@ Campaign read_campaign(const std::vector<fs::path>& roots) {
     return std::tie(a.variant, a.seed, a.directory) < std::tie(b.variant, b.seed, b.directory);
   });
   refuse_repeated_runs(campaign.runs);
+  campaign.published = campaign.runs.front().published;
+  for (const RunRecord& run : campaign.runs)
+    if (run.published != campaign.published) campaign.published = nullptr;
   return campaign;
 }
 

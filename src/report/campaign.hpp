@@ -4,6 +4,7 @@
 // here computes a statistic or writes a file.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,7 +51,8 @@ struct Variant {
 struct RunRecord {
   std::filesystem::path directory;
   Variant variant;
-  std::string group;   // the paper's case letter, or the canonical damage
+  std::string group;   // the platform's case name, or the canonical damage
+  std::string title;   // the case's title on the run's platform, or the damage
   std::string damage;  // canonical
   std::uint64_t seed = 0;
   std::string preset;    // empty when config.json does not say
@@ -67,6 +69,7 @@ struct RunRecord {
   std::vector<ParetoPoint> pareto;                    // T-Resilience runs
   std::optional<std::vector<BestSoFar>> best_so_far;  // none: not recorded (older runs)
   std::optional<GroundTruthRecord> ground_truth;
+  std::shared_ptr<const platform::PublishedResults> published;  // the run's platform's, if any
 };
 
 // A directory that looks like a run (it has a config.json) but cannot be used.
@@ -79,6 +82,9 @@ struct Campaign {
   std::vector<std::filesystem::path> roots;  // the directories the runs were found under
   std::vector<RunRecord> runs;               // sorted by group, variant, seed
   std::vector<SkippedRun> unfinished, unreadable;
+  // The published results of the runs' platform, printed beside the campaign's; none when the
+  // platform has none or the runs are of several platforms.
+  std::shared_ptr<const platform::PublishedResults> published;
 };
 
 // Reads every run directory under each root (several campaigns, or a campaign and other
@@ -92,12 +98,12 @@ Campaign read_campaign(const std::vector<std::filesystem::path>& roots);
 // found (root included) when there are several.
 std::string shown_path(const Campaign& campaign, const std::filesystem::path& directory);
 
-// The platform's named case ("A".."G" for the hexapod) when `damage_given` names it or `damage`
-// is its canonical text; otherwise `damage` itself.
+// The platform's named case when `damage_given` names it or `damage` is its canonical text;
+// otherwise `damage` itself.
 std::string case_group(const platform::Platform& platform, const std::string& damage_given,
                        const std::string& damage);
 
-// Groups in report order: named cases first (the hexapod's A..G), then other damages
+// Groups in report order: named cases first (a platform's named cases), then other damages
 // alphabetically.
 bool group_before(const std::string& a, const std::string& b);
 

@@ -54,7 +54,7 @@ ordered_json trajectories_json(const Analysis& a) {
   ordered_json panels = ordered_json::array();
   for (const TrajectoryPanel& p : a.trajectories)
     panels.push_back({{"group", p.group},
-                      {"title", group_title(p.group)},
+                      {"title", group_title(a, p.group)},
                       {"run", p.run.filename().string()},
                       {"distance", p.distance},
                       {"tresilience", xy_json(p.tresilience)},
@@ -80,7 +80,7 @@ ordered_json distances_json(const Analysis& a) {
     if (boxes.empty()) continue;
     const ReferenceRow* ref = reference_row(a, g);
     panels.push_back({{"group", g},
-                      {"title", group_title(g)},
+                      {"title", group_title(a, g)},
                       {"reference_true", optional_json(ref ? ref->true_distance : std::nullopt)},
                       {"reference_estimate", optional_json(ref ? ref->estimate : std::nullopt)},
                       {"boxes", boxes}});
@@ -99,7 +99,7 @@ ordered_json predefined_json(const Analysis& a) {
     if (!p.tresilience.empty())
       boxes.push_back(box_json("T-Resilience,\ndamaged robot", p.tresilience));
     panels.push_back({{"group", p.group},
-                      {"title", group_title(p.group)},
+                      {"title", group_title(a, p.group)},
                       {"reference_true", optional_json(p.reference)},
                       {"boxes", boxes}});
   }
@@ -136,7 +136,7 @@ ordered_json pareto_json(const Campaign& campaign, const Analysis& a) {
     }
     if (runs.empty()) continue;
     panels.push_back({{"group", g},
-                      {"title", group_title(g)},
+                      {"title", group_title(a, g)},
                       {"threshold", optional_json(threshold)},
                       {"runs", runs}});
   }
@@ -166,7 +166,7 @@ ordered_json trial_curves_json(const Analysis& a) {
                                                      : ordered_json(nullptr)}});
     }
     if (!lines.empty())
-      panels.push_back({{"group", g}, {"title", group_title(g)}, {"lines", lines}});
+      panels.push_back({{"group", g}, {"title", group_title(a, g)}, {"lines", lines}});
   }
   return panels;
 }

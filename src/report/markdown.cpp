@@ -17,15 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Rows = std::vector<std::vector<std::string>>;
-
-const std::vector<std::string> kPaperCases = {"A", "B", "C", "D", "E", "F"};
-const std::vector<std::optional<Variant>> kPaperColumns = {Variant{"local-search", "tests"},
-                                                           Variant{"local-search", "time"},
-                                                           Variant{"policy-gradient", "tests"},
-                                                           Variant{"policy-gradient", "time"},
-                                                           Variant{"self-modeling", "time"},
-                                                           Variant{"self-modeling", "tests"},
-                                                           std::nullopt};
+using paper::PublishedResults;
 
 // `text` as inline code (built with fmt: GCC 12 warns falsely on "lit" + std::string).
 std::string code(const std::string& text) {
@@ -71,14 +63,16 @@ std::string header(const Campaign& campaign, const Analysis& a, const std::strin
       "- **{}** finished runs (preset{}: {}); **{}** unfinished and **{}** unreadable (listed "
       "at the end, not used).\n"
       "- Distances are **ground truth** in metres: the simulated robot's forward displacement "
-      "in 3 s (the paper's CODA motion capture). The algorithms saw only on-board "
-      "estimates.\n"
-      "- Beside each table and figure: the paper's numbers (Koos, Cully & Mouret 2013: real "
-      "robot, 5 replicates per cell, 10 in case G). {} marks a cell not run, never a zero.\n"
+      "in 3 s{}. The algorithms saw only on-board estimates.\n"
+      "- {}{} marks a cell not run, never a zero.\n"
       "- Tables as CSV in `tables/`, figure data in `figures/data/`; `python3 figures/plot.py "
       "figures` redraws the figures.\n\n",
       roots_text(campaign), command, campaign.runs.size(), a.presets.size() == 1 ? "" : "s",
       presets.empty() ? "unknown" : presets, campaign.unfinished.size(), campaign.unreadable.size(),
+      a.published ? fmt::format(" ({})", a.published->notes.ground_truth) : "",
+      a.published ? fmt::format("Beside each table and figure: the paper's numbers ({}). ",
+                                a.published->source)
+                  : "",
       kMissing);
   return text;
 }
@@ -106,12 +100,15 @@ std::string runs_per_cell(const Campaign& campaign, const Analysis& a) {
 }
 
 std::string table2(const Analysis& a) {
+  const PublishedResults* published = a.published.get();
   std::vector<std::string> head = {"Test case"};
-  Rows rows(4);
+  Rows rows(published ? 4 : 2);
   rows[0] = {"Ground truth (m)"};
   rows[1] = {"On-board estimate (m)"};
-  rows[2] = {"Paper: CODA (m)"};
-  rows[3] = {"Paper: SLAM (m)"};
+  if (published) {
+    rows[2] = {fmt::format("Paper: {} (m)", published->ground_truth_name)};
+    rows[3] = {fmt::format("Paper: {} (m)", published->estimate_name)};
+  }
   bool any_estimate = false;
   for (const ReferenceRow& r : a.reference) {
     head.push_back(r.group);
@@ -120,8 +117,9 @@ std::string table2(const Analysis& a) {
     if (r.lost_estimates > 0) estimate += fmt::format(" ({} lost)", r.lost_estimates);
     rows[1].push_back(estimate);
     any_estimate = any_estimate || r.estimate;
-    rows[2].push_back(fixed(paper::reference_true(r.group), 2));
-    rows[3].push_back(fixed(paper::reference_estimate(r.group), 2));
+    if (!published) continue;
+    rows[2].push_back(fixed(paper::reference_true(published, r.group), 2));
+    rows[3].push_back(fixed(paper::reference_estimate(published, r.group), 2));
   }
   std::string text =
       "## Table 2: the reference gait in every case\n\n"
@@ -141,9 +139,8 @@ std::string fig9(const Analysis& a, const std::vector<FigureStatus>& figures) {
       "## Fig. 9: median T-Resilience trajectory against the reference gait\n\n"
       "Solid: the T-Resilience run of median ground-truth distance in each case; dashed: the "
       "reference gait on the same damaged robot (body position at the end of each 30 ms "
-      "control step, from the runs' `ground_truth.json`). Paper: deviations of 10 to 20 cm "
-      "from the x axis; the reference gait turns about a quarter turn in cases B, C and E, "
-      "falls over in D and goes back and forth in F.\n\n";
+      "control step, from the runs' `ground_truth.json`)." +
+      (a.published ? " " + a.published->notes.trajectories : std::string()) + "\n\n";
   text += figure_block(figures, "fig9_trajectories", "Fig. 9: median trajectories");
   if (!a.trajectories.empty()) {
     Rows rows;
@@ -176,15 +173,15 @@ std::string fig10(const Analysis& a, const std::vector<FigureStatus>& figures) {
     for (const Variant& v : a.box_variants) {
       const auto cell = a.cells.find({g, v});
       row.push_back(cell == a.cells.end() ? kMissing : quartile_text(cell->second));
-      paper_row.push_back(fixed(paper::median(g, v), 2));
+      paper_row.push_back(fixed(paper::median(a.published.get(), g, v), 2));
     }
     ours.push_back(row);
     theirs.push_back(paper_row);
   }
-  text += "Median [lower quartile, upper quartile], m:\n\n" + markdown_table(head, ours) +
-          "\nThe paper's medians (m), derived from Table 2 (CODA) and Table 3 (b) to about a "
-          "centimetre (the paper states T-Resilience's as 30 to 65 cm in cases B-F):\n\n" +
-          markdown_table(head, theirs) + "\n";
+  text += "Median [lower quartile, upper quartile], m:\n\n" + markdown_table(head, ours);
+  if (a.published)
+    text += "\n" + a.published->notes.medians + ":\n\n" + markdown_table(head, theirs);
+  text += "\n";
   return text;
 }
 
@@ -214,22 +211,29 @@ Rows comparison_rows(const ComparisonTable& t, Format cell, Global global) {
   return rows;
 }
 
+// "Paper:" and the published table of the compared cases and columns; nothing without
+// published results.
 template <class Lookup>
-std::string paper_table(Lookup lookup, bool with_global) {
+std::string paper_table(const PublishedResults* published, Lookup lookup, bool with_global) {
+  if (!published) return "";
+  std::vector<std::optional<Variant>> columns;
+  for (const auto& c : published->columns)
+    columns.push_back(c ? std::optional(Variant{c->algorithm, c->budget}) : std::nullopt);
   std::vector<std::string> head = {"case"};
-  for (const auto& c : kPaperColumns) head.push_back(column_label(c));
+  for (const auto& c : columns) head.push_back(column_label(c));
   Rows rows;
-  std::vector<std::string> cases = kPaperCases;
+  std::vector<std::string> cases = published->compared_cases;
   if (with_global) cases.push_back("global");
   for (const std::string& g : cases) {
     std::vector<std::string> row = {g == "global" ? "global median" : g};
-    for (const auto& c : kPaperColumns) row.push_back(lookup(g, c));
+    for (const auto& c : columns) row.push_back(lookup(g, c));
     rows.push_back(row);
   }
-  return markdown_table(head, rows);
+  return "\nPaper:\n\n" + markdown_table(head, rows);
 }
 
 std::string table3(const Analysis& a) {
+  const PublishedResults* published = a.published.get();
   const ComparisonTable& t = a.comparisons;
   if (t.cells.empty())
     return "## Table 3: T-Resilience against the others\n\nNo case has T-Resilience runs and "
@@ -245,15 +249,19 @@ std::string table3(const Analysis& a) {
          "(minus) the column's. +++: the compared median is <= 0. Global median: the median "
          "of the column over the cases (+++ counting as the largest).\n\n"
          "(a) Ratios between median performance values\n\n" +
-         markdown_table(comparison_head(t), ratios) + "\nPaper:\n\n" +
-         paper_table([](const std::string& g,
-                        const std::optional<Variant>& c) { return ratio_text(paper::ratio(g, c)); },
-                     true) +
-         "\n(b) Differences between median performance values (cm)\n\n" +
-         markdown_table(comparison_head(t), differences) + "\nPaper:\n\n" +
+         markdown_table(comparison_head(t), ratios) +
          paper_table(
-             [](const std::string& g, const std::optional<Variant>& c) {
-               return centimetres_text(paper::difference_cm(g, c), true);
+             published,
+             [&](const std::string& g, const std::optional<Variant>& c) {
+               return ratio_text(paper::ratio(published, g, c));
+             },
+             true) +
+         "\n(b) Differences between median performance values (cm)\n\n" +
+         markdown_table(comparison_head(t), differences) +
+         paper_table(
+             published,
+             [&](const std::string& g, const std::optional<Variant>& c) {
+               return centimetres_text(paper::difference_cm(published, g, c), true);
              },
              true) +
          "\n";
@@ -303,7 +311,7 @@ std::string table5(const Analysis& a) {
     const auto compute = [](const DurationRow& r) { return fmt::format("{:.1f}", r.compute_min); };
     const auto wall = [](const DurationRow& r) { return fmt::format("{:.1f}", r.wall_min); };
     const auto paper_of = [&](const std::optional<std::string>& budget, bool want_minutes) {
-      const auto d = paper::duration({algorithm, budget});
+      const auto d = paper::duration(a.published.get(), {algorithm, budget});
       if (!d) return std::string(kMissing);
       return fmt::format("{:.0f}", want_minutes ? d->minutes : d->trials);
     };
@@ -315,9 +323,12 @@ std::string table5(const Analysis& a) {
     };
     rows.push_back({harness::algorithm_label(algorithm), time_and_tests(a, algorithm, minutes),
                     time_and_tests(a, algorithm, trials), time_and_tests(a, algorithm, robot),
-                    time_and_tests(a, algorithm, compute), time_and_tests(a, algorithm, wall),
-                    paper_cell(true), paper_cell(false)});
+                    time_and_tests(a, algorithm, compute), time_and_tests(a, algorithm, wall)});
+    if (a.published) rows.back().insert(rows.back().end(), {paper_cell(true), paper_cell(false)});
   }
+  std::vector<std::string> head = {"Algorithm",        "Median duration (min)", "Median trials",
+                                   "Robot time (min)", "Compute time (min)",    "Wall time (min)"};
+  if (a.published) head.insert(head.end(), {"Paper: duration (min)", "Paper: trials"});
   return fmt::format(
              "## Table 5: median duration and robot trials (appendix F)\n\n"
              "\"time\" variant, the \"tests\" variant in parentheses; cases {}. Duration = "
@@ -327,20 +338,20 @@ std::string table5(const Analysis& a) {
              "the wall time of the simulation is given for reference (it spends no real robot "
              "time).\n\n",
              groups_text(a.duration_groups)) +
-         markdown_table(
-             {"Algorithm", "Median duration (min)", "Median trials", "Robot time (min)",
-              "Compute time (min)", "Wall time (min)", "Paper: duration (min)", "Paper: trials"},
-             rows) +
-         "\n";
+         markdown_table(head, rows) + "\n";
 }
 
 std::string fig11(const Analysis& a, const std::vector<FigureStatus>& figures) {
+  const std::optional<PublishedResults::Predefined> published =
+      a.published ? a.published->predefined : std::nullopt;
   std::string text =
-      "## Fig. 11: predefined controllers against T-Resilience\n\n"
-      "Controllers learned for the robot without its two middle legs, on that robot and on the "
-      "robot with its middle legs blocked (case G), against T-Resilience on the latter. Dashed: "
-      "the reference gait. Paper: medians 0.47 m (learned-for robot), 0.28 m (blocked legs; "
-      "p = 5.4e-4), T-Resilience 0.41 m (p = 0.063 against the predefined ones).\n\n";
+      std::string("## Fig. 11: predefined controllers against T-Resilience\n\n") +
+      (published ? published->design
+                 : std::string("Controllers learned beforehand for one damaged robot, on that "
+                               "robot and on the case's damaged robot, against T-Resilience on "
+                               "the latter.")) +
+      " Dashed: the reference gait." +
+      (a.published ? " " + a.published->notes.predefined : std::string()) + "\n\n";
   if (a.predefined.empty()) return text + "No predefined-controller runs in this campaign.\n\n";
   text += figure_block(figures, "fig11_predefined", "Fig. 11: predefined controllers (m)");
   Rows rows;
@@ -350,10 +361,11 @@ std::string fig11(const Analysis& a, const std::vector<FigureStatus>& figures) {
   for (const PredefinedPanel& p : a.predefined)
     rows.push_back({p.group, med(p.learned), med(p.on_damaged), med(p.tresilience),
                     p_text(p.p_learned_vs_damaged), p_text(p.p_tresilience_vs_damaged)});
-  rows.push_back({"paper (G)", fixed(paper::kPredefinedLearnedMedian, 2),
-                  fixed(paper::kPredefinedDamagedMedian, 2),
-                  fixed(paper::kTResilienceBlockedMedian, 2), p_text(paper::kPLearnedVsDamaged),
-                  p_text(paper::kPTResilienceVsPredefined)});
+  if (published)
+    rows.push_back(
+        {fmt::format("paper ({})", published->blocked_case), fixed(published->learned_median, 2),
+         fixed(published->damaged_median, 2), fixed(published->t_resilience_median, 2),
+         p_text(published->p_learned_vs_damaged), p_text(published->p_t_resilience_vs_predefined)});
   text += markdown_table({"case", "learned for (m)", "damaged robot (m)", "T-Resilience (m)",
                           "p learned vs damaged", "p T-Resilience vs predefined"},
                          rows) +
@@ -370,26 +382,26 @@ std::string fig12(const Analysis& a, const std::vector<FigureStatus>& figures) {
   std::string text = fmt::format(
       "## Fig. 12: robot time against optimization time\n\n"
       "Median share of each run's duration spent on the robot (3 s trials and resets) and "
-      "computing, cases {} (as the paper: the cases where every algorithm ran). The paper also "
-      "counts SLAM sensing time; our simulated robot's sensing costs nothing, so there is no "
-      "sensing share. Paper: robot share 29% for T-Resilience, over 40% for local and policy "
-      "search, 1% for self-modeling; robot time 6.3, 8.5, 10.8 and 3.6 min.\n\n",
-      groups_text(a.duration_groups));
+      "computing, cases {}{}\n\n",
+      groups_text(a.duration_groups),
+      a.published ? " " + a.published->notes.durations : std::string("."));
   text += figure_block(figures, "fig12_time", "Fig. 12: distribution of duration");
   Rows rows;
-  for (const DurationRow& r : a.durations)
+  for (const DurationRow& r : a.durations) {
     rows.push_back({variant_label(r.variant), fmt::format("{:.1f}", r.duration_min),
                     fmt::format("{:.0f}", 100 * r.robot_share),
                     fmt::format("{:.0f}", 100 * (1 - r.robot_share)), "0",
-                    fmt::format("{:.1f}", r.robot_min), p_text(r.robot_time_p_value),
-                    fixed(paper::robot_share_percent(r.variant), 0),
-                    fixed(paper::robot_minutes(r.variant), 1)});
-  return text +
-         markdown_table({"Algorithm", "Median duration (min)", "Robot %", "Optimization %",
-                         "Sensing %", "Robot time (min)", "p robot time vs T-Resilience",
-                         "Paper: robot %", "Paper: robot time (min)"},
-                        rows) +
-         "\n";
+                    fmt::format("{:.1f}", r.robot_min), p_text(r.robot_time_p_value)});
+    if (a.published)
+      rows.back().insert(rows.back().end(),
+                         {fixed(paper::robot_share_percent(a.published.get(), r.variant), 0),
+                          fixed(paper::robot_minutes(a.published.get(), r.variant), 1)});
+  }
+  std::vector<std::string> head = {
+      "Algorithm",        "Median duration (min)",       "Robot %", "Optimization %", "Sensing %",
+      "Robot time (min)", "p robot time vs T-Resilience"};
+  if (a.published) head.insert(head.end(), {"Paper: robot %", "Paper: robot time (min)"});
+  return text + markdown_table(head, rows) + "\n";
 }
 
 std::string table6(const Analysis& a) {
@@ -401,10 +413,13 @@ std::string table6(const Analysis& a) {
          "Two-sided Wilcoxon rank-sum p-values, T-Resilience against each column's runs; "
          "against the reference gait (a single value per case), the one-sample signed-rank "
          "test of T-Resilience's distances minus it.\n\n" +
-         markdown_table(comparison_head(t), rows) + "\nPaper:\n\n" +
-         paper_table([](const std::string& g,
-                        const std::optional<Variant>& c) { return p_text(paper::p_value(g, c)); },
-                     false) +
+         markdown_table(comparison_head(t), rows) +
+         paper_table(
+             a.published.get(),
+             [&](const std::string& g, const std::optional<Variant>& c) {
+               return p_text(paper::p_value(a.published.get(), g, c));
+             },
+             false) +
          "\n";
 }
 
@@ -413,8 +428,8 @@ std::string signed_rank(const Analysis& a) {
   std::string text =
       "## Section 5.2: T-Resilience against the reference gait over the damaged cases\n\n"
       "One-sample Wilcoxon signed-rank test (two-sided) of T-Resilience's median minus the "
-      "reference gait's ground truth, one value per damaged case. Paper: faster in every case "
-      "B-F, p = 0.0625 (the smallest p-value 5 values allow).\n\n";
+      "reference gait's ground truth, one value per damaged case." +
+      (a.published ? " " + a.published->notes.signed_rank : std::string()) + "\n\n";
   if (s.differences.empty()) return text + "No damaged case with T-Resilience runs.\n\n";
   Rows rows;
   for (const auto& [group, d] : s.differences) rows.push_back({group, centimetres_text(d, false)});

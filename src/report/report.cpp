@@ -14,9 +14,9 @@ using harness::write_atomically;
 
 namespace fs = std::filesystem;
 
-std::string group_title(const std::string& group) {
-  const platform::NamedCase* named = platforms::find_case(group);
-  return named ? named->title : group;
+std::string group_title(const Analysis& a, const std::string& group) {
+  const auto title = a.titles.find(group);
+  return title == a.titles.end() ? group : title->second;
 }
 
 ReportOutcome write_report(const ReportOptions& options) {

@@ -59,7 +59,8 @@ std::optional<std::string> draw_figures(const std::string& python,
 std::string markdown(const Campaign& campaign, const Analysis& a,
                      const std::vector<FigureStatus>& figures, const std::string& command);
 
-// The paper's title for a group ("Middle left leg not powered (case B)"), or the damage.
-std::string group_title(const std::string& group);
+// A group's title as its runs' platform names the case ("Middle left leg not powered (case
+// B)"), or the damage.
+std::string group_title(const Analysis& a, const std::string& group);
 
 }  // namespace tres::report

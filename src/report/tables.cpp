@@ -57,8 +57,8 @@ std::string reference_csv(const Analysis& a) {
   for (const ReferenceRow& r : a.reference)
     text += csv_row({r.group, csv_number(r.true_distance), csv_number(r.estimate),
                      std::to_string(r.reference_runs), std::to_string(r.lost_estimates),
-                     csv_number(paper::reference_true(r.group)),
-                     csv_number(paper::reference_estimate(r.group))});
+                     csv_number(paper::reference_true(a.published.get(), r.group)),
+                     csv_number(paper::reference_estimate(a.published.get(), r.group))});
   return text;
 }
 
@@ -74,7 +74,7 @@ std::string medians_csv(const Analysis& a) {
       text += csv_row({g, v.algorithm, budget_text(v), std::to_string(cell->second.runs()),
                        std::to_string(cell->second.without_truth), q ? csv_number(q->lower) : "",
                        q ? csv_number(q->median) : "", q ? csv_number(q->upper) : "",
-                       csv_number(paper::median(g, v))});
+                       csv_number(paper::median(a.published.get(), g, v))});
     }
   return text;
 }
@@ -95,15 +95,17 @@ std::string comparisons_csv(const Analysis& a) {
                        std::to_string(x.tresilience_runs), std::to_string(x.other_runs),
                        csv_number(x.tresilience_median), csv_number(x.other_median),
                        csv_number(x.ratio()), csv_number(x.difference() * 100), test,
-                       csv_number(x.p_value), csv_number(paper::ratio(g, t.columns[c])),
-                       csv_number(paper::difference_cm(g, t.columns[c])),
-                       csv_number(paper::p_value(g, t.columns[c]))});
+                       csv_number(x.p_value),
+                       csv_number(paper::ratio(a.published.get(), g, t.columns[c])),
+                       csv_number(paper::difference_cm(a.published.get(), g, t.columns[c])),
+                       csv_number(paper::p_value(a.published.get(), g, t.columns[c]))});
     }
-    text += csv_row({"global", algorithm_text(t.columns[c]), budget_text(t.columns[c]), "", "", "",
-                     "", csv_number(t.global_ratio[c]),
-                     t.global_difference[c] ? csv_number(*t.global_difference[c] * 100) : "", "",
-                     "", csv_number(paper::ratio("global", t.columns[c])),
-                     csv_number(paper::difference_cm("global", t.columns[c])), ""});
+    text +=
+        csv_row({"global", algorithm_text(t.columns[c]), budget_text(t.columns[c]), "", "", "", "",
+                 csv_number(t.global_ratio[c]),
+                 t.global_difference[c] ? csv_number(*t.global_difference[c] * 100) : "", "", "",
+                 csv_number(paper::ratio(a.published.get(), "global", t.columns[c])),
+                 csv_number(paper::difference_cm(a.published.get(), "global", t.columns[c])), ""});
   }
   return text;
 }
@@ -113,7 +115,7 @@ std::string durations_csv(const Analysis& a) {
                               "compute_min", "wall_min", "robot_share_percent",
                               "robot_time_p_value", "paper_duration_min", "paper_trials"});
   for (const DurationRow& r : a.durations) {
-    const auto p = paper::duration(r.variant);
+    const auto p = paper::duration(a.published.get(), r.variant);
     text += csv_row({r.variant.algorithm, budget_text(r.variant), std::to_string(r.runs),
                      csv_number(r.duration_min), csv_number(r.trials), csv_number(r.robot_min),
                      csv_number(r.compute_min), csv_number(r.wall_min),
@@ -141,7 +143,10 @@ std::string signed_rank_csv(const Analysis& a) {
   for (const auto& [group, d] : s.differences) cases.append(cases.empty() ? "" : " ").append(group);
   return csv_row({"cases", "n", "statistic", "p_value", "exact", "paper_p_value"}) +
          csv_row({cases, std::to_string(s.differences.size()), csv_number(s.statistic),
-                  csv_number(s.p_value), s.exact ? "1" : "0", csv_number(paper::kSignedRankP)});
+                  csv_number(s.p_value), s.exact ? "1" : "0",
+                  a.published && a.published->signed_rank_p
+                      ? csv_number(*a.published->signed_rank_p)
+                      : ""});
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 add_library(tres_hexapod_platform STATIC
   bindings.cpp
   hexapod_platform.cpp
+  published_results.cpp
   render_trial.cpp
   rollout_json.cpp
   self_modeling.cpp

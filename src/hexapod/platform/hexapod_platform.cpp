@@ -15,6 +15,7 @@
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/one_leg_action.hpp"
 #include "hexapod/platform/bindings.hpp"
+#include "hexapod/platform/published_results.hpp"
 #include "hexapod/platform/render_trial.hpp"
 #include "hexapod/platform/self_modeling.hpp"
 #include "hexapod/simulated_robot.hpp"
@@ -299,6 +300,9 @@ class HexapodPlatform final : public platform::Platform,
   std::string simulated_robot_name() const override { return "tres simulated hexapod (ODE)"; }
 
   const platform::OneLegActions* one_leg_actions() const override { return this; }
+  std::shared_ptr<const platform::PublishedResults> published_results() const override {
+    return koos_2013();
+  }
   const platform::Renderer* renderer() const override { return this; }
   std::optional<platform::ModelFile> mujoco_model(const platform::Damage& damage) const override {
     // Compiling the model checks that MuJoCo accepts what we write.
