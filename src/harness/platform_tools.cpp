@@ -154,6 +154,14 @@ std::string controller_syntax(const platform::Platform& platform) {
                      n - 1, n);
 }
 
+PlatformHelp platform_help(const std::string& name) {
+  const platforms::Choice choice = platforms::choose(name);
+  PlatformHelp help{controller_syntax(*choice), choice->damage_syntax(), ""};
+  for (const platform::NamedCase& c : choice->named_cases())
+    help.cases += (help.cases.empty() ? "" : ", ") + c.name;
+  return help;
+}
+
 void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {
   const platforms::Choice choice = platforms::choose(o.platform);
   const platform::Platform& platform = *choice;

@@ -17,6 +17,14 @@ adaptation::Parameters platform_controller(const platform::Platform& platform,
                                            const std::string& text);
 // Those forms for --help: reference | random:SEED | FILE.json | "c0,...,c23" (24 numbers ...).
 std::string controller_syntax(const platform::Platform& platform);
+
+// What --help says of the options a platform reads its own way, for --platform NAME: its
+// controller's forms, its damage's, and its named cases ("A, B, C"). core::InputError for a
+// platform that is none.
+struct PlatformHelp {
+  std::string controller, damage, cases;
+};
+PlatformHelp platform_help(const std::string& platform);
 // `parameter_count` values, each one of `levels` evenly spaced in [0, 1], drawn from `seed`.
 adaptation::Parameters random_parameters(std::size_t parameter_count, int levels,
                                          std::uint64_t seed);

@@ -229,6 +229,13 @@ class Platform final : public FilePlatform, public platform::Renderer {
     return platform_damage(mjcf_robot::damage_from_json(j, targets_));
   }
   std::vector<platform::NamedCase> named_cases() const override { return cases_; }
+  std::string damage_syntax() const override {
+    std::string names;
+    for (const platform::NamedCase& c : cases_) names += c.name + ", ";
+    return names +
+           "none, lose:BODY (or a joint or geom on it), shorten:GEOM:F, unpower:JOINT, "
+           "block:JOINT, joined by '+', or FILE.json";
+  }
   std::vector<std::string> candidate_damage_items() const override {
     std::vector<std::string> items;
     for (const std::string& leg : leg_bodies(robot_, *model_)) items.push_back("lose:" + leg);

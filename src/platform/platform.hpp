@@ -133,6 +133,8 @@ class Platform {
   virtual Damage parse_damage(const std::string& text) const = 0;
   virtual Damage damage_from_json(const nlohmann::json& json) const = 0;
   virtual std::vector<NamedCase> named_cases() const = 0;
+  // The forms parse_damage takes, for --help ("A..G, none, lose:LEG, ..., or FILE.json").
+  virtual std::string damage_syntax() const = 0;
   // The single damage items a self-model update may infer, as parse_damage texts: every damage
   // the platform's vocabulary names without a number (a leg lost, a leg or joint unpowered or
   // blocked), not shortening, whose factor is continuous. Empty: none.

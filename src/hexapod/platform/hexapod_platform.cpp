@@ -204,6 +204,10 @@ class HexapodPlatform final : public platform::Platform,
     }
     return items;
   }
+  std::string damage_syntax() const override {
+    return "A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, unpower:LEG[.jJ], block:LEG[.jJ], "
+           "joined by '+', or FILE.json";
+  }
   std::vector<platform::NamedCase> named_cases() const override {
     std::vector<platform::NamedCase> cases;
     for (const char* name = kNamedCases; *name != '\0'; ++name)

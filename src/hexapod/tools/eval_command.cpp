@@ -19,6 +19,7 @@
 #include "hexapod/platform/rollout_json.hpp"
 #include "hexapod/simulated_robot.hpp"
 #include "hexapod/tools/commands.hpp"
+#include "hexapod/tools/platform_help.hpp"
 
 namespace tres::hexapod::tools {
 
@@ -177,13 +178,12 @@ void run_eval(const EvalOptions& o) {
 void add_eval_command(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "Run one 3 s trial of a controller and report it");
-  cmd->add_option("--controller", options->controller,
-                  "Controller: " + harness::controller_syntax(hexapod_platform()))
-      ->capture_default_str();
-  cmd->add_option("--damage", options->damage,
-                  "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "
-                  "unpower:LEG[.jJ], block:LEG[.jJ], joined by '+', or FILE.json")
-      ->capture_default_str();
+  PlatformOptions described;
+  described.controller =
+      cmd->add_option("--controller", options->controller, controller_help(hexapod_help()))
+          ->capture_default_str();
+  described.damage = cmd->add_option("--damage", options->damage, damage_help(hexapod_help()))
+                         ->capture_default_str();
   cmd->add_option("--on", options->on, "Where to run it")
       ->check(CLI::IsMember({"self-model", "robot"}))
       ->capture_default_str();
@@ -193,12 +193,16 @@ void add_eval_command(CLI::App& app) {
       ->check(core::seed_number())
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
-  cmd->add_flag("--table", options->table,
-                "Reference gait on the robot in cases A-G, ground truth and estimate (Table 2)");
-  cmd->add_option("--platform", options->platform,
-                  "Another platform (a robot description: FILE.json or a shipped name such as "
-                  "quadruped), run through the platform interface; --damage then takes its names")
-      ->capture_default_str();
+  described.table = cmd->add_flag(
+      "--table", options->table,
+      "Reference gait on the robot in cases A-G, ground truth and estimate (Table 2)");
+  auto* platform =
+      cmd->add_option(
+             "--platform", options->platform,
+             "Another platform (a robot description: FILE.json or a shipped name such as "
+             "quadruped), run through the platform interface; --damage then takes its names")
+          ->capture_default_str();
+  describe_chosen_platform(platform, described);
   cmd->callback([options] { run_eval(*options); });
 }
 

@@ -13,6 +13,7 @@
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/platform/render_trial.hpp"
 #include "hexapod/tools/commands.hpp"
+#include "hexapod/tools/platform_help.hpp"
 #include "render/ffmpeg.hpp"
 
 namespace tres::hexapod::tools {
@@ -74,13 +75,12 @@ void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render", "Draw one 3 s trial offscreen to an MP4 or GIF video, or a PNG strip of frames");
-  cmd->add_option("--controller", o->controller,
-                  "Controller: " + harness::controller_syntax(hexapod_platform()))
-      ->capture_default_str();
-  cmd->add_option("--damage", o->damage,
-                  "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "
-                  "unpower:LEG[.jJ], block:LEG[.jJ], joined by '+', or FILE.json")
-      ->capture_default_str();
+  PlatformOptions described;
+  described.controller =
+      cmd->add_option("--controller", o->controller, controller_help(hexapod_help()))
+          ->capture_default_str();
+  described.damage =
+      cmd->add_option("--damage", o->damage, damage_help(hexapod_help()))->capture_default_str();
   cmd->add_option("--on", o->on, "Whose trial to draw")
       ->check(CLI::IsMember({"self-model", "robot"}))
       ->capture_default_str();
@@ -100,13 +100,15 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--strip-frames", o->video.strip_frames, "Frames in a PNG strip")
       ->check(core::whole_number(1, 100))
       ->capture_default_str();
-  cmd->add_option("--platform", o->platform,
-                  "Another platform (a robot description: FILE.json or a shipped name): the "
-                  "controller next to the reference controller on its damaged simulated robot: "
-                  "--out FILE.mp4 (side by side), FILE.png (a strip of frames of each) or a "
-                  "directory for both (render.mp4, render.png); the other options are the "
-                  "hexapod's")
-      ->capture_default_str();
+  auto* platform =
+      cmd->add_option("--platform", o->platform,
+                      "Another platform (a robot description: FILE.json or a shipped name): the "
+                      "controller next to the reference controller on its damaged simulated robot: "
+                      "--out FILE.mp4 (side by side), FILE.png (a strip of frames of each) or a "
+                      "directory for both (render.mp4, render.png); the other options are the "
+                      "hexapod's")
+          ->capture_default_str();
+  describe_chosen_platform(platform, described);
   cmd->callback([o] { run_render(*o); });
 }
 
