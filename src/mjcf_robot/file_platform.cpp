@@ -17,6 +17,7 @@
 #include "mjcf_robot/physics.hpp"
 #include "mjcf_robot/render.hpp"
 #include "mjcf_robot/tracking.hpp"
+#include "platform/settings_json.hpp"
 
 namespace tres::mjcf_robot {
 namespace {
@@ -277,9 +278,7 @@ class Platform final : public FilePlatform, public platform::Renderer {
              {"physics", physics_json(robot_physics(robot_.reality_gap))}}};
   }
   ordered_json robot_settings_json(const platform::RobotSettings& s) const override {
-    ordered_json j = {{"engine", "mujoco"}, {"reset_time", s.reset_time}};
-    j.update(s.fields);
-    return j;
+    return platform::settings_json("mujoco", s);
   }
   platform::RobotSettings read_robot_settings(const json& j,
                                               const std::string& what) const override {
@@ -313,16 +312,8 @@ class Platform final : public FilePlatform, public platform::Renderer {
     return truth;
   }
   ordered_json spec_json(const platform::RobotSpec& spec) const override {
-    ordered_json sensors = spec.settings.fields.at("sensors");
-    sensors["reset_time"] = spec.settings.reset_time;
-    return {{"engine", "mujoco"},
-            {"platform", name()},
-            {"fingerprint", robot_.fingerprint},
-            {"damage", spec.damage.text},
-            {"damage_json", spec.damage.json},
-            {"sensor_seed", spec.sensor_seed},
-            {"sensors", sensors},
-            {"physics", spec.settings.fields.at("physics")}};
+    return platform::spec_json(
+        {{"engine", "mujoco"}, {"platform", name()}, {"fingerprint", robot_.fingerprint}}, spec);
   }
   platform::RobotSpec spec_from_json(const json& j) const override {
     const std::string what = "the robot's 'simulation'";

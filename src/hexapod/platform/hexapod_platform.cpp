@@ -20,6 +20,7 @@
 #include "hexapod/platform/self_modeling.hpp"
 #include "hexapod/simulated_robot.hpp"
 #include "legged/odometry.hpp"
+#include "platform/settings_json.hpp"
 
 namespace tres::hexapod {
 namespace {
@@ -243,9 +244,7 @@ class HexapodPlatform final : public platform::Platform,
              {"physics", numbers_json(OdeSettings{}, kPhysicsFields)}}};
   }
   ordered_json robot_settings_json(const platform::RobotSettings& s) const override {
-    ordered_json j = {{"engine", "ode"}, {"reset_time", s.reset_time}};
-    j.update(s.fields);
-    return j;
+    return platform::settings_json("ode", s);
   }
   platform::RobotSettings read_robot_settings(const json& j,
                                               const std::string& what) const override {
@@ -277,14 +276,7 @@ class HexapodPlatform final : public platform::Platform,
     return truth;
   }
   ordered_json spec_json(const platform::RobotSpec& spec) const override {
-    ordered_json sensors = spec.settings.fields.at("sensors");
-    sensors["reset_time"] = spec.settings.reset_time;
-    return {{"engine", "ode"},
-            {"damage", spec.damage.text},
-            {"damage_json", spec.damage.json},
-            {"sensor_seed", spec.sensor_seed},
-            {"sensors", sensors},
-            {"physics", spec.settings.fields.at("physics")}};
+    return platform::spec_json({{"engine", "ode"}}, spec);
   }
   platform::RobotSpec spec_from_json(const json& j) const override {
     const std::string what = "the robot's 'simulation'";
