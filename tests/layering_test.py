@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The layering of src/ (README, "Where things are"): every room may include only the rooms
-listed for it here, so dependencies point down. Fails naming each include that points up or
-sideways, and each folder under src/ that is not a room."""
+listed for it here, so dependencies point down, and no platform's library is linked by another
+platform's or by a generic one (CMake's target_link_libraries). Fails naming each include that
+points up or sideways, each such link, and each folder under src/ that is not a room."""
 import pathlib
 import re
 import sys
@@ -47,6 +48,45 @@ ALLOWED = {
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.MULTILINE)
 
+# Libraries of one platform (or of a platform's own drawing): no other platform's library, and
+# no generic library, may reach them through the CMake link graph.
+PLATFORM_LIBRARIES = {
+    "hexapod": {"tres_hexapod", "tres_hexapod_render", "tres_hexapod_platform"},
+    "mjcf_robot": {"tres_mjcf_robot"},
+}
+GENERIC_LIBRARIES = ["tres_core", "tres_legged", "tres_render", "tres_platform",
+                     "tres_adaptation"]
+LINK = re.compile(r"target_link_libraries\(\s*(\w+)([^)]*)\)", re.MULTILINE)
+
+
+def link_problems(src: pathlib.Path) -> list:
+    """The links against PLATFORM_LIBRARIES, read from every CMakeLists.txt under src/."""
+    links = {}
+    for cmake in src.rglob("CMakeLists.txt"):
+        for target, rest in LINK.findall(cmake.read_text()):
+            links.setdefault(target, set()).update(
+                w for w in rest.split() if w.startswith("tres_"))
+
+    def reached(target):
+        seen, todo = set(), [target]
+        while todo:
+            for t in links.get(todo.pop(), ()):
+                if t not in seen:
+                    seen.add(t)
+                    todo.append(t)
+        return seen
+
+    problems = []
+    for platform, own in PLATFORM_LIBRARIES.items():
+        others = set().union(*(l for p, l in PLATFORM_LIBRARIES.items() if p != platform))
+        for target in own:
+            for bad in sorted(reached(target) & others):
+                problems.append(f"{target} links {bad}: a platform may not link another")
+    for target in GENERIC_LIBRARIES:
+        for bad in sorted(reached(target) & set().union(*PLATFORM_LIBRARIES.values())):
+            problems.append(f"{target} links {bad}: a generic library may not link a platform")
+    return problems
+
 
 def room_of(relative: str) -> str:
     """The longest room that is a prefix of a path under src/."""
@@ -76,9 +116,10 @@ def main() -> int:
             if target != room and target not in ALLOWED[room] and target in ALLOWED:
                 problems.append(f"{relative}: includes {included}: '{room}' may not depend on "
                                 f"'{target}'")
+    problems += link_problems(src)
     for problem in problems:
         print(problem)
-    print(f"layering: {len(problems)} includes against the layering" if problems
+    print(f"layering: {len(problems)} includes or links against the layering" if problems
           else "layering: every include points down")
     return 1 if problems else 0
 
