@@ -212,31 +212,10 @@ std::string candidate_mjcf(const RobotDescription& robot, const CandidateParamet
     }
     legs += open + close;
   }
-  return fmt::vformat(
-      R"(<mujoco model="hexapod-candidate">
-  <compiler angle="radian" inertiafromgeom="true"/>
-  <option timestep="{dt}" integrator="Euler" jacobian="sparse" cone="pyramidal"/>
-  <size nstack="{nstack}" nconmax="{nconmax}" njmax="{njmax}"/>
-  <default>
-    <geom contype="0" conaffinity="0" condim="3" friction="{mu} 0.005 0.0001"/>
-    <joint type="hinge" limited="true" range="{lo} {hi}" armature="{armature}"/>
-    <motor ctrllimited="false"/>
-  </default>
-  <worldbody>
-    <geom name="floor" type="plane" size="5 5 0.1"/>
-    <body name="body" pos="0 0 {z:.17g}">
-      <freejoint name="root"/>
-      <geom name="body" type="box" size="{bx:.17g} {by:.17g} {bz:.17g}" mass="{bm:.17g}"/>
-{legs}    </body>
-  </worldbody>
-  <actuator>
-{actuators}  </actuator>
-  <contact>
-    <pair geom1="floor" geom2="body"/>
-{pairs}  </contact>
-</mujoco>
-)",
-      mjcf_arguments(plan, settings, legs, actuators, pairs));
+  MjcfLook look;  // compiled only: nothing to draw, every digit of the sizes
+  look.model = "hexapod-candidate";
+  look.digits = 17;
+  return hexapod_document(look, mjcf_arguments(plan, settings, legs, actuators, pairs));
 }
 
 // ---------------------------------------------------------------- CandidateModel

@@ -58,6 +58,21 @@ fmt::dynamic_format_arg_store<fmt::format_context> mjcf_arguments(const BodyPlan
                                                                   std::string actuators,
                                                                   std::string pairs);
 
+// What a hexapod MJCF document shows beyond its physics: the self-model's is drawn (colours,
+// a light, a comment on the servo loop), a candidate model's is only compiled; their numbers
+// have the precision each was written with.
+struct MjcfLook {
+  std::string model;                             // <mujoco model=...>
+  std::string comment;                           // whole lines after <mujoco>, or empty
+  std::string light;                             // a whole <light> line in the world body, or empty
+  std::string geom_rgba, floor_rgba, body_rgba;  // ' rgba="..."' attributes, or empty
+  int digits = 17;  // significant digits of the body's position, size and mass
+};
+
+// The hexapod's one MJCF template, filled with `args` (mjcf_arguments) and `look`.
+std::string hexapod_document(const MjcfLook& look,
+                             fmt::dynamic_format_arg_store<fmt::format_context> args);
+
 // MJCF text of the robot described by `plan` (joints named legL_jJ, feet legL_foot).
 std::string hexapod_mjcf(const BodyPlan& plan, const MujocoSettings& settings);
 
