@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "adaptation/robot.hpp"
+#include "platform/published_results.hpp"
 #include "self_modeling/self_modeling.hpp"
 
 namespace tres::platform {
@@ -132,6 +133,8 @@ class Platform {
   virtual Damage parse_damage(const std::string& text) const = 0;
   virtual Damage damage_from_json(const nlohmann::json& json) const = 0;
   virtual std::vector<NamedCase> named_cases() const = 0;
+  // The forms parse_damage takes, for --help ("A..G, none, lose:LEG, ..., or FILE.json").
+  virtual std::string damage_syntax() const = 0;
   // The single damage items a self-model update may infer, as parse_damage texts: every damage
   // the platform's vocabulary names without a number (a leg lost, a leg or joint unpowered or
   // blocked), not shortening, whose factor is continuous. Empty: none.
@@ -169,6 +172,7 @@ class Platform {
 
   // Optional capabilities: nullptr when the platform has none.
   virtual const OneLegActions* one_leg_actions() const { return nullptr; }
+  virtual std::shared_ptr<const PublishedResults> published_results() const { return nullptr; }
   virtual const Renderer* renderer() const { return nullptr; }
   // The self-model with `damage` as a MuJoCo file; empty when the platform is not MuJoCo's.
   virtual std::optional<ModelFile> mujoco_model(const Damage& /*damage*/) const {

@@ -15,9 +15,12 @@
 #include "hexapod/mujoco_self_model.hpp"
 #include "hexapod/one_leg_action.hpp"
 #include "hexapod/platform/bindings.hpp"
+#include "hexapod/platform/published_results.hpp"
 #include "hexapod/platform/render_trial.hpp"
 #include "hexapod/platform/self_modeling.hpp"
 #include "hexapod/simulated_robot.hpp"
+#include "legged/odometry.hpp"
+#include "platform/settings_json.hpp"
 
 namespace tres::hexapod {
 namespace {
@@ -30,10 +33,19 @@ using nlohmann::ordered_json;
 using core::NumberField;
 using core::numbers_json;
 using core::read_numbers;
-constexpr NumberField<SensorSpec> kSensorFields[] = {
-    {"noise_sd", &SensorSpec::noise_sd},
-    {"relative_noise_sd", &SensorSpec::relative_noise_sd},
-    {"lost_tilt", &SensorSpec::lost_tilt}};
+constexpr NumberField<SensorSpec> kTrackingFields[] = {{"lost_tilt", &SensorSpec::lost_tilt}};
+
+ordered_json sensors_json(const SensorSpec& s) {
+  ordered_json j = legged::odometry_noise_json(s.odometry);
+  j.update(numbers_json(s, kTrackingFields));
+  return j;
+}
+
+SensorSpec read_sensor_spec(const core::FieldReader& r, const std::string& object) {
+  SensorSpec s;
+  s.odometry = legged::read_odometry_noise(r, object);
+  return read_numbers(r, object, kTrackingFields, s);
+}
 constexpr NumberField<OdeSettings> kPhysicsFields[] = {
     // A time step below 0.1 ms would make a trial millions of steps long.
     {"timestep", &OdeSettings::timestep, std::nullopt, 1e-4, 0.1},
@@ -59,8 +71,7 @@ RobotParts robot_of(const platform::RobotSpec& spec) {
   const json fields = spec.settings.fields;
   const core::FieldReader r(fields, "the robot's settings");
   RobotParts robot{damage_from_json(spec.damage.json), spec.sensor_seed,
-                   read_numbers(r, "sensors.", kSensorFields),
-                   read_numbers(r, "physics.", kPhysicsFields)};
+                   read_sensor_spec(r, "sensors."), read_numbers(r, "physics.", kPhysicsFields)};
   robot.sensors.reset_time = spec.settings.reset_time;
   return robot;
 }
@@ -194,6 +205,10 @@ class HexapodPlatform final : public platform::Platform,
     }
     return items;
   }
+  std::string damage_syntax() const override {
+    return "A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, unpower:LEG[.jJ], block:LEG[.jJ], "
+           "joined by '+', or FILE.json";
+  }
   std::vector<platform::NamedCase> named_cases() const override {
     std::vector<platform::NamedCase> cases;
     for (const char* name = kNamedCases; *name != '\0'; ++name)
@@ -225,20 +240,18 @@ class HexapodPlatform final : public platform::Platform,
 
   platform::RobotSettings robot_settings() const override {
     return {SensorSpec{}.reset_time,
-            {{"sensors", numbers_json(SensorSpec{}, kSensorFields)},
+            {{"sensors", sensors_json(SensorSpec{})},
              {"physics", numbers_json(OdeSettings{}, kPhysicsFields)}}};
   }
   ordered_json robot_settings_json(const platform::RobotSettings& s) const override {
-    ordered_json j = {{"engine", "ode"}, {"reset_time", s.reset_time}};
-    j.update(s.fields);
-    return j;
+    return platform::settings_json("ode", s);
   }
   platform::RobotSettings read_robot_settings(const json& j,
                                               const std::string& what) const override {
     const core::FieldReader r(j, what, "robot.");
     return {
         r.get<double>("reset_time"),
-        {{"sensors", numbers_json(read_numbers(r, "sensors.", kSensorFields), kSensorFields)},
+        {{"sensors", sensors_json(read_sensor_spec(r, "sensors."))},
          {"physics", numbers_json(read_numbers(r, "physics.", kPhysicsFields), kPhysicsFields)}}};
   }
   platform::SimulatedRobot simulated_robot(const platform::RobotSpec& spec) const override {
@@ -263,14 +276,7 @@ class HexapodPlatform final : public platform::Platform,
     return truth;
   }
   ordered_json spec_json(const platform::RobotSpec& spec) const override {
-    ordered_json sensors = spec.settings.fields.at("sensors");
-    sensors["reset_time"] = spec.settings.reset_time;
-    return {{"engine", "ode"},
-            {"damage", spec.damage.text},
-            {"damage_json", spec.damage.json},
-            {"sensor_seed", spec.sensor_seed},
-            {"sensors", sensors},
-            {"physics", spec.settings.fields.at("physics")}};
+    return platform::spec_json({{"engine", "ode"}}, spec);
   }
   platform::RobotSpec spec_from_json(const json& j) const override {
     const std::string what = "the robot's 'simulation'";
@@ -283,13 +289,16 @@ class HexapodPlatform final : public platform::Platform,
     spec.sensor_seed = r.get<std::uint64_t>("sensor_seed");
     spec.settings.reset_time = r.get<double>("sensors.reset_time");
     spec.settings.fields = {
-        {"sensors", numbers_json(read_numbers(r, "sensors.", kSensorFields), kSensorFields)},
+        {"sensors", sensors_json(read_sensor_spec(r, "sensors."))},
         {"physics", numbers_json(read_numbers(r, "physics.", kPhysicsFields), kPhysicsFields)}};
     return spec;
   }
   std::string simulated_robot_name() const override { return "tres simulated hexapod (ODE)"; }
 
   const platform::OneLegActions* one_leg_actions() const override { return this; }
+  std::shared_ptr<const platform::PublishedResults> published_results() const override {
+    return koos_2013();
+  }
   const platform::Renderer* renderer() const override { return this; }
   std::optional<platform::ModelFile> mujoco_model(const platform::Damage& damage) const override {
     // Compiling the model checks that MuJoCo accepts what we write.

@@ -14,11 +14,12 @@
 #include "harness/adapt.hpp"
 #include "harness/platform_tools.hpp"
 #include "hexapod/mujoco_self_model.hpp"
-#include "hexapod/platform/controller_source.hpp"
+#include "hexapod/platform/bindings.hpp"
 #include "hexapod/platform/hexapod_platform.hpp"
 #include "hexapod/platform/rollout_json.hpp"
 #include "hexapod/simulated_robot.hpp"
 #include "hexapod/tools/commands.hpp"
+#include "hexapod/tools/platform_help.hpp"
 
 namespace tres::hexapod::tools {
 
@@ -159,7 +160,8 @@ void run_eval(const EvalOptions& o) {
     return harness::eval_on_platform(
         {o.platform, o.controller, o.damage, o.on, o.seed, o.json, o.table});
   if (o.table) return print_table(o);
-  const Controller controller = load_controller(o.controller);
+  const Controller controller =
+      to_controller(harness::platform_controller(hexapod_platform(), o.controller));
   const Damage damage = parse_damage(o.damage);
   if (o.on == "self-model") {
     if (!damage.none())
@@ -176,13 +178,12 @@ void run_eval(const EvalOptions& o) {
 void add_eval_command(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "Run one 3 s trial of a controller and report it");
-  cmd->add_option("--controller", options->controller,
-                  std::string("Controller: ") + kControllerHelp)
-      ->capture_default_str();
-  cmd->add_option("--damage", options->damage,
-                  "Damage of the robot: A..G, none, lose:LEG, shorten:LEG.SEGMENT:F, "
-                  "unpower:LEG[.jJ], block:LEG[.jJ], joined by '+', or FILE.json")
-      ->capture_default_str();
+  PlatformOptions described;
+  described.controller =
+      cmd->add_option("--controller", options->controller, controller_help(hexapod_help()))
+          ->capture_default_str();
+  described.damage = cmd->add_option("--damage", options->damage, damage_help(hexapod_help()))
+                         ->capture_default_str();
   cmd->add_option("--on", options->on, "Where to run it")
       ->check(CLI::IsMember({"self-model", "robot"}))
       ->capture_default_str();
@@ -192,12 +193,16 @@ void add_eval_command(CLI::App& app) {
       ->check(core::seed_number())
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
-  cmd->add_flag("--table", options->table,
-                "Reference gait on the robot in cases A-G, ground truth and estimate (Table 2)");
-  cmd->add_option("--platform", options->platform,
-                  "Another platform (a robot description: FILE.json or a shipped name such as "
-                  "quadruped), run through the platform interface; --damage then takes its names")
-      ->capture_default_str();
+  described.table = cmd->add_flag(
+      "--table", options->table,
+      "Reference gait on the robot in cases A-G, ground truth and estimate (Table 2)");
+  auto* platform =
+      cmd->add_option(
+             "--platform", options->platform,
+             "Another platform (a robot description: FILE.json or a shipped name such as "
+             "quadruped), run through the platform interface; --damage then takes its names")
+          ->capture_default_str();
+  describe_chosen_platform(platform, described);
   cmd->callback([options] { run_eval(*options); });
 }
 
