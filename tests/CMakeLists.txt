@@ -19,7 +19,7 @@ set(tres_test_rooms
   controller_test=hexapod damage_test=hexapod identification_test=hexapod
   self_model_test=hexapod simulated_robot_test=hexapod
   fuzz_test=hostile hostile_files_test=hostile hostile_input_test=hostile
-  ite_test=ite journal_test=adaptation
+  ite_test=ite journal_test=adaptation legged_test=legged
   mjcf_robot_description_test=mjcf_robot mjcf_robot_test=mjcf_robot
   optimizer_evaluation_cache_test=optimizer optimizer_nsga2_test=optimizer
   optimizer_zdt_test=optimizer
@@ -29,7 +29,7 @@ set(tres_test_rooms
   render_test=render report_test=report report_trials_test=report
   resilience_acquisition_test=resilience resilience_damage_inference_test=resilience
   resilience_test=resilience resilience_variants_test=resilience
-  self_modeling_test=self_modeling stats_test=stats)
+  platform_help_test=cli self_modeling_test=self_modeling stats_test=stats)
 # The GoogleTest tests of 20 s or more in a full run on a shared 2-core VM, labelled `slow`
 # besides their room (the scripts' are labelled where they are added). A name here that no
 # test has fails the test Tests.EveryTestHasARoomAndTheSlowOnesAreLabelled.
