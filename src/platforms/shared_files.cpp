@@ -2,6 +2,9 @@
 
 #include <dlfcn.h>
 
+#include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -15,6 +18,17 @@ namespace fs = std::filesystem;
 
 constexpr const char* kSharedFolder = "share/tres";
 
+// The process's executable. Linux names it "PATH (deleted)" once the file was replaced while
+// the process runs (a rebuild during a long campaign); PATH's folder is still the one to search.
+std::optional<fs::path> executable() {
+  std::error_code error;
+  std::string link = fs::read_symlink("/proc/self/exe", error).string();
+  if (error || link.empty()) return std::nullopt;
+  constexpr std::string_view kReplaced = " (deleted)";
+  if (link.ends_with(kReplaced)) link.resize(link.size() - kReplaced.size());
+  return fs::path(link);
+}
+
 // The binaries to search from: the one holding this code (the Python module is not the
 // process's executable), then the executable.
 std::vector<fs::path> binaries() {
@@ -24,8 +38,7 @@ std::vector<fs::path> binaries() {
   if (dladdr(reinterpret_cast<void*>(&shared_directory), &info) != 0 && info.dli_fname &&
       fs::path(info.dli_fname).is_absolute())
     list.push_back(fs::canonical(info.dli_fname, error));
-  const fs::path executable = fs::canonical("/proc/self/exe", error);
-  if (!error) list.push_back(executable);
+  if (const std::optional<fs::path> program = executable()) list.push_back(*program);
   return list;
 }
 
