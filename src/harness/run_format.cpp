@@ -1,9 +1,11 @@
 #include "harness/run_format.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include <fmt/format.h>
 
+#include "adaptation/journal.hpp"
 #include "core/error.hpp"
 #include "core/field_reader.hpp"
 #include "core/parse.hpp"
@@ -276,6 +278,15 @@ RunLabels read_labels(const fs::path& directory) {
   labels.preset = r.find<std::string>("preset").value_or("");
   if (config.contains("params")) labels.params = config.at("params");
   return labels;
+}
+
+std::optional<std::size_t> read_lost_trials(const fs::path& directory) {
+  const fs::path file = directory / kTrialsFile;
+  if (!core::path_exists(file)) return std::nullopt;
+  const std::vector<adaptation::JournalEntry> trials = adaptation::read_finished_journal(file);
+  return static_cast<std::size_t>(std::count_if(trials.begin(), trials.end(), [](const auto& t) {
+    return !t.measurement.performance.has_value();
+  }));
 }
 
 }  // namespace tres::harness

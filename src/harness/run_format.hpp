@@ -5,6 +5,7 @@
 // config_from_json); trials.jsonl and actions.jsonl are the journals (src/adaptation). Readers
 // take directories of format 1 (before platforms) and 2, and name the file and the field of
 // anything they cannot use.
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -133,5 +134,10 @@ struct RunLabels {
   std::optional<nlohmann::json> params;
 };
 RunLabels read_labels(const std::filesystem::path& directory);
+
+// How many of a finished run's trials (trials.jsonl) its robot's sensors lost; none when the run
+// has no journal. Read without checking the journal's checksums (adaptation::
+// read_finished_journal), so runs written before lines carried them are read too.
+std::optional<std::size_t> read_lost_trials(const std::filesystem::path& directory);
 
 }  // namespace tres::harness

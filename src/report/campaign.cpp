@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "adaptation/journal.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/parse.hpp"
@@ -28,7 +27,6 @@ using harness::kConfigFile;
 using harness::kGroundTruthFile;
 using harness::kParetoFile;
 using harness::kResultFile;
-using harness::kTrialsFile;
 
 bool is_run_directory(const fs::path& directory) {
   std::error_code ec;
@@ -84,14 +82,6 @@ std::vector<ParetoPoint> pareto_of(const fs::path& directory) {
   for (const harness::ParetoPoint& p : points)
     front.push_back({p.self_performance, *p.predicted_discrepancy});
   return front;
-}
-
-std::size_t count_lost_trials(const fs::path& directory) {
-  const std::vector<adaptation::JournalEntry> trials =
-      adaptation::read_finished_journal(directory / kTrialsFile);
-  return static_cast<std::size_t>(std::count_if(trials.begin(), trials.end(), [](const auto& t) {
-    return !t.measurement.performance.has_value();
-  }));
 }
 
 // The damage a self-model update ended with, in the platform's canonical text, so that the
@@ -161,7 +151,7 @@ RunRecord read_run(const fs::path& directory) {
     if (c.name == run.group) run.title = c.title;
   run.published = platform->published_results();
   run.inferred_damage = inferred_damage_of(result, *platform);
-  if (core::path_exists(directory / kTrialsFile)) run.lost_trials = count_lost_trials(directory);
+  run.lost_trials = harness::read_lost_trials(directory);
   if (run.preset.empty() && result.settings.contains("preset"))
     run.preset = result.settings.at("preset").get<std::string>();
   if (core::path_exists(directory / kParetoFile)) run.pareto = pareto_of(directory);
