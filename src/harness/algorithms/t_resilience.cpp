@@ -124,7 +124,10 @@ const AlgorithmOption kOverlapOption = {
     "on: the robot runs each trial while evolution goes on, its measurement learned at the next "
     "transfer (the result still depends on the seed alone); off: evolution waits for each "
     "trial, as in the paper [on with --robot, off with the built-in robot]",
-    true, 1, 0, true};
+    true,
+    1,
+    0,
+    true};
 
 // What every member of the family records; `transferability` is left as it comes.
 TResilienceSettings read_family_config(const core::FieldReader& r, const AdaptConfig& c) {
