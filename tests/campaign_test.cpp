@@ -102,6 +102,21 @@ TEST(CampaignPlan, TheCommittedCampaignsAreThePlansOfTheirOptions) {
   }
 }
 
+TEST(CampaignPlan, CaseNamesWithDashesMakeRanges) {
+  CampaignOptions o;
+  o.platform = "quadruped";
+  o.algorithms = "reference";
+  o.replicates = 1;
+  EXPECT_EQ(plan_campaign(o).size(), 4u);  // all: lost-leg-blocked-hip
+  o.cases = "short-shin-unpowered-knee";
+  const std::vector<CampaignRun> two = plan_campaign(o);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].case_name, "short-shin");
+  EXPECT_EQ(two[1].case_name, "unpowered-knee");
+  o.cases = "unpowered-knee-short-shin";  // backwards
+  EXPECT_THROW(plan_campaign(o), core::InputError);
+}
+
 TEST(CampaignPlan, SeedsComeFromTheCampaignSeedOnly) {
   CampaignOptions a, b;
   a.cases = "B-D";

@@ -72,11 +72,17 @@ std::vector<std::size_t> parse_cases(const std::string& text,
                     names.front(), names.back(), fmt::join(names, ", ")));
   };
   std::vector<std::size_t> cases;
-  const std::size_t dash = text.find('-');
-  if (!index(text) && text.find(',') == std::string::npos && dash != std::string::npos) {
-    const auto first = index(text.substr(0, dash)), last = index(text.substr(dash + 1));
-    if (!first || !last || *first > *last) throw bad("not a range of cases");
-    for (std::size_t c = *first; c <= *last; ++c) cases.push_back(c);
+  if (!index(text) && text.find(',') == std::string::npos && text.find('-') != std::string::npos) {
+    // Names may hold dashes themselves (lost-leg-blocked-hip): the range is at the dash that
+    // has a case on either side.
+    std::optional<std::pair<std::size_t, std::size_t>> range;
+    for (std::size_t dash = text.find('-'); dash != std::string::npos && !range;
+         dash = text.find('-', dash + 1)) {
+      const auto first = index(text.substr(0, dash)), last = index(text.substr(dash + 1));
+      if (first && last && *first <= *last) range = {*first, *last};
+    }
+    if (!range) throw bad("not a range of cases");
+    for (std::size_t c = range->first; c <= range->second; ++c) cases.push_back(c);
   } else {
     for (std::size_t start = 0; start <= text.size();) {
       const std::size_t comma = std::min(text.find(',', start), text.size());
