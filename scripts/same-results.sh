@@ -17,8 +17,8 @@ recorded=tests/data/same-results
 
 # Every algorithm the program offers (its --help names them), on the hexapod's three damages;
 # on a described robot, every algorithm but those a description cannot give: self-modeling
-# (one-leg actions), predefined (the built-in controllers are the hexapod's) and ite (no map is
-# shipped for it).
+# (one-leg actions), predefined (the built-in controllers are the hexapod's) and ite (checked on
+# the hexapod's map).
 algorithms=$("$tres" adapt --help | sed -n 's/^ *--algorithm TEXT *\([^[]*\)\[.*/\1/p' | tr -d '|')
 [ -n "$algorithms" ] || { echo "same-results: no algorithm list in tres adapt --help" >&2; exit 2; }
 described_only_not="self-modeling predefined ite"
