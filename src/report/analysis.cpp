@@ -374,6 +374,18 @@ std::vector<Variant> paper_first(std::vector<Variant> variants) {
   return variants;
 }
 
+// Adds one run's lost trials and inferred damage to its row.
+void count_blindness(const RunRecord& run, AgainstTResilienceRow& row) {
+  if (run.lost_trials) {
+    row.trials += static_cast<std::size_t>(run.trials);
+    row.lost_trials += *run.lost_trials;
+  }
+  if (run.inferred_damage) {
+    ++row.inferring_runs;
+    row.inferred_true += *run.inferred_damage == run.damage;
+  }
+}
+
 std::vector<AgainstTResilienceRow> against_tresilience(const Campaign& campaign,
                                                        const Analysis& a) {
   std::vector<AgainstTResilienceRow> rows;
@@ -396,17 +408,8 @@ std::vector<AgainstTResilienceRow> against_tresilience(const Campaign& campaign,
       row.tresilience_median = median_or_none(ours);
       if (variant != kTResilience) row.p_value = rank_sum_p(theirs, ours);
       if (reference != a.reference.end()) row.reference = reference->true_distance;
-      for (const RunRecord& run : campaign.runs) {
-        if (run.group != group || run.variant != variant) continue;
-        if (run.lost_trials) {
-          row.trials += static_cast<std::size_t>(run.trials);
-          row.lost_trials += *run.lost_trials;
-        }
-        if (run.inferred_damage) {
-          ++row.inferring_runs;
-          row.inferred_true += *run.inferred_damage == run.damage;
-        }
-      }
+      for (const RunRecord& run : campaign.runs)
+        if (run.group == group && run.variant == variant) count_blindness(run, row);
       rows.push_back(std::move(row));
     }
   }
