@@ -99,16 +99,12 @@ std::vector<std::size_t> parse_cases(const std::string& text,
   return cases;
 }
 
-bool in_paper(const std::string& algorithm) {
-  return harness::find_algorithm(algorithm).campaign.paper;
-}
-
 std::vector<std::size_t> parse_algorithms(const std::string& text) {
   const std::vector<std::string>& known = campaign_algorithms();
   std::vector<std::size_t> chosen;
   if (text == "all") {
     for (std::size_t a = 0; a < known.size(); ++a)
-      if (in_paper(known[a])) chosen.push_back(a);
+      if (harness::is_paper_algorithm(known[a])) chosen.push_back(a);
     return chosen;
   }
   for (std::size_t start = 0; start <= text.size();) {
@@ -178,7 +174,7 @@ void check_overrides(const CampaignOptions& o, const std::vector<CampaignRun>& r
 // paper's design does not know the algorithms after it: they run on every case they are named
 // for.
 bool runs_on(const platform::NamedCase& c, const std::string& algorithm) {
-  return !in_paper(algorithm) || c.campaign_algorithms.empty() ||
+  return !harness::is_paper_algorithm(algorithm) || c.campaign_algorithms.empty() ||
          std::find(c.campaign_algorithms.begin(), c.campaign_algorithms.end(), algorithm) !=
              c.campaign_algorithms.end();
 }

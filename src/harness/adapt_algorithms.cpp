@@ -49,27 +49,32 @@ std::string algorithm_names() {
   return names;
 }
 
-bool has_budget_variants(const std::string& name) {
+namespace {
+// The algorithm of that name, or nullptr: for the lenient queries below.
+const Algorithm* algorithm_named(const std::string& name) {
   for (const Algorithm& a : algorithms())
-    if (name == a.name) return a.budget_variants;
-  return false;
+    if (name == a.name) return &a;
+  return nullptr;
+}
+}  // namespace
+
+bool has_budget_variants(const std::string& name) {
+  const Algorithm* a = algorithm_named(name);
+  return a && a->budget_variants;
 }
 
 bool is_paper_algorithm(const std::string& name) {
-  for (const Algorithm& a : algorithms())
-    if (name == a.name) return a.campaign.paper;
-  return false;
+  const Algorithm* a = algorithm_named(name);
+  return a && a->campaign.paper;
 }
 
 std::string algorithm_label(const std::string& name) {
-  for (const Algorithm& a : algorithms())
-    if (name == a.name) return a.label;
-  return name;
+  const Algorithm* a = algorithm_named(name);
+  return a ? a->label : name;
 }
 
 const Algorithm& find_algorithm(const std::string& name) {
-  for (const Algorithm& a : algorithms())
-    if (name == a.name) return a;
+  if (const Algorithm* a = algorithm_named(name)) return *a;
   throw core::InputError(
       fmt::format("--algorithm '{}' is not an algorithm: use one of {}", name, algorithm_names()));
 }
