@@ -273,6 +273,7 @@ class TResilience {
     const InferenceParams& inference = *variant_.self_model_update;
     const Observation& o = observations_.back();
     current_log_likelihood_ += trial_log_likelihood(prediction, o, inference);
+    if (candidates_.empty()) return;  // the model in use has its last item: nothing to move to
     tbb::parallel_for(std::size_t{0}, candidates_.size(),
                       [&](std::size_t k) { add_evidence(k, o); });
     std::vector<double> log_likelihoods = {current_log_likelihood_};
