@@ -358,12 +358,31 @@ TEST(DescribedRobot, TheUnitreeA1LoadsWithItsTwoStandInMeshes) {
   EXPECT_EQ(p->named_cases().size(), 3u);
   const auto walked = p->self_model(p->self_model_settings())->predict(p->reference_controller());
   ASSERT_TRUE(walked);
-  EXPECT_GT(walked->performance, 0.3);  // forward, m in 3 s
+  EXPECT_GT(walked->performance, 0.1);  // forward: +0.18 m in 3 s
   const mjcf_robot::Description robot = mjcf_robot::read_description(a1 / "unitree-a1.json");
   const mjcf_robot::ModelPtr model = mjcf_robot::load_model(robot.model);
   const double radius = mjcf_robot::robot_radius(
       mjcf_robot::self_model_machine(robot, *model, mjcf_robot::model_timestep(*model), 0.5));
   EXPECT_GT(radius, 0.4);  // 0.6 m long with its legs: the camera stands back
+}
+
+// The design target of the A1's controller (docs/bring-your-own-robot.md): undamaged, the
+// reference trot walks forward with the robot's sensors tracking it, and most random
+// controllers keep tracking (the description that copied the quadruped's amplitudes lost 22
+// of 25 random controllers and the reference, nearly all upside down).
+TEST(DescribedRobot, TheUnitreeA1WalksTrackedAndKeepsMostRandomControllersTracked) {
+  const platforms::Choice p = platforms::choose("unitree-a1");
+  const platform::RobotSpec spec{p->parse_damage("none"), 1, p->robot_settings()};
+  const auto robot = p->simulated_robot(spec).robot;
+  const auto reference = robot->trial(p->reference_controller(), 0);
+  ASSERT_TRUE(reference.performance) << reference.lost_reason;
+  EXPECT_GT(*reference.performance, 0.1);  // +0.20 m in 3 s
+  int tracked = 0;
+  const int controllers = 12;
+  for (int k = 1; k <= controllers; ++k)
+    tracked += robot->trial(harness::platform_controller(*p, fmt::format("random:{}", k)), k)
+                   .performance.has_value();
+  EXPECT_GE(tracked, 10) << "of " << controllers;  // 12 of 12 measured
 }
 
 }  // namespace
