@@ -57,7 +57,22 @@ TEST(TrialCurves, MedianOfTheBestSoFarAndTrialsToThePapersMedian) {
   EXPECT_DOUBLE_EQ(ite.after[1].median, 0.3);    // {0.35, 0.3, 0}: reaches 0.3 at 2 trials
   EXPECT_DOUBLE_EQ(ite.after[24].median, 0.35);  // stopped runs keep their result
   EXPECT_EQ(ite.trials_to_tresilience, 2);
+  EXPECT_DOUBLE_EQ(*ite.tresilience_target, 0.3);
   EXPECT_FALSE(curve("local-search").trials_to_tresilience);
+}
+
+// Where every trial of the paper's T-Resilience was lost, its median is 0 m, which every curve
+// starts at: there is no target to reach, rather than one reached after a single trial.
+TEST(TrialCurves, NoTargetWhereThePapersTrialsMeasuredNothing) {
+  Campaign campaign;
+  campaign.runs = {run("t-resilience", 1, {}), run("t-resilience", 2, {}),
+                   run("ite", 1, {{1, 0.2}})};
+  const Analysis a = analyze(campaign);
+  ASSERT_EQ(a.trial_curves.size(), 2u);
+  for (const TrialCurve& c : a.trial_curves) {
+    EXPECT_FALSE(c.tresilience_target) << c.variant.algorithm;
+    EXPECT_FALSE(c.trials_to_tresilience) << c.variant.algorithm;
+  }
 }
 
 RunRecord scored(const std::string& algorithm, std::uint64_t seed, double distance,

@@ -343,7 +343,7 @@ std::vector<TrialCurve> trial_curves(const Campaign& campaign, const Analysis& a
   for (const std::string& g : a.groups)
     for (const auto& [key, members] : runs) {
       if (key.first != g) continue;
-      TrialCurve curve{g, key.second, members.size(), {}, std::nullopt};
+      TrialCurve curve{g, key.second, members.size(), {}, std::nullopt, std::nullopt};
       for (int k = 1; k <= kCurveTrials; ++k) {
         std::vector<double> sample;
         for (const RunRecord* run : members) sample.push_back(distance_after(*run->best_so_far, k));
@@ -355,10 +355,10 @@ std::vector<TrialCurve> trial_curves(const Campaign& campaign, const Analysis& a
     const auto paper = std::find_if(curves.begin(), curves.end(), [&](const TrialCurve& c) {
       return c.group == curve.group && c.variant == kTResilience;
     });
-    if (paper == curves.end()) continue;
-    const double target = paper->after.back().median;
+    if (paper == curves.end() || paper->after.back().median <= 0) continue;
+    curve.tresilience_target = paper->after.back().median;
     for (int k = 1; k <= kCurveTrials && !curve.trials_to_tresilience; ++k)
-      if (curve.after[k - 1].median >= target) curve.trials_to_tresilience = k;
+      if (curve.after[k - 1].median >= *curve.tresilience_target) curve.trials_to_tresilience = k;
   }
   return curves;
 }

@@ -119,8 +119,12 @@ struct TrialCurve {
   Variant variant;
   std::size_t runs = 0;
   std::vector<stats::Quartiles> after;  // after[k - 1]: after k trials
-  // The fewest trials whose median reaches the paper's T-Resilience median after
-  // kCurveTrials trials in the same group; none: not within kCurveTrials (or no such runs).
+  // The paper's T-Resilience median after kCurveTrials trials in the same group, when it is
+  // above 0 m; none: no such runs, or their trials measured nothing (a median every curve
+  // starts at, so no target).
+  std::optional<double> tresilience_target;
+  // The fewest trials whose median reaches that target; none: no target, or not within
+  // kCurveTrials.
   std::optional<int> trials_to_tresilience;
 };
 

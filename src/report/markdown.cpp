@@ -448,6 +448,12 @@ std::string pareto(const std::vector<FigureStatus>& figures) {
          figure_block(figures, "pareto_fronts", "Final Pareto fronts per case");
 }
 
+std::string trials_to_target(const TrialCurve& c) {
+  if (!c.tresilience_target) return "no target";
+  return c.trials_to_tresilience ? fmt::format("{}", *c.trials_to_tresilience)
+                                 : std::string("\u2014");
+}
+
 std::string trials_to_quality(const Analysis& a, const std::vector<FigureStatus>& figures) {
   std::string text = fmt::format(
       "## Beyond the paper: trials to quality\n\n"
@@ -455,16 +461,15 @@ std::string trials_to_quality(const Analysis& a, const std::vector<FigureStatus>
       "(median and quartiles over the runs; `best_so_far` in result.json). A run that stopped "
       "earlier keeps its result; before its first measured trial, or when the physics "
       "diverged, a run counts 0 m. The table gives the fewest trials whose median reaches the "
-      "paper's T-Resilience median after {} trials in the same case (\u2014: not within {}).\n\n",
+      "paper's T-Resilience median after {} trials in the same case (\u2014: not within {}; "
+      "no target: that median is not above 0 m, its trials measured nothing).\n\n",
       kCurveTrials, kCurveTrials, kCurveTrials);
   text += figure_block(figures, "trials_to_quality", "Ground truth against robot trials");
   Rows rows;
   for (const TrialCurve& c : a.trial_curves)
     rows.push_back({c.group, variant_label(c.variant), fmt::format("{}", c.runs),
                     fmt::format("{:.3f}", c.after[11].median),
-                    fmt::format("{:.3f}", c.after.back().median),
-                    c.trials_to_tresilience ? fmt::format("{}", *c.trials_to_tresilience)
-                                            : std::string("\u2014")});
+                    fmt::format("{:.3f}", c.after.back().median), trials_to_target(c)});
   if (rows.empty()) return text + "No run records its best controller trial by trial.\n\n";
   return text +
          markdown_table({"case", "algorithm", "runs", "median after 12 trials (m)",
