@@ -5,6 +5,7 @@
 // what `tres eval` and `tres render` say and write.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,8 @@
 #include <iterator>
 #include <regex>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -181,25 +184,54 @@ TEST_F(DescribedRobotTest, TheServoVelocityGainIsRequiredOnlyWhereItApplies) {
        "field 'reality_gap.servo_velocity_gain' is missing");
 }
 
-// Unpowered means no torque for every servo type: a position actuator keeps no gain to hold
-// its joint with.
-TEST_F(DescribedRobotTest, AnUnpoweredPositionActuatorGivesNoTorque) {
+// Unpowered means no torque for every servo type: a position actuator gives none once the
+// trial has started (the trial's model), and its joint is powered while the robot settles.
+TEST_F(DescribedRobotTest, AnUnpoweredPositionActuatorGivesNoTorqueOnceTheTrialStarts) {
   const mjcf_robot::Description robot = mjcf_robot::read_description(with_position_actuators());
   const mjcf_robot::ModelPtr model = mjcf_robot::load_model(robot.model);
   const mjcf_robot::DamageTargets targets = mjcf_robot::damage_targets(robot, *model);
   const mjcf_robot::Machine machine = mjcf_robot::damaged_machine(
       robot, *model, mjcf_robot::parse_damage("unpower:fr_knee", robot, targets),
       mjcf_robot::robot_physics(robot.reality_gap));
-  mjData* d = mj_makeData(machine.model.get());
-  for (int a = 0; a < machine.model->nu; ++a) d->ctrl[a] = 0.7;  // every target 0.7 rad away
-  mj_forward(machine.model.get(), d);
-  for (const mjcf_robot::ServoJoint& j : machine.layout.joints) {
-    if (j.name == "fr_knee")
-      EXPECT_EQ(d->actuator_force[j.actuator], 0.0);
-    else
-      EXPECT_NEAR(d->actuator_force[j.actuator], 5 * 0.7, 1e-9) << j.name;  // kp (target - 0)
+  const mjModel* settling = machine.model.get();
+  for (const mjModel* m : {settling, machine.trial_model.get()}) {
+    mjData* d = mj_makeData(m);
+    for (int a = 0; a < m->nu; ++a) d->ctrl[a] = 0.7;  // every target 0.7 rad away
+    mj_forward(m, d);
+    for (const mjcf_robot::ServoJoint& j : machine.layout.joints) {
+      if (j.name == "fr_knee" && m == machine.trial_model.get())
+        EXPECT_EQ(d->actuator_force[j.actuator], 0.0);
+      else
+        EXPECT_NEAR(d->actuator_force[j.actuator], 5 * 0.7, 1e-9) << j.name;  // kp (target - 0)
+    }
+    mj_deleteData(d);
   }
-  mj_deleteData(d);
+}
+
+// A damage acts once the trial starts, for every servo type: the robot with a knee unpowered
+// settles as the undamaged one does, to the same pose, and only then the knee gives way.
+TEST_F(DescribedRobotTest, AnUnpoweredJointIsPoweredWhileTheRobotSettles) {
+  const std::string velocity_servo = (kRobots / "quadruped" / "quadruped.json").string();
+  for (const std::string& path : {velocity_servo, with_position_actuators()}) {
+    const mjcf_robot::Description robot = mjcf_robot::read_description(path);
+    const mjcf_robot::ModelPtr model = mjcf_robot::load_model(robot.model);
+    const mjcf_robot::DamageTargets targets = mjcf_robot::damage_targets(robot, *model);
+    const auto frames = [&](const std::string& damage) {
+      const mjcf_robot::Machine machine = mjcf_robot::damaged_machine(
+          robot, *model, mjcf_robot::parse_damage(damage, robot, targets),
+          mjcf_robot::robot_physics(robot.reality_gap));
+      const std::vector<double> standing(robot.reference_controller.size(), 0.0);  // no swing
+      const mjcf_robot::Outcome outcome = mjcf_robot::run_trial(machine, robot, standing, 1.0);
+      const auto* trial = std::get_if<mjcf_robot::Trial>(&outcome);
+      return trial ? trial->frames : std::vector<std::vector<double>>{};
+    };
+    const auto undamaged = frames("none"), unpowered = frames("unpower:fr_knee");
+    ASSERT_FALSE(undamaged.empty() || unpowered.empty()) << path;
+    EXPECT_EQ(unpowered.front(), undamaged.front()) << path;  // the pose when the trial starts
+    const int knee = mj_name2id(model.get(), mjOBJ_JOINT, "fr_knee");
+    const int q = model->jnt_qposadr[knee];
+    EXPECT_GT(std::abs(unpowered.back()[q] - undamaged.back()[q]), 0.3) << path;
+  }
 }
 
 TEST(DescribedRobot, ALostPartMayBeNamedByAJointOrAGeomOnIt) {

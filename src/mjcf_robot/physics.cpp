@@ -240,6 +240,36 @@ ModelPtr copy_of(const mjModel& model) {
   return copy;
 }
 
+// Machine::trial_model. For servo.type "actuators", unpowered joints' actuators must give no
+// force once the trial has started, and only then: the robot settles on all its joints, as with
+// the velocity servo. A second model rather than a control that cancels the actuator's force,
+// which is exact only with the Euler integrator, no activation dynamics and within ctrlrange:
+// an actuator of gain 0, no bias and no force limit gives force 0 whatever its dynamics, its
+// control and the integrator. Built once per machine, not per trial, and copied only when a
+// joint is unpowered: a model with meshes is megabytes.
+std::shared_ptr<const mjModel> trial_model(const Description& robot, const Machine& machine) {
+  const mjModel& m = *machine.model;
+  std::vector<int> unpowered;  // joints of the model
+  for (std::size_t i = 0; i < machine.layout.joints.size(); ++i)
+    if (robot.servo.kind == ServoKind::actuators &&
+        machine.conditions[i] == JointCondition::unpowered)
+      unpowered.push_back(mj_name2id(&m, mjOBJ_JOINT, machine.layout.joints[i].name.c_str()));
+  if (unpowered.empty()) return machine.model;
+  ModelPtr copy = copy_of(m);
+  for (int a = 0; a < copy->nu; ++a) {
+    const int type = copy->actuator_trntype[a];
+    if ((type != mjTRN_JOINT && type != mjTRN_JOINTINPARENT) ||
+        std::ranges::find(unpowered, copy->actuator_trnid[2 * a]) == unpowered.end())
+      continue;
+    copy->actuator_gaintype[a] = mjGAIN_FIXED;
+    copy->actuator_biastype[a] = mjBIAS_NONE;
+    std::fill_n(copy->actuator_gainprm + mjNGAIN * a, mjNGAIN, 0.0);
+    std::fill_n(copy->actuator_biasprm + mjNBIAS * a, mjNBIAS, 0.0);
+    copy->actuator_forcelimited[a] = 0;  // a force range need not hold 0
+  }
+  return copy;
+}
+
 struct BodyState {
   double p[3];
   double up_z, speed;
@@ -266,6 +296,9 @@ class Simulation {
   }
   void target(const ServoJoint& j, double angle) { d_->ctrl[j.actuator] = angle; }
   void idle(const ServoJoint& j) { d_->ctrl[j.actuator] = 0; }
+  // From now on the trial's model (Machine::trial_model), of the same structure as the
+  // settle's.
+  void start_trial() { m_ = machine_.trial_model.get(); }
   void step() {
     mj_step(m_, d_);
     const Layout& l = machine_.layout;
@@ -577,8 +610,9 @@ std::vector<std::string> leg_bodies(const Description& robot, const mjModel_& mo
 Machine self_model_machine(const Description& robot, const mjModel_& model, double timestep,
                            double velocity_gain) {
   physics_steps_per_control_step(timestep, robot.controller.control_step, "the self-model");
-  Machine machine{copy_of(model), Layout::of(robot, model), {}, velocity_gain};
+  Machine machine{copy_of(model), {}, Layout::of(robot, model), {}, velocity_gain};
   machine.model->opt.timestep = timestep;
+  machine.trial_model = machine.model;
   machine.conditions.assign(machine.layout.joints.size(), JointCondition::working);
   return machine;
 }
@@ -592,7 +626,7 @@ Machine damaged_machine(const Description& robot, const mjModel_& model, const D
                         const RobotPhysics& physics) {
   physics_steps_per_control_step(physics.timestep, robot.controller.control_step,
                                  "the robot's physics");
-  Machine machine{copy_of(model), Layout::of(robot, model), {}, physics.servo_velocity_gain};
+  Machine machine{copy_of(model), {}, Layout::of(robot, model), {}, physics.servo_velocity_gain};
   machine.conditions.assign(machine.layout.joints.size(), JointCondition::working);
   mjModel& m = *machine.model;
   for (const DamageItem& item : damage.items) {
@@ -610,14 +644,11 @@ Machine damaged_machine(const Description& robot, const mjModel_& model, const D
       JointCondition& c = machine.conditions[j - machine.layout.joints.begin()];
       if (c != JointCondition::lost)
         c = item.type == DamageType::unpower ? JointCondition::unpowered : JointCondition::blocked;
-      if (item.type == DamageType::unpower && robot.servo.kind == ServoKind::actuators)
-        for (int k = 0; k < 3; ++k)  // a position actuator with no gain gives no force
-          m.actuator_gainprm[mjNGAIN * j->actuator + k] =
-              m.actuator_biasprm[mjNBIAS * j->actuator + k] = 0;
     }
   }
   apply_physics(m, physics);
   refresh_constants(m);
+  machine.trial_model = trial_model(robot, machine);
   return machine;
 }
 
@@ -666,8 +697,10 @@ class FileTrial {
       } else if (servo.kind == ServoKind::actuators) {
         if (c == JointCondition::working)
           sim_.target(j, targets[i]);
+        else if (c == JointCondition::blocked)
+          sim_.target(j, hold_[i]);
         else
-          sim_.target(j, c == JointCondition::blocked ? hold_[i] : 0.0);
+          sim_.idle(j);  // unpowered: the trial's model gives its actuators no force
       } else if (c == JointCondition::working) {
         sim_.torque(j, legged::servo_velocity(servo, targets[i], sim_.angle(j)), servo.max_torque);
       } else if (c == JointCondition::unpowered) {
@@ -687,6 +720,7 @@ class FileTrial {
   // Where the trial starts, where blocked joints stay, and the records made empty.
   void start() {
     const Layout& l = machine_.layout;
+    sim_.start_trial();
     start_ = sim_.body();
     for (std::size_t i = 0; i < l.joints.size(); ++i) hold_[i] = sim_.angle(l.joints[i]);
     r_.contacts.assign(l.feet.size(), std::vector<std::uint8_t>(robot_.control_steps(), 0));

@@ -64,9 +64,14 @@ std::vector<std::string> leg_bodies(const Description& robot, const mjModel_& mo
 
 enum class JointCondition { working, unpowered, blocked, lost };
 
-// The physics a trial needs besides the model: servo stiffness and joint conditions.
+// The physics a trial needs: its models, servo stiffness and joint conditions.
 struct Machine {
-  ModelPtr model;
+  // The model the robot settles in, where every joint not lost is powered.
+  std::shared_ptr<mjModel_> model;
+  // The model once the trial has started: `model` itself, but for servo.type "actuators" with
+  // a joint unpowered, a copy where that joint's actuators give no force (the velocity servo
+  // unpowers a joint in its control law instead).
+  std::shared_ptr<const mjModel_> trial_model;
   Layout layout;
   std::vector<JointCondition> conditions;  // per Layout::joints
   double velocity_gain = 0;                // velocity servo: torque = gain (v - qdot)
@@ -86,7 +91,8 @@ RobotPhysics robot_physics(const RealityGap& gap);
 // `damage` applied to a copy of `model`: lose takes the subtree's mass and inertia to 0
 // (armature keeps its joints' inertia positive) and its geoms out of every contact; shorten
 // moves the far end of the geom in and gives its body the mass properties MuJoCo computes for
-// the shorter geom; unpower and block are joint conditions. Then `physics`.
+// the shorter geom; unpower and block are joint conditions, in effect once the trial has
+// started. Then `physics`.
 Machine damaged_machine(const Description& robot, const mjModel_& model, const Damage& damage,
                         const RobotPhysics& physics);
 
