@@ -84,17 +84,21 @@ class DescribedRobotTest : public ::testing::Test {
     ADD_FAILURE() << path << " was accepted";
     return "";
   }
-  // The quadruped with position actuators (kp 5) instead of motors, servo.type "actuators".
-  std::string with_position_actuators(const std::function<void(json&)>& edit = nullptr) {
+  // The quadruped with position actuators (kp 5) instead of motors, servo.type "actuators",
+  // then changed by `edit` and `model`.
+  std::string with_position_actuators(
+      const std::function<void(json&)>& edit = nullptr,
+      const std::function<std::string(std::string)>& model = nullptr) {
     return edited(
         [&](json& d) {
           d["servo"] = {{"type", "actuators"}};
           d["reality_gap"].erase("servo_velocity_gain");
           if (edit) edit(d);
         },
-        [](std::string xml) {
-          return std::regex_replace(xml, std::regex(R"re(<motor name="(\w+)" joint="(\w+)"/>)re"),
-                                    R"re(<position name="$1" joint="$2" kp="5"/>)re");
+        [&](std::string xml) {
+          xml = std::regex_replace(xml, std::regex(R"re(<motor name="(\w+)" joint="(\w+)"/>)re"),
+                                   R"re(<position name="$1" joint="$2" kp="5"/>)re");
+          return model ? model(xml) : xml;
         });
   }
 
@@ -204,6 +208,45 @@ TEST_F(DescribedRobotTest, AnUnpoweredPositionActuatorGivesNoTorqueOnceTheTrialS
       else
         EXPECT_NEAR(d->actuator_force[j.actuator], 5 * 0.7, 1e-9) << j.name;  // kp (target - 0)
     }
+    mj_deleteData(d);
+  }
+}
+
+// Whatever an actuator of an unpowered joint is, it gives no force in the trial's model: here
+// the knee's servo is a velocity actuator, and a second actuator on it has activation
+// dynamics, a velocity term and a force range that excludes 0.
+TEST_F(DescribedRobotTest, EveryActuatorOfAnUnpoweredJointGivesNoForceOnceTheTrialStarts) {
+  const mjcf_robot::Description robot =
+      mjcf_robot::read_description(with_position_actuators(nullptr, [](std::string xml) {
+        xml = replaced(xml, R"(<position name="fr_knee" joint="fr_knee" kp="5"/>)",
+                       R"(<velocity name="fr_knee" joint="fr_knee" kv="2"/>)");
+        return replaced(  // stateful actuators come last in MuJoCo 2.2
+            xml, "</actuator>",
+            R"(<general name="fr_knee_filtered" joint="fr_knee" dyntype="filter" dynprm="0.05" )"
+            R"(gainprm="5" biastype="affine" biasprm="0 -5 -0.5" forcelimited="true" )"
+            R"(forcerange="1 2"/></actuator>)");
+      }));
+  const mjcf_robot::ModelPtr model = mjcf_robot::load_model(robot.model);
+  const mjcf_robot::Machine machine = mjcf_robot::damaged_machine(
+      robot, *model,
+      mjcf_robot::parse_damage("unpower:fr_knee", robot, mjcf_robot::damage_targets(robot, *model)),
+      mjcf_robot::robot_physics(robot.reality_gap));
+  const int knee = mj_name2id(model.get(), mjOBJ_JOINT, "fr_knee");
+  const std::vector<int> on_knee = {mj_name2id(model.get(), mjOBJ_ACTUATOR, "fr_knee"),
+                                    mj_name2id(model.get(), mjOBJ_ACTUATOR, "fr_knee_filtered")};
+  const mjModel* settling = machine.model.get();
+  for (const mjModel* m : {settling, machine.trial_model.get()}) {
+    mjData* d = mj_makeData(m);
+    d->qpos[m->jnt_qposadr[knee]] = 0.3;
+    d->qvel[m->jnt_dofadr[knee]] = 1;
+    for (int a = 0; a < m->nu; ++a) d->ctrl[a] = 0.7;
+    for (int k = 0; k < m->na; ++k) d->act[k] = 0.7;
+    mj_forward(m, d);
+    for (const int a : on_knee)
+      if (m == settling)
+        EXPECT_NE(d->actuator_force[a], 0.0) << a;
+      else
+        EXPECT_EQ(d->actuator_force[a], 0.0) << a;
     mj_deleteData(d);
   }
 }
