@@ -2,6 +2,7 @@
 // the work). The algorithms' own options come from their declarations (AlgorithmOption).
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -12,6 +13,7 @@
 #include "core/whole_number_option.hpp"
 #include "harness/adapt.hpp"
 #include "harness/adapt_algorithms.hpp"
+#include "harness/platform_tools.hpp"
 #include "platforms/platforms.hpp"
 
 namespace tres::cli {
@@ -46,6 +48,10 @@ void add_algorithm_options(CLI::App& cmd, const std::shared_ptr<AdaptArguments>&
   }
 }
 
+std::string damage_help(const std::string& platform) {
+  return "Damage of the robot: " + harness::platform_help(platform).damage;
+}
+
 }  // namespace
 
 void add_adapt_command(CLI::App& app) {
@@ -62,11 +68,10 @@ void add_adapt_command(CLI::App& app) {
       "tests: about 25 robot trials (local-search 25, policy-gradient 2 iterations = 30); time: "
       "about T-Resilience's running time (local-search 50, policy-gradient 4 iterations = 60); "
       "paper's Table 5 [tests]");
-  auto* damage =
-      cmd->add_option("--damage", a->damage,
-                      "Damage of the robot: for the hexapod A..G, none, lose:LEG, "
-                      "shorten:LEG.SEGMENT:F, unpower:LEG[.jJ], block:LEG[.jJ], joined by '+', "
-                      "or FILE.json");
+  auto* damage = cmd->add_option("--damage", a->damage, damage_help(platforms::kDefaultPlatform));
+  // CLI11 runs the callback before it prints help: --help describes the chosen platform's
+  // damage, whichever side of --help --platform stands.
+  platform->each([damage](const std::string& name) { damage->description(damage_help(name)); });
   auto* seed =
       cmd->add_option("--seed", a->seed, "Seed of the run (algorithm and sensor noise) [1]")
           ->check(core::seed_number());
