@@ -2,7 +2,7 @@
 // on the robot parameter 0 hurts): Variant{} is the paper's algorithm, chosen transfers start
 // from the best F_self and never repeat a controller, lost trials are learned, the early stop
 // ends the run by its rule. And a variant's run through the harness resumes to the
-// uninterrupted result.
+// uninterrupted result, the recommended algorithm's after its self-model moved.
 #include <unistd.h>
 
 #include <algorithm>
@@ -131,13 +131,42 @@ class CrashingRobot final : public adaptation::Robot {
   std::size_t limit_, calls_ = 0;
 };
 
+// Runs `o` whole, then again stopped by a crash after `crash_after` trials and resumed; expects
+// the same result.json but for timing, and returns the whole run's.
+nlohmann::json expect_resumes_to_the_uninterrupted_result(harness::AdaptOptions o,
+                                                          std::size_t crash_after,
+                                                          const std::filesystem::path& root) {
+  harness::AdaptHooks quiet;
+  quiet.progress = nullptr;
+  o.out = (root / "whole").string();
+  const harness::AdaptOutcome whole = harness::run_adapt(o, quiet);
+  o.out = (root / "stopped").string();
+  harness::AdaptHooks crash = quiet;
+  crash.decorate_robot = [crash_after](adaptation::Robot& inner) {
+    return std::make_unique<CrashingRobot>(inner, crash_after);
+  };
+  EXPECT_THROW(harness::run_adapt(o, crash), std::runtime_error);
+  harness::AdaptOptions resume;
+  resume.resume = (root / "stopped").string();
+  const harness::AdaptOutcome resumed = harness::run_adapt(resume, quiet);
+  EXPECT_EQ(resumed.replayed, crash_after);
+  nlohmann::json a = whole.result, b = resumed.result;
+  for (const char* field : harness::kTimingFields) a.erase(field), b.erase(field);
+  EXPECT_EQ(a, b);
+  return whole.result;
+}
+
+std::filesystem::path fresh_directory(const std::string& name) {
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / fmt::format("tres-variant-{}-{}", name, ::getpid());
+  std::filesystem::remove_all(root);
+  return root;
+}
+
 class VariantResume : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(VariantResume, ARunResumesToTheUninterruptedResult) {
-  namespace fs = std::filesystem;
-  const fs::path root =
-      fs::temp_directory_path() / fmt::format("tres-variant-{}-{}", GetParam(), ::getpid());
-  fs::remove_all(root);
+  const std::filesystem::path root = fresh_directory(GetParam());
   harness::AdaptOptions o;
   o.algorithm = GetParam();
   o.damage = "D";
@@ -145,25 +174,9 @@ TEST_P(VariantResume, ARunResumesToTheUninterruptedResult) {
   o.set("--population", 8);
   o.set("--generations", 12);
   o.set("--transfer-every", 4);
-  o.out = (root / "whole").string();
-  harness::AdaptHooks quiet;
-  quiet.progress = nullptr;
-  const harness::AdaptOutcome whole = harness::run_adapt(o, quiet);
-  EXPECT_EQ(whole.result["trials"], 4u);
-  EXPECT_EQ(whole.result["stopped_early"], false);
-  o.out = (root / "stopped").string();
-  harness::AdaptHooks crash = quiet;
-  crash.decorate_robot = [](adaptation::Robot& inner) {
-    return std::make_unique<CrashingRobot>(inner, 2);
-  };
-  EXPECT_THROW(harness::run_adapt(o, crash), std::runtime_error);
-  harness::AdaptOptions resume;
-  resume.resume = (root / "stopped").string();
-  const harness::AdaptOutcome resumed = harness::run_adapt(resume, quiet);
-  EXPECT_EQ(resumed.replayed, 2u);
-  nlohmann::json a = whole.result, b = resumed.result;
-  for (const char* field : harness::kTimingFields) a.erase(field), b.erase(field);
-  EXPECT_EQ(a, b);
+  const nlohmann::json whole = expect_resumes_to_the_uninterrupted_result(o, 2, root);
+  EXPECT_EQ(whole["trials"], 4u);
+  EXPECT_EQ(whole["stopped_early"], false);
   // config.json's variant survives a round trip.
   const nlohmann::json written = harness::config_json(harness::new_run_config(o));
   const nlohmann::json config = harness::config_json(
@@ -171,11 +184,30 @@ TEST_P(VariantResume, ARunResumesToTheUninterruptedResult) {
   EXPECT_EQ(config, written);
   EXPECT_EQ(config["variant"]["learn_lost_trials"], true);
   EXPECT_EQ(config["regression"]["type"], "gaussian-process");
-  fs::remove_all(root);
+  std::filesystem::remove_all(root);
+}
+
+// The recommended algorithm, stopped after its self-model moved: the resumed run derives the
+// same move from the journal's trials and goes on to the same result.
+TEST(UpdateResume, ARunStoppedAfterItsModelMovedResumesToTheUninterruptedResult) {
+  const std::filesystem::path root = fresh_directory("update-moved");
+  harness::AdaptOptions o;
+  o.algorithm = "t-resilience-update";
+  o.damage = "D";
+  o.seed = 1;  // moves to lose:2 after trial 6 (measured)
+  o.set("--population", 8);
+  o.set("--generations", 40);
+  o.set("--transfer-every", 4);
+  constexpr std::size_t kCrashAfter = 7;
+  const nlohmann::json whole = expect_resumes_to_the_uninterrupted_result(o, kCrashAfter, root);
+  ASSERT_FALSE(whole["model_updates"].empty());
+  EXPECT_LE(whole["model_updates"][0]["after_trial"].get<std::size_t>(), kCrashAfter);
+  std::filesystem::remove_all(root);
 }
 
 INSTANTIATE_TEST_SUITE_P(TResilienceVariants, VariantResume,
-                         ::testing::Values("t-resilience-lost", "t-resilience-loss-update"),
+                         ::testing::Values("t-resilience-lost", "t-resilience-update",
+                                           "t-resilience-loss-update"),
                          [](const auto& info) {
                            std::string name = info.param;
                            std::replace(name.begin(), name.end(), '-', '_');
