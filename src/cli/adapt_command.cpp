@@ -49,7 +49,7 @@ void add_algorithm_options(CLI::App& cmd, const std::shared_ptr<AdaptArguments>&
 }
 
 std::string damage_help(const std::string& platform) {
-  return "Damage of the robot: " + harness::platform_help(platform).damage;
+  return damage_option_help(platform_help(platform));
 }
 
 }  // namespace

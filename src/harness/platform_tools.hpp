@@ -25,6 +25,10 @@ struct PlatformHelp {
   std::string controller, damage, cases;
 };
 PlatformHelp platform_help(const std::string& platform);
+// The description of --damage in a command that takes --platform.
+inline std::string damage_option_help(const PlatformHelp& help) {
+  return "Damage of the robot: " + help.damage;
+}
 // `parameter_count` values, each one of `levels` evenly spaced in [0, 1], drawn from `seed`.
 adaptation::Parameters random_parameters(std::size_t parameter_count, int levels,
                                          std::uint64_t seed);

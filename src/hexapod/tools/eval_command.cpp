@@ -182,8 +182,9 @@ void add_eval_command(CLI::App& app) {
   described.controller =
       cmd->add_option("--controller", options->controller, controller_help(hexapod_help()))
           ->capture_default_str();
-  described.damage = cmd->add_option("--damage", options->damage, damage_help(hexapod_help()))
-                         ->capture_default_str();
+  described.damage =
+      cmd->add_option("--damage", options->damage, harness::damage_option_help(hexapod_help()))
+          ->capture_default_str();
   cmd->add_option("--on", options->on, "Where to run it")
       ->check(CLI::IsMember({"self-model", "robot"}))
       ->capture_default_str();

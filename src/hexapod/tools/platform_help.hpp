@@ -22,9 +22,6 @@ struct PlatformOptions {
 inline std::string controller_help(const harness::PlatformHelp& help) {
   return "Controller: " + help.controller;
 }
-inline std::string damage_help(const harness::PlatformHelp& help) {
-  return "Damage of the robot: " + help.damage;
-}
 
 // `platform`'s callback rewrites the descriptions of `options` for the platform given.
 inline void describe_chosen_platform(CLI::Option* platform, const PlatformOptions& options) {
@@ -32,7 +29,7 @@ inline void describe_chosen_platform(CLI::Option* platform, const PlatformOption
     if (name == kPlatformName) return;
     const harness::PlatformHelp help = harness::platform_help(name);
     options.controller->description(controller_help(help));
-    options.damage->description(damage_help(help));
+    options.damage->description(harness::damage_option_help(help));
     if (options.table)
       options.table->description(fmt::format(
           "Reference gait on the robot undamaged and in each named case ({}), ground truth and "

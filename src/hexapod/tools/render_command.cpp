@@ -80,7 +80,8 @@ void add_render_command(CLI::App& app) {
       cmd->add_option("--controller", o->controller, controller_help(hexapod_help()))
           ->capture_default_str();
   described.damage =
-      cmd->add_option("--damage", o->damage, damage_help(hexapod_help()))->capture_default_str();
+      cmd->add_option("--damage", o->damage, harness::damage_option_help(hexapod_help()))
+          ->capture_default_str();
   cmd->add_option("--on", o->on, "Whose trial to draw")
       ->check(CLI::IsMember({"self-model", "robot"}))
       ->capture_default_str();
