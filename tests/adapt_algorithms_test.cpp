@@ -419,7 +419,7 @@ class LinearModel final : public adaptation::SelfModel {
   std::optional<adaptation::Prediction> predict(std::span<const double> p) const override {
     double f = 0;
     for (std::size_t j = 0; j < p.size(); ++j) f += (j % 2 == 0 ? 1.0 : -0.5) * p[j];
-    return adaptation::Prediction{f, {}};
+    return adaptation::Prediction{.performance = f};
   }
 };
 

@@ -342,7 +342,7 @@ TEST(Baselines, SelfModelRobotIsTheNoiseFreeModel) {
     std::size_t parameter_count() const override { return 1; }
     std::optional<adaptation::Prediction> predict(std::span<const double> p) const override {
       if (p[0] > 0.9) return std::nullopt;
-      return adaptation::Prediction{2 * p[0], {}};
+      return adaptation::Prediction{.performance = 2 * p[0]};
     }
   } model;
   adaptation::SelfModelRobot robot(model);

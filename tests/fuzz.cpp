@@ -123,7 +123,7 @@ std::vector<std::string> protocol_seeds() {
   using namespace protocol;
   TrialAnswer result;
   result.trial_id = 3;
-  result.measurement = {0.31, "", 13.0};
+  result.measurement = {.performance = 0.31, .duration = 13.0};
   OneLegAnswer tilt;
   tilt.action_id = 4;
   tilt.orientation = Orientation{0.1, -0.2, 0};
@@ -199,8 +199,9 @@ class FuzzRobot final : public protocol::RobotService {
     protocol::TrialAnswer answer;
     double sum = 0;
     for (double p : request.parameters) sum += p;
-    answer.measurement = {std::isfinite(sum) ? std::optional(sum) : std::nullopt,
-                          std::isfinite(sum) ? "" : "overflow", 1.0};
+    answer.measurement = {.performance = std::isfinite(sum) ? std::optional(sum) : std::nullopt,
+                          .lost_reason = std::isfinite(sum) ? "" : "overflow",
+                          .duration = 1.0};
     return answer;
   }
   protocol::OneLegAnswer one_leg_action(const protocol::OneLegAction&) override {
@@ -547,8 +548,9 @@ Counts fuzz_controller(std::size_t inputs, std::uint64_t seed) {
 
 Counts fuzz_journal(std::size_t inputs, std::uint64_t seed) {
   Mutator m(seed);
-  const adaptation::JournalEntry first{1, {0.25, 0.5}, {0.31, "", 13.0}};
-  const adaptation::JournalEntry second{2, {1.0, 0.0}, {std::nullopt, "tracking lost", 13.0}};
+  const adaptation::JournalEntry first{1, {0.25, 0.5}, {.performance = 0.31, .duration = 13.0}};
+  const adaptation::JournalEntry second{
+      2, {1.0, 0.0}, {.lost_reason = "tracking lost", .duration = 13.0}};
   const adaptation::ActionJournalEntry action{1, 17, {adaptation::Orientation{0.01, -0.2}, "", 2}};
   const char* tie = R"({"seed":1})";  // a run's configuration would be
   adaptation::JournalChain trial_chain(tie), action_chain(tie);

@@ -53,7 +53,7 @@ class SumRobot final : public RobotService {
     TrialAnswer answer;
     double sum = 0;
     for (double p : request.parameters) sum += p;
-    answer.measurement = {sum, "", 1.0};
+    answer.measurement = {.performance = sum, .duration = 1.0};
     return answer;
   }
   std::atomic<int> runs = 0;

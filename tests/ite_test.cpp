@@ -99,7 +99,7 @@ class TableRobot final : public adaptation::Robot {
     for (std::size_t i = 0; i < map_.size(); ++i)
       if (std::equal(p.begin(), p.end(), map_[i].parameters.begin())) {
         tried.push_back(i);
-        return {performance_[i], "", 1.0};
+        return {.performance = performance_[i], .duration = 1.0};
       }
     throw std::logic_error("not a map entry");
   }

@@ -319,7 +319,7 @@ class CountingRobot final : public RobotService {
       throw ServiceError(code::invalid_parameters, "this robot takes 3 parameters");
     ++runs;
     TrialAnswer answer;
-    answer.measurement = {sum(request.parameters), "", 1.0};
+    answer.measurement = {.performance = sum(request.parameters), .duration = 1.0};
     if (request.parameters[0] < 0) answer.measurement.performance = std::nan("");  // a bad sensor
     answer.readings = {{"runs", runs.load()}};
     return answer;
@@ -516,7 +516,7 @@ TEST(RobotProtocolMessages, RoundTrip) {
   EXPECT_TRUE(back.resend);
   TrialAnswer lost;
   lost.trial_id = 3;
-  lost.measurement = {std::nullopt, "tracking lost", 13};
+  lost.measurement = {.lost_reason = "tracking lost", .duration = 13};
   const TrialAnswer lost_back = decode_trial_answer(parse_message(encode(lost)));
   EXPECT_FALSE(lost_back.measurement.performance);
   EXPECT_EQ(lost_back.measurement.lost_reason, "tracking lost");

@@ -29,7 +29,8 @@ class ToyModel final : public adaptation::SelfModel {
     for (std::size_t i = 0; i < p.size(); ++i)
       if (static_cast<int>(i) != broken_) f += 0.1 * p[i];
     const bool tracked = broken_ < 0 || p[broken_] <= 0.5;
-    return adaptation::Prediction{f, {p.begin(), p.end()}, tracked};
+    return adaptation::Prediction{
+        .performance = f, .descriptor = {p.begin(), p.end()}, .tracked = tracked};
   }
 
  private:
@@ -42,29 +43,82 @@ class ToyRobot final : public adaptation::Robot {
   explicit ToyRobot(int broken) : model_(broken) {}
   adaptation::Measurement trial(std::span<const double> p, std::uint64_t id) override {
     const adaptation::Prediction truth = *model_.predict(p);
-    if (!truth.tracked) return {std::nullopt, "lost", 13};
+    if (!truth.tracked) return {.lost_reason = "lost", .duration = 13};
     core::Rng noise(id);
-    return {truth.performance + noise.normal(0.0, 0.02), "", 13};
+    return {.performance = truth.performance + noise.normal(0.0, 0.02), .duration = 13};
   }
 
  private:
   ToyModel model_;
 };
 
+// Student's t of one degree of freedom is Cauchy's: log density -log(pi scale (1 + z^2)).
+double log_cauchy(double x, double scale) {
+  return -std::log(std::numbers::pi * scale * (1 + (x / scale) * (x / scale)));
+}
+
+TEST(DamageInference, StudentTByHand) {
+  EXPECT_NEAR(log_student_t(0.1, 0.05, 1), log_cauchy(0.1, 0.05), 1e-12);
+  // Two degrees of freedom: (2 + z^2)^(-3/2) / scale.
+  EXPECT_NEAR(log_student_t(0.1, 0.05, 2), -1.5 * std::log(2 + 4.0) - std::log(0.05), 1e-12);
+  // Many degrees of freedom: the normal density.
+  EXPECT_NEAR(log_student_t(0.1, 0.05, 1e7), -2 - std::log(0.05 * std::sqrt(2 * std::numbers::pi)),
+              1e-5);
+}
+
 TEST(DamageInference, TrialEvidenceByHand) {
   InferenceParams p;
-  p.gap_sd = 0.05;
+  p.gap_scale = 0.05;
+  p.gap_dof = 1;
   p.lost_if_predicted_lost = 0.8;
   p.lost_if_predicted_tracked = 0.1;
-  const adaptation::Prediction tracked{0.3, {}, true}, lost{0.3, {}, false};
-  const double normal = std::log(0.05 * std::sqrt(2 * std::numbers::pi));
-  // Measured 0.4 where 0.3 was predicted: z = 2.
-  EXPECT_NEAR(trial_log_likelihood(tracked, {{}, 0.4}, p), std::log(0.9) - 2 - normal, 1e-12);
-  EXPECT_NEAR(trial_log_likelihood(lost, {{}, 0.4}, p), std::log(0.2) - 2 - normal, 1e-12);
-  EXPECT_NEAR(trial_log_likelihood(tracked, {{}, std::nullopt}, p), std::log(0.1), 1e-12);
-  EXPECT_NEAR(trial_log_likelihood(lost, {{}, std::nullopt}, p), std::log(0.8), 1e-12);
+  const adaptation::Prediction tracked{.performance = 0.3, .tracked = true},
+      lost{.performance = 0.3, .tracked = false};
+  const double gap = log_cauchy(0.1, 0.05);  // measured 0.4 where 0.3 was predicted
+  EXPECT_NEAR(trial_log_likelihood(tracked, {.measured = 0.4}, p), std::log(0.9) + gap, 1e-12);
+  EXPECT_NEAR(trial_log_likelihood(lost, {.measured = 0.4}, p), std::log(0.2) + gap, 1e-12);
+  EXPECT_NEAR(trial_log_likelihood(tracked, {}, p), std::log(0.1), 1e-12);
+  EXPECT_NEAR(trial_log_likelihood(lost, {}, p), std::log(0.8), 1e-12);
   // A diverged prediction is a predicted loss of no displacement.
-  EXPECT_NEAR(trial_log_likelihood(std::nullopt, {{}, 0.1}, p), std::log(0.2) - 2 - normal, 1e-12);
+  EXPECT_NEAR(trial_log_likelihood(std::nullopt, {.measured = 0.1}, p),
+              std::log(0.2) + log_cauchy(0.1, 0.05), 1e-12);
+}
+
+TEST(DamageInference, AttitudeEvidenceByHand) {
+  InferenceParams p;
+  p.tracked_attitude_scale = 0.01;
+  p.tracked_attitude_dof = 1;
+  p.lost_attitude_scale = 0.1;
+  p.lost_attitude_dof = 1;
+  const adaptation::Attitude leaning{.forward = 0.0, .left = 0.5, .up = 0.8};
+  const adaptation::Prediction lost{.performance = 0.3, .tracked = false, .attitude = leaning};
+  const Observation observed{.attitude = adaptation::Attitude{0.1, 0.5, 0.8}};
+  // A lost trial: the loss, times the lost trials' attitude density of each component.
+  EXPECT_NEAR(trial_log_likelihood(lost, observed, p),
+              std::log(p.lost_if_predicted_lost) + log_cauchy(0.1, 0.1) + 2 * log_cauchy(0, 0.1),
+              1e-12);
+  // A model that predicts no attitude (or diverged) predicts the body level.
+  const adaptation::Prediction tracked_level{.performance = 0.3, .tracked = true};
+  EXPECT_NEAR(trial_log_likelihood(tracked_level, {.measured = 0.3, .attitude = leaning}, p),
+              std::log(1 - p.lost_if_predicted_tracked) + log_student_t(0, p.gap_scale, p.gap_dof) +
+                  log_cauchy(0, 0.01) + log_cauchy(0.5, 0.01) + log_cauchy(-0.2, 0.01),
+              1e-12);
+  // No attitude reported: no attitude term.
+  EXPECT_NEAR(trial_log_likelihood(lost, {}, p), std::log(p.lost_if_predicted_lost), 1e-12);
+}
+
+// Heavy tails: a trial explained twice as badly (1 m off rather than 0.5 m) weighs little more
+// against the model, about 2.7 nats at the default scale and degrees of freedom, where a normal
+// density of the same scale would add 150: a few trials the model cannot explain do not
+// outweigh all the others.
+TEST(DamageInference, ATrialExplainedTwiceAsBadlyWeighsLittleMore) {
+  const InferenceParams p;
+  const adaptation::Prediction in_use{.performance = 0.0};
+  const double half = trial_log_likelihood(in_use, {.measured = 0.5}, p);
+  const double one = trial_log_likelihood(in_use, {.measured = 1.0}, p);
+  EXPECT_LT(half - one, 3.0);
+  const double z_half = 0.5 / p.gap_scale, z_one = 1.0 / p.gap_scale;
+  EXPECT_GT(0.5 * (z_one * z_one - z_half * z_half), 100.0);
 }
 
 TEST(DamageInference, PriorHalfOnTheModelInUse) {
@@ -91,10 +145,58 @@ TEST(DamageInference, ScoringPicksTheTrueCandidate) {
       for (double& v : c) v = 0.25 * rng.below(5);
       const adaptation::Measurement m = robot.trial(c, trial);
       for (std::size_t k = 0; k < models.size(); ++k)
-        log_likelihoods[k] += trial_log_likelihood(models[k].predict(c), {c, m.performance}, p);
+        log_likelihoods[k] +=
+            trial_log_likelihood(models[k].predict(c), {c, m.performance, m.attitude}, p);
     }
     const std::vector<double> post = posterior(log_likelihoods, p);
     EXPECT_EQ(candidate_to_move_to(post, p), std::optional<std::size_t>(truth)) << truth;
+  }
+}
+
+// Every trial lost, as on a quadruped with a leg lost: the body leans toward the broken
+// parameter's side, by how hard that parameter drives it.
+class LeaningModel final : public adaptation::SelfModel {
+ public:
+  explicit LeaningModel(int broken) : broken_(broken) {}
+  std::size_t parameter_count() const override { return kParameters; }
+  std::optional<adaptation::Prediction> predict(std::span<const double> p) const override {
+    const double side = broken_ % 2 ? 1.0 : -1.0, lean = 0.3 + 0.2 * p[broken_];
+    return adaptation::Prediction{
+        .performance = 0.1,
+        .tracked = false,
+        .attitude = adaptation::Attitude{0.1 * (broken_ / 2 - 1.0), side * lean, 0.9}};
+  }
+
+ private:
+  int broken_;
+};
+
+// How the scoring ranks the candidates after 12 lost trials of the robot that is candidate
+// `truth`, its attitude read with noise (or not read at all).
+std::optional<std::size_t> scored_leaning_candidate(int truth, bool reads_attitude) {
+  const InferenceParams p;
+  const LeaningModel robot(truth);
+  std::vector<double> log_likelihoods(1 + kParameters, 0.0);
+  core::Rng rng(truth + 1);
+  for (int trial = 1; trial <= 12; ++trial) {
+    adaptation::Parameters c(kParameters);
+    for (double& v : c) v = 0.25 * rng.below(5);
+    Observation o{c, std::nullopt, robot.predict(c)->attitude};
+    o.attitude->left += rng.normal(0.0, 0.02);
+    if (!reads_attitude) o.attitude.reset();
+    log_likelihoods[0] += trial_log_likelihood(ToyModel(-1).predict(c), o, p);
+    for (std::size_t k = 0; k < kParameters; ++k)
+      log_likelihoods[k + 1] +=
+          trial_log_likelihood(LeaningModel(static_cast<int>(k)).predict(c), o, p);
+  }
+  return candidate_to_move_to(posterior(log_likelihoods, p), p);
+}
+
+TEST(DamageInference, TheAttitudeOfLostTrialsTellsTheCandidatesApart) {
+  for (int truth = 0; truth < static_cast<int>(kParameters); ++truth) {
+    EXPECT_EQ(scored_leaning_candidate(truth, true), std::optional<std::size_t>(truth)) << truth;
+    // The losses alone cannot: every candidate predicts every one.
+    EXPECT_FALSE(scored_leaning_candidate(truth, false)) << truth;
   }
 }
 

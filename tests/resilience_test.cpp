@@ -22,8 +22,8 @@ class ToySelfModel : public adaptation::SelfModel {
  public:
   std::size_t parameter_count() const override { return kParameters; }
   std::optional<adaptation::Prediction> predict(std::span<const double> p) const override {
-    return adaptation::Prediction{0.1 * std::accumulate(p.begin(), p.end(), 0.0),
-                                  {p.begin(), p.end()}};
+    return adaptation::Prediction{.performance = 0.1 * std::accumulate(p.begin(), p.end(), 0.0),
+                                  .descriptor = {p.begin(), p.end()}};
   }
 };
 
@@ -34,8 +34,9 @@ class ToyRobot : public adaptation::Robot {
   std::vector<std::uint64_t> ids;
   adaptation::Measurement trial(std::span<const double> p, std::uint64_t id) override {
     ids.push_back(id);
-    if (always_lost) return {std::nullopt, "lost", 13.0};
-    return {0.1 * (std::accumulate(p.begin(), p.end(), 0.0) - 3.0 * p[0]), "", 13.0};
+    if (always_lost) return {.lost_reason = "lost", .duration = 13.0};
+    return {.performance = 0.1 * (std::accumulate(p.begin(), p.end(), 0.0) - 3.0 * p[0]),
+            .duration = 13.0};
   }
 };
 

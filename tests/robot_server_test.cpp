@@ -261,7 +261,8 @@ class OpaqueRobot final : public protocol::RobotService {
   }
   protocol::TrialAnswer run_trial(const protocol::TrialRequest& request) override {
     protocol::TrialAnswer answer;
-    answer.measurement = {request.parameters[0] + 0.01 * request.trial_id, "", 12.0};
+    answer.measurement = {.performance = request.parameters[0] + 0.01 * request.trial_id,
+                          .duration = 12.0};
     return answer;
   }
   protocol::OneLegAnswer one_leg_action(const protocol::OneLegAction& request) override {

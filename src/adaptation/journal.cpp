@@ -85,6 +85,19 @@ class LineFields {
     if (!value.is_string()) throw bad(fmt::format("'{}' is not a string", name));
     return value.get<std::string>();
   }
+  // Optional: a journal written before robots reported attitude has none.
+  std::optional<Attitude> attitude() const {
+    const auto it = json_.find("attitude");
+    if (it == json_.end() || it->is_null()) return std::nullopt;
+    Attitude a;
+    for (auto [name, value] :
+         {std::pair{"forward", &a.forward}, std::pair{"left", &a.left}, std::pair{"up", &a.up}}) {
+      if (!it->is_object() || !it->contains(name) || !(*it)[name].is_number())
+        throw bad(fmt::format("'attitude' has no number '{}'", name));
+      *value = (*it)[name].get<double>();
+    }
+    return a;
+  }
   double duration() const {
     const Json& value = (*this)["duration"];
     if (!value.is_number() || !(value.get<double>() >= 0))
@@ -112,6 +125,7 @@ void parse_entry(const LineFields& fields, JournalEntry& entry) {
     throw fields.bad("'performance' is neither a number nor null");
   entry.measurement.lost_reason = fields.text("lost_reason");
   entry.measurement.duration = fields.duration();
+  entry.measurement.attitude = fields.attitude();
 }
 
 void parse_entry(const LineFields& fields, ActionJournalEntry& entry) {
@@ -277,7 +291,13 @@ std::string journal_line(const JournalEntry& entry, const std::string& time) {
                             : nlohmann::ordered_json();
   json["lost_reason"] = entry.measurement.lost_reason;
   json["duration"] = entry.measurement.duration;
+  if (const std::optional<Attitude>& a = entry.measurement.attitude)
+    json["attitude"] = attitude_json(*a);
   return finish_line(std::move(json), time);
+}
+
+nlohmann::ordered_json attitude_json(const Attitude& a) {
+  return {{"forward", a.forward}, {"left", a.left}, {"up", a.up}};
 }
 
 std::string journal_line(const ActionJournalEntry& entry, const std::string& time) {

@@ -8,7 +8,9 @@
 //
 // Line format (other fields, e.g. added by a harness, are ignored when reading):
 //   {"trial_id": 1, "parameters": [0.25, ...], "performance": 0.31 | null,
-//    "lost_reason": "", "duration": 13.0, "time": "2025-01-31T12:00:00Z"}
+//    "lost_reason": "", "duration": 13.0,
+//    "attitude": {"forward": 0.01, "left": -0.02, "up": 0.99}   (when the robot reported one),
+//    "time": "2025-01-31T12:00:00Z"}
 // trial_id runs 1, 2, ... n from the first line. Generic: nothing here knows what a
 // parameter or a performance means.
 //
@@ -83,6 +85,9 @@ std::vector<JournalEntry> read_finished_journal(const std::filesystem::path& pat
 // The journal line of one entry, without the newline and without checksums (JournalChain::seal
 // adds them); `time` is written when not empty.
 std::string journal_line(const JournalEntry& entry, const std::string& time = {});
+// An attitude as journals, the robot protocol and `tres eval --json` write it:
+// {"forward": 0.01, "left": -0.02, "up": 0.99}.
+nlohmann::ordered_json attitude_json(const Attitude& attitude);
 std::string journal_line(const ActionJournalEntry& entry, const std::string& time = {});
 
 // Appends whole lines to a file with one write() each, so a process killed between two

@@ -13,11 +13,22 @@ namespace tres::adaptation {
 
 using Parameters = std::vector<double>;
 
+// The body's mean attitude over a trial, as an inertial sensor gives it whether or not the
+// odometry kept track: the direction of "up" in the body's own axes (x forward, y left, z up),
+// averaged over the trial's control steps. (0, 0, 1) for a body that stayed level; y > 0 when
+// it leaned to its right (its left side up); z < 0 when it turned over.
+struct Attitude {
+  double forward = 0, left = 0, up = 1;
+};
+
 // One trial on the robot, as its on-board sensors report it.
+// (Every member has an initializer, so that an initializer may name only some.)
 struct Measurement {
-  std::optional<double> performance;  // e.g. forward displacement estimate; empty when lost
-  std::string lost_reason;            // why there is no performance, when there is none
-  double duration = 0;                // robot time the trial took, reset included [s]
+  std::optional<double> performance{};  // e.g. forward displacement estimate; empty when lost
+  std::string lost_reason{};            // why there is no performance, when there is none
+  double duration = 0;                  // robot time the trial took, reset included [s]
+  // Empty when the robot reports none (no inertial sensor) or its simulation diverged.
+  std::optional<Attitude> attitude{};
 };
 
 class Robot {
@@ -30,11 +41,12 @@ class Robot {
 
 // What the self-model predicts of a controller.
 struct Prediction {
-  double performance = 0;          // e.g. forward displacement in simulation (F_self)
-  std::vector<double> descriptor;  // behaviour descriptor (e.g. the foot-contact matrix)
+  double performance = 0;            // e.g. forward displacement in simulation (F_self)
+  std::vector<double> descriptor{};  // behaviour descriptor (e.g. the foot-contact matrix)
   // Whether the robot's own sensors would keep track of this behaviour, as far as the model can
   // tell (its robot's tracking conditions applied to the simulation); true when it cannot.
   bool tracked = true;
+  std::optional<Attitude> attitude{};  // empty when the model cannot tell
 };
 
 class SelfModel {

@@ -16,9 +16,10 @@ class SelfModelRobot final : public Robot {
   Measurement trial(std::span<const double> parameters, std::uint64_t) override {
     Measurement m;
     m.duration = trial_duration_;
-    if (const auto prediction = model_->predict(parameters))
+    if (const auto prediction = model_->predict(parameters)) {
       m.performance = prediction->performance;
-    else
+      m.attitude = prediction->attitude;
+    } else
       m.lost_reason = "the self-model's simulation failed";
     return m;
   }

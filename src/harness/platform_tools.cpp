@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 #include <nlohmann/json.hpp>
 
+#include "adaptation/journal.hpp"
 #include "core/error.hpp"
 #include "core/json_input.hpp"
 #include "core/parse.hpp"
@@ -65,6 +66,17 @@ platform::RobotSpec spec_of(const platform::Platform& platform, const platform::
 
 std::string distance(const std::optional<double>& d) {
   return d ? fmt::format("{:+.3f} m", *d) : "none (the simulation diverged)";
+}
+
+json attitude_or_null(const std::optional<adaptation::Attitude>& a) {
+  return a ? json(adaptation::attitude_json(*a)) : json();
+}
+
+void print_attitude(const std::optional<adaptation::Attitude>& a, std::FILE* out) {
+  if (a)
+    fmt::print(
+        out, "  mean attitude   up in the body's axes: forward {:+.3f}, left {:+.3f}, up {:+.3f}\n",
+        a->forward, a->left, a->up);
 }
 
 // Which way a trial went, so that a description's forward axis can be checked on its
@@ -183,6 +195,7 @@ void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {
                       {"platform", platform.name()},
                       {"displacement", prediction->performance},
                       {"descriptor", prediction->descriptor},
+                      {"attitude", attitude_or_null(prediction->attitude)},
                       {"controller", p}}
                      .dump());
       return;
@@ -193,6 +206,7 @@ void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {
                platform.trial_duration(), direction(prediction->performance));
     fmt::print(out, "  descriptor      {}, {:.2f} of them 1\n", platform.descriptor_text(),
                stats::mean(prediction->descriptor));
+    print_attitude(prediction->attitude, out);
     return;
   }
   const platform::RobotSpec spec = spec_of(platform, damage, o.seed);
@@ -209,6 +223,7 @@ void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {
               {"true_displacement", truth.displacement ? json(*truth.displacement) : json()},
               {"trajectory", trajectory},
               {"duration", reading.duration},
+              {"attitude", attitude_or_null(reading.attitude)},
               {"controller", p}};
     if (!reading.performance) j["lost_reason"] = reading.lost_reason;
     fmt::print(out, "{}\n", j.dump());
@@ -220,6 +235,7 @@ void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {
     fmt::print(out, "  estimate        {:+.3f} m (on-board)\n", *reading.performance);
   else
     fmt::print(out, "  estimate        lost ({})\n", reading.lost_reason);
+  print_attitude(reading.attitude, out);
   fmt::print(out, "  ground truth    {}{}\n", distance(truth.displacement),
              truth.displacement ? ", " + direction(*truth.displacement) : "");
   if (!truth.trajectory.empty())

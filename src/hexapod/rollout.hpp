@@ -36,6 +36,9 @@ struct Rollout {
   ContactMatrix contacts{};
   double x_displacement = 0;  // forward displacement of the body centre over the 3 s [m]
   double max_tilt = 0;        // largest angle between the body's up axis and vertical [rad]
+  // World up in the body's axes (forward, left, up), averaged over the control steps
+  // (legged/attitude.hpp).
+  std::array<double, 3> mean_up{0, 0, 1};
   bool body_touched_ground = false;
   bool tipped_over = false;  // max_tilt exceeded kTippedOverTilt
   // Frames at TrialSchedule::pose_frame_rate from t = 0 to 3 s; empty unless it was asked for.

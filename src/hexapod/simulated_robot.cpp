@@ -76,6 +76,7 @@ OnboardReading read_sensors(const RolloutOutcome& outcome, const SensorSpec& sen
     return reading;
   }
   const Rollout& r = std::get<Rollout>(outcome);
+  reading.mean_up = r.mean_up;
   if (std::optional<std::string> lost = tracking_lost(r, sensors)) {
     reading.lost_reason = std::move(*lost);
     return reading;

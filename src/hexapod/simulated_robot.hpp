@@ -3,6 +3,7 @@
 // only what on-board sensors give (SPEC section 5). Ground truth goes to a GroundTruthLog
 // that only its owner, the experiment harness, can read: the robot has no way to hand it
 // out, so code that holds a robot cannot reach it.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -48,6 +49,8 @@ struct OnboardReading {
   std::optional<double> displacement;  // SLAM estimate of forward displacement; empty when lost
   std::string lost_reason;             // why there is no estimate, when there is none
   double duration = 0;                 // robot time the trial took, reset included [s]
+  // The accelerometer's mean attitude (Rollout::mean_up); empty when the simulation diverged.
+  std::optional<std::array<double, 3>> mean_up;
 };
 
 // What really happened in one trial, for the harness that scores results.

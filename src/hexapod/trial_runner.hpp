@@ -15,6 +15,7 @@
 #include "hexapod/body_plan.hpp"
 #include "hexapod/controller.hpp"
 #include "hexapod/rollout.hpp"
+#include "legged/attitude.hpp"
 #include "legged/trial_schedule.hpp"
 
 namespace tres::hexapod {
@@ -148,11 +149,14 @@ class HexapodTrial {
                            b.yaw};
     for (int leg = 0; leg < kLegs; ++leg)
       r_.contacts[leg][step] = plan_.legs[leg].present && physics_.foot_touches_floor(leg) ? 1 : 0;
+    const auto [forward, left, up] = legged::up_in_body(physics_.body_quaternion());
+    attitude_.add(forward, left, up);  // the hexapod's body axes: x forward, y left, z up
   }
 
   Rollout finish() {
     r_.x_displacement = r_.trajectory.back().x;
     r_.tipped_over = r_.max_tilt > kTippedOverTilt;
+    r_.mean_up = attitude_.mean();
     return std::move(r_);
   }
 
@@ -164,6 +168,7 @@ class HexapodTrial {
   JointTargets hold_{};  // where blocked joints stay, read when the trial starts
   BodyState start_;
   std::optional<PoseRecorder> recorder_;
+  legged::MeanAttitude attitude_;
   Rollout r_;
 };
 

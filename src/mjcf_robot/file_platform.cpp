@@ -113,8 +113,12 @@ std::optional<std::string> tracking_lost(const Trial& r, const Sensors& sensors)
   return std::nullopt;
 }
 
+adaptation::Attitude attitude_of(const Trial& r) {
+  return {r.mean_up[0], r.mean_up[1], r.mean_up[2]};
+}
+
 // The on-board reading of a trial: a noisy estimate, or lost as the description's tracking
-// conditions say.
+// conditions say; the body's mean attitude either way.
 adaptation::Measurement read_sensors(const Outcome& outcome, const Sensors& sensors,
                                      double duration, std::uint64_t noise_seed) {
   adaptation::Measurement m;
@@ -124,6 +128,7 @@ adaptation::Measurement read_sensors(const Outcome& outcome, const Sensors& sens
     return m;
   }
   const Trial& r = std::get<Trial>(outcome);
+  m.attitude = attitude_of(r);
   if (const auto lost = tracking_lost(r, sensors)) {
     m.lost_reason = *lost;
     return m;
@@ -149,8 +154,10 @@ class FileSelfModel final : public adaptation::SelfModel {
     const Outcome outcome = run_trial(machine_, *robot_, parameters);
     const auto* trial = std::get_if<Trial>(&outcome);
     if (!trial) return std::nullopt;  // diverged: no performance, not a performance of 0
-    return adaptation::Prediction{trial->displacement, descriptor_of(*trial),
-                                  !tracking_lost(*trial, *sensors_)};
+    return adaptation::Prediction{.performance = trial->displacement,
+                                  .descriptor = descriptor_of(*trial),
+                                  .tracked = !tracking_lost(*trial, *sensors_),
+                                  .attitude = attitude_of(*trial)};
   }
 
  private:

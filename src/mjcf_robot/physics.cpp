@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/rng.hpp"
+#include "legged/attitude.hpp"
 #include "mjcf_robot/tracking.hpp"
 
 namespace tres::mjcf_robot {
@@ -747,10 +748,13 @@ class FileTrial {
         {s * (b.p[a] - start_.p[a]), side_sign * (b.p[side] - start_.p[side]), sim_.yaw(robot_)});
     for (std::size_t f = 0; f < machine_.layout.feet.size(); ++f)
       r_.contacts[f][step] = sim_.feet()[f];
+    const std::array<double, 3> up = legged::up_in_body(sim_.orientation());
+    attitude_.add(s * up[a], side_sign * up[side], up[2]);
   }
 
   Trial finish() {
     r_.displacement = r_.trajectory.back().x;
+    r_.mean_up = attitude_.mean();
     return std::move(r_);
   }
 
@@ -771,6 +775,7 @@ class FileTrial {
   BodyState start_{};
   std::array<double, 4> last_orientation_{};
   int frames_ = 0;
+  legged::MeanAttitude attitude_;
   Trial r_;
 };
 

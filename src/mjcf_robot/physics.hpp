@@ -2,6 +2,7 @@
 // A described robot in MuJoCo: its compiled model, the indices of what the description names,
 // damage and the reality gap applied to a copy of the model, and one trial, the same schedule
 // as the hexapod's (src/hexapod/trial_runner.hpp) over any feet and joints.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -106,6 +107,9 @@ struct Trial {
   double displacement = 0;                          // along the forward axis [m]
   double max_tilt = 0;                              // of the body's up axis from vertical [rad]
   double max_turn_rate = 0;  // the body's largest turn over one control step, per second [rad/s]
+  // World up in the body's axes (forward, left, up), averaged over the control steps
+  // (legged/attitude.hpp).
+  std::array<double, 3> mean_up{0, 0, 1};
   std::vector<std::uint8_t> touched_floor;  // [geom of the model]: 1 when it met the floor
   // The generalized coordinates at run_trial's frame rate from the trial's start, for drawing;
   // empty unless asked for.

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "adaptation/journal.hpp"
 #include "core/json_input.hpp"
 
 namespace tres::protocol {
@@ -179,6 +180,7 @@ std::string encode(const TrialAnswer& m) {
                  {"performance", optional_json(m.measurement.performance)},
                  {"lost_reason", m.measurement.lost_reason},
                  {"duration", m.measurement.duration}};
+  if (const auto& a = m.measurement.attitude) j["attitude"] = adaptation::attitude_json(*a);
   if (!m.readings.empty()) j["readings"] = m.readings;
   if (m.replayed) j["replayed"] = true;
   return line(j);
@@ -278,6 +280,12 @@ TrialAnswer decode_trial_answer(const json& m) {
   const std::optional<double> duration = f.non_negative("duration");
   if (!duration) throw MessageError("'result' message: field 'duration' is missing");
   answer.measurement.duration = *duration;
+  if (f.find("attitude")) {
+    const json attitude = f.object("attitude");
+    const Fields a(attitude);
+    answer.measurement.attitude =
+        adaptation::Attitude{a.number("forward"), a.number("left"), a.number("up")};
+  }
   answer.readings = f.object("readings");
   answer.replayed = f.flag("replayed");
   return answer;

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -77,15 +78,20 @@ class PythonRobot final : public adaptation::Robot {
  private:
   static adaptation::Measurement measurement(const py::object& answer) {
     const auto fields = answer.cast<py::tuple>();
-    if (fields.size() != 2 && fields.size() != 3)
+    if (fields.size() < 2 || fields.size() > 4)
       throw std::runtime_error(fmt::format(
-          "your robot's trial returned {} values; it returns (displacement or None, duration) "
-          "or (None, duration, why the measurement was lost)",
+          "your robot's trial returned {} values; it returns (displacement or None, duration), "
+          "(None, duration, why the measurement was lost) or (displacement or None, duration, "
+          "why or '', (forward, left, up): the body's mean attitude)",
           fields.size()));
     adaptation::Measurement m;
     if (!fields[0].is_none()) m.performance = fields[0].cast<double>();
     m.duration = fields[1].cast<double>();
-    if (fields.size() == 3) m.lost_reason = fields[2].cast<std::string>();
+    if (fields.size() >= 3) m.lost_reason = fields[2].cast<std::string>();
+    if (fields.size() == 4 && !fields[3].is_none()) {
+      const auto up = fields[3].cast<std::array<double, 3>>();
+      m.attitude = adaptation::Attitude{up[0], up[1], up[2]};
+    }
     if (!m.performance && m.lost_reason.empty()) m.lost_reason = "lost (your robot said None)";
     return m;
   }

@@ -15,8 +15,14 @@ void validate(const InferenceParams& p) {
     throw core::InputError("T-Resilience self-model update: " + what);
   };
   auto probability = [](double v) { return std::isfinite(v) && v > 0 && v < 1; };
-  if (!(std::isfinite(p.gap_sd) && p.gap_sd > 0))
-    refuse(fmt::format("gap_sd is {}; it must be positive", p.gap_sd));
+  for (const auto& [name, value] :
+       {std::pair{"gap_scale", p.gap_scale}, std::pair{"gap_dof", p.gap_dof},
+        std::pair{"tracked_attitude_scale", p.tracked_attitude_scale},
+        std::pair{"tracked_attitude_dof", p.tracked_attitude_dof},
+        std::pair{"lost_attitude_scale", p.lost_attitude_scale},
+        std::pair{"lost_attitude_dof", p.lost_attitude_dof}})
+    if (!(std::isfinite(value) && value > 0))
+      refuse(fmt::format("{} is {}; it must be positive", name, value));
   if (!probability(p.lost_if_predicted_lost))
     refuse(fmt::format("lost_if_predicted_lost is {}; it must be in (0, 1)",
                        p.lost_if_predicted_lost));
@@ -36,14 +42,38 @@ std::string damage_text(const std::vector<std::string>& items) {
   return text.empty() ? "none" : text;
 }
 
+double log_student_t(double x, double scale, double dof) {
+  const double z = x / scale;
+  return std::lgamma((dof + 1) / 2) - std::lgamma(dof / 2) -
+         0.5 * std::log(dof * std::numbers::pi) - std::log(scale) -
+         (dof + 1) / 2 * std::log1p(z * z / dof);
+}
+
+namespace {
+double attitude_log_likelihood(const std::optional<adaptation::Prediction>& prediction,
+                               const adaptation::Attitude& observed, double scale, double dof) {
+  const adaptation::Attitude predicted =
+      prediction && prediction->attitude ? *prediction->attitude : adaptation::Attitude{};
+  return log_student_t(observed.forward - predicted.forward, scale, dof) +
+         log_student_t(observed.left - predicted.left, scale, dof) +
+         log_student_t(observed.up - predicted.up, scale, dof);
+}
+}  // namespace
+
 double trial_log_likelihood(const std::optional<adaptation::Prediction>& prediction,
                             const Observation& observed, const InferenceParams& p) {
   const bool predicted_lost = !prediction || !prediction->tracked;
   const double p_lost = predicted_lost ? p.lost_if_predicted_lost : p.lost_if_predicted_tracked;
-  if (!observed.measured) return std::log(p_lost);
+  const double attitude =
+      !observed.attitude ? 0.0
+      : predicted_lost   ? attitude_log_likelihood(prediction, *observed.attitude,
+                                                   p.lost_attitude_scale, p.lost_attitude_dof)
+                         : attitude_log_likelihood(prediction, *observed.attitude,
+                                                   p.tracked_attitude_scale, p.tracked_attitude_dof);
+  if (!observed.measured) return std::log(p_lost) + attitude;
   const double predicted = prediction ? prediction->performance : 0.0;
-  const double z = (*observed.measured - predicted) / p.gap_sd;
-  return std::log(1 - p_lost) - 0.5 * z * z - std::log(p.gap_sd * std::sqrt(2 * std::numbers::pi));
+  return std::log(1 - p_lost) +
+         log_student_t(*observed.measured - predicted, p.gap_scale, p.gap_dof) + attitude;
 }
 
 std::vector<double> posterior(std::span<const double> log_likelihoods, const InferenceParams& p) {

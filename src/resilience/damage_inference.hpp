@@ -6,13 +6,18 @@
 // search to the most likely one once the evidence is clear. It never reads the damage: the
 // candidates come from the description, the evidence from the robot's own sensors.
 //
-// Evidence of one trial under a model that predicts displacement F and whether the robot's
-// sensors would keep track:
-//   tracked, measured m:  P(tracked | prediction) N(m; F, gap_sd^2)
+// Evidence of one trial under a model that predicts displacement F, whether the robot's
+// sensors would keep track, and the body's mean attitude A:
+//   tracked, measured m:  P(tracked | prediction) t(m - F; gap)
 //   lost:                 P(lost | prediction)
 // with P(lost | predicted lost) = lost_if_predicted_lost and P(lost | predicted tracked) =
-// lost_if_predicted_tracked. A prediction that diverged counts as predicted lost, with no F
-// (a tracked trial then has the density of a displacement of 0). The model in use has prior
+// lost_if_predicted_tracked; times, when the robot reported an attitude a (tracked or lost),
+// t(a - A; tracked_attitude or lost_attitude, as the model predicted) for each of its three
+// components. t is Student's density of a scale and degrees of freedom: its heavy tails let no
+// single trial the model explains badly decide alone. An inertial sensor keeps reading when the
+// odometry is lost, so a lost trial still says where the body leaned. A prediction that
+// diverged counts as predicted lost, with no F and a level attitude (a tracked trial then has
+// the density of a displacement of 0). The model in use has prior
 // mass `current_prior`, the candidates share the rest equally; a candidate whose posterior
 // reaches `move_posterior` becomes the model in use.
 #include <cstddef>
@@ -27,14 +32,22 @@
 
 namespace tres::resilience {
 
-// The defaults were measured on the undamaged hexapod with its own, right self-model (200
-// random controllers, scripts/calibrate-inference.sh): measured - predicted displacement of
-// the tracked trials has an rms of 0.059 m; 7 of the 9 trials the model predicted lost were
-// lost, 2 of the 191 it predicted tracked (Laplace's rule: 8/11 and 3/193).
+// The log of Student's t density of x (a difference measured - predicted), of `scale` and
+// `dof` degrees of freedom.
+double log_student_t(double x, double scale, double dof);
+
+// The defaults were measured where the self-model is right, on the trials a search makes: the
+// 130 trials of five T-Resilience runs on the undamaged hexapod (scripts/calibrate-inference.sh;
+// each Student t fitted by maximum likelihood): 36 of the 38 trials the model predicted lost were
+// lost, 3 of the 92 it predicted tracked (Laplace's rule: 37/40 and 4/94).
 struct InferenceParams {
-  double gap_sd = 0.06;                      // [m]
-  double lost_if_predicted_lost = 0.73;      // in (0, 1)
-  double lost_if_predicted_tracked = 0.016;  // in (0, 1)
+  // Measured - predicted displacement of the tracked trials [m].
+  double gap_scale = 0.050, gap_dof = 3;
+  // Each component of the mean up vector, on the trials the model predicts tracked, and lost.
+  double tracked_attitude_scale = 0.006, tracked_attitude_dof = 2;
+  double lost_attitude_scale = 0.021, lost_attitude_dof = 1;
+  double lost_if_predicted_lost = 0.925;     // in (0, 1)
+  double lost_if_predicted_tracked = 0.043;  // in (0, 1)
   double current_prior = 0.5;                // in (0, 1): a damage is not yet evidence
   double move_posterior = 0.95;              // in (0, 1)
   std::size_t max_moves = 2;                 // damage items at most in the model in use
@@ -57,8 +70,9 @@ using CandidateSource =
 
 // One trial as the robot reported it.
 struct Observation {
-  adaptation::Parameters parameters;
-  std::optional<double> measured;  // empty when the robot's sensors lost track
+  adaptation::Parameters parameters{};
+  std::optional<double> measured{};                // empty when the robot's sensors lost track
+  std::optional<adaptation::Attitude> attitude{};  // empty when the robot reported none
 };
 
 double trial_log_likelihood(const std::optional<adaptation::Prediction>& prediction,

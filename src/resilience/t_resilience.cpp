@@ -221,7 +221,7 @@ class TResilience {
     if (t.measurement.performance)
       t.discrepancy = std::abs(t.self_performance - *t.measurement.performance);
     if (!t.final_choice) {
-      observations_.push_back({t.parameters, t.measurement.performance});
+      observations_.push_back({t.parameters, t.measurement.performance, t.measurement.attitude});
       learn(p.prediction, t.measurement.performance);
       if (variant_.self_model_update) weigh_evidence(p.prediction, t.trial_id);
     }

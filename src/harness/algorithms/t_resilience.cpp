@@ -78,7 +78,12 @@ constexpr core::NumberField<resilience::Variant> kVariantFields[] = {
     {"stop_fraction", &resilience::Variant::stop_fraction}};
 using resilience::InferenceParams;
 constexpr core::NumberField<InferenceParams> kInferenceFields[] = {
-    {"gap_sd", &InferenceParams::gap_sd},
+    {"gap_scale", &InferenceParams::gap_scale},
+    {"gap_dof", &InferenceParams::gap_dof},
+    {"tracked_attitude_scale", &InferenceParams::tracked_attitude_scale},
+    {"tracked_attitude_dof", &InferenceParams::tracked_attitude_dof},
+    {"lost_attitude_scale", &InferenceParams::lost_attitude_scale},
+    {"lost_attitude_dof", &InferenceParams::lost_attitude_dof},
     {"lost_if_predicted_lost", &InferenceParams::lost_if_predicted_lost},
     {"lost_if_predicted_tracked", &InferenceParams::lost_if_predicted_tracked},
     {"current_prior", &InferenceParams::current_prior},

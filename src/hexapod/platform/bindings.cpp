@@ -24,19 +24,33 @@ std::vector<double> contact_descriptor(const hexapod::ContactMatrix& contacts) {
   return descriptor;
 }
 
+adaptation::Attitude attitude(const std::array<double, 3>& mean_up) {
+  return {mean_up[0], mean_up[1], mean_up[2]};
+}
+
+adaptation::Prediction prediction_of(const hexapod::Rollout& rollout) {
+  return {.performance = rollout.x_displacement,
+          .descriptor = contact_descriptor(rollout.contacts),
+          .tracked = !hexapod::tracking_lost(rollout, hexapod::SensorSpec{}),
+          .attitude = attitude(rollout.mean_up)};
+}
+
 std::optional<adaptation::Prediction> HexapodSelfModel::predict(
     std::span<const double> parameters) const {
   const hexapod::RolloutOutcome outcome = model_->simulate(to_controller(parameters));
   const auto* rollout = std::get_if<hexapod::Rollout>(&outcome);
   if (!rollout) return std::nullopt;  // Divergence: no performance, not a performance of 0
-  return adaptation::Prediction{rollout->x_displacement, contact_descriptor(rollout->contacts),
-                                !hexapod::tracking_lost(*rollout, hexapod::SensorSpec{})};
+  return prediction_of(*rollout);
 }
 
 adaptation::Measurement HexapodRobot::trial(std::span<const double> parameters,
                                             std::uint64_t trial_id) {
   hexapod::OnboardReading reading = robot_->run(to_controller(parameters), trial_id);
-  return {reading.displacement, std::move(reading.lost_reason), reading.duration};
+  adaptation::Measurement m{.performance = reading.displacement,
+                            .lost_reason = std::move(reading.lost_reason),
+                            .duration = reading.duration};
+  if (reading.mean_up) m.attitude = attitude(*reading.mean_up);
+  return m;
 }
 
 }  // namespace tres::hexapod

@@ -21,8 +21,14 @@ hexapod::Controller to_controller(std::span<const double> parameters);
 // The 6 x 100 foot-contact matrix as 600 values 0 or 1, leg by leg (leg 0's 100 steps first).
 std::vector<double> contact_descriptor(const hexapod::ContactMatrix& contacts);
 
+// A trial's mean attitude (Rollout::mean_up) as the robot reports it.
+adaptation::Attitude attitude(const std::array<double, 3>& mean_up);
+// What a self-model predicts of a trial it simulated: the displacement, the contact matrix,
+// whether the built-in sensors keep track, the mean attitude.
+adaptation::Prediction prediction_of(const hexapod::Rollout& rollout);
+
 // performance = forward displacement in the self-model (F_self); descriptor = the contact
-// matrix; a diverged simulation is no prediction.
+// matrix; attitude = the body's mean attitude; a diverged simulation is no prediction.
 class HexapodSelfModel final : public adaptation::SelfModel {
  public:
   explicit HexapodSelfModel(const hexapod::MujocoHexapod& model) : model_(&model) {}

@@ -20,8 +20,7 @@ class CandidateSelfModel final : public adaptation::SelfModel {
     const hexapod::RolloutOutcome outcome = model_.simulate(to_controller(parameters));
     const auto* rollout = std::get_if<hexapod::Rollout>(&outcome);
     if (!rollout) return std::nullopt;
-    return adaptation::Prediction{rollout->x_displacement, contact_descriptor(rollout->contacts),
-                                  !hexapod::tracking_lost(*rollout, hexapod::SensorSpec{})};
+    return prediction_of(*rollout);
   }
 
  private:

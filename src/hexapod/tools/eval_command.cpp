@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "adaptation/journal.hpp"
 #include "core/error.hpp"
 #include "core/whole_number_option.hpp"
 #include "harness/adapt.hpp"
@@ -56,7 +57,8 @@ nlohmann::json rollout_fields(const Rollout& r) {
           {"fell", r.fell()},
           {"tipped_over", r.tipped_over},
           {"body_touched_ground", r.body_touched_ground},
-          {"max_tilt", r.max_tilt}};
+          {"max_tilt", r.max_tilt},
+          {"attitude", adaptation::attitude_json(attitude(r.mean_up))}};
 }
 
 void print_rollout(const Rollout& r) {
@@ -65,6 +67,8 @@ void print_rollout(const Rollout& r) {
              r.fell() ? "yes" : "no", degrees(r.max_tilt), r.body_touched_ground ? "yes" : "no");
   fmt::print("  final pose      x {:+.3f} m  y {:+.3f} m  yaw {}\n", r.trajectory.back().x,
              r.trajectory.back().y, degrees(r.trajectory.back().yaw));
+  fmt::print("  mean attitude   up in the body's axes: forward {:+.3f}, left {:+.3f}, up {:+.3f}\n",
+             r.mean_up[0], r.mean_up[1], r.mean_up[2]);
 }
 
 const Rollout& rollout_or_throw(const RolloutOutcome& outcome, const char* engine) {
