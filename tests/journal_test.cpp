@@ -45,6 +45,7 @@ class CountingRobot final : public Robot {
     m.duration = 13;
     if (parameters[0] == 1.0) {
       m.lost_reason = "tracking lost";
+      m.attitude = Attitude{-0.125, 0.3 + 0.01 * static_cast<double>(trial_id), 0.7};
       return m;
     }
     double sum = 0;
@@ -125,6 +126,12 @@ TEST_F(JournalTest, ReplayNeverCallsTheRobotAndWhatIsWrittenSurvives) {
   EXPECT_EQ(again.duration, 13);
   EXPECT_FALSE(lost_again.performance);
   EXPECT_EQ(lost_again.lost_reason, "tracking lost");
+  // The attitude of a lost trial is kept, every bit; a trial without one has none.
+  ASSERT_TRUE(lost_again.attitude);
+  EXPECT_EQ(lost_again.attitude->forward, lost.attitude->forward);
+  EXPECT_EQ(lost_again.attitude->left, lost.attitude->left);
+  EXPECT_EQ(lost_again.attitude->up, lost.attitude->up);
+  EXPECT_FALSE(again.attitude);
   EXPECT_EQ(journal.replayed(), 2u);
 
   journal.trial(b_, 3);  // a new trial runs on the robot, with its own id
@@ -204,6 +211,13 @@ TEST_F(JournalTest, ACorruptLineIsRefusedWithItsNumber) {
     EXPECT_NE(message.find(path_.string()), std::string::npos) << message;
     EXPECT_EQ(contents(), c.text) << "the journal was modified";
   }
+}
+
+TEST_F(JournalTest, AMalformedAttitudeIsRefusedNamingIt) {
+  write(sealed(line(1, R"(,"attitude":{"forward":0.1,"left":"x","up":0.9})")));
+  const std::string error = refusal();
+  EXPECT_NE(error.find("line 1"), std::string::npos) << error;
+  EXPECT_NE(error.find("'attitude' has no number 'left'"), std::string::npos) << error;
 }
 
 TEST_F(JournalTest, APartialLastLineIsRefusedWithTheFix) {

@@ -187,6 +187,21 @@ adaptation::Measurement reading_of(const std::string& description, const std::st
   return p->simulated_robot(spec).robot->trial(p->reference_controller(), 0);
 }
 
+// The inertial sensor reads where the body leaned, when the odometry is lost too: on three
+// legs the quadruped's front right corner goes down (up in its axes points back and left),
+// its front left corner when that leg is lost instead; four legs keep it nearly level.
+TEST_F(MjcfRobotTest, TheMeanAttitudeSaysWhichCornerTheBodyLeanedInto) {
+  const adaptation::Measurement front_right = reading_of("quadruped", "lose:fr_hip");
+  const adaptation::Measurement front_left = reading_of("quadruped", "lose:fl_hip");
+  const adaptation::Measurement undamaged = reading_of("quadruped", "none");
+  ASSERT_TRUE(front_right.attitude && front_left.attitude && undamaged.attitude);
+  EXPECT_FALSE(front_right.performance) << "lost trials report their attitude too";
+  EXPECT_LT(front_right.attitude->forward, -0.1);
+  EXPECT_GT(front_right.attitude->left, 0.1);
+  EXPECT_LT(front_left.attitude->left, -0.1);
+  EXPECT_GT(undamaged.attitude->up, 0.95);
+}
+
 TEST_F(MjcfRobotTest, TrackingIsLostByTheConditionsTheDescriptionGives) {
   auto with = [&](const json& lost_when, const std::string& model = "") {
     return edited([&](json& d) { d["trial"]["sensors"]["lost_when"] = lost_when; }, model);
@@ -228,9 +243,10 @@ TEST(MjcfRobot, AnOldConfigsSensorsMeanTheOldTrackingConditions) {
       {"sensors", {{"noise_sd", 0.02}, {"relative_noise_sd", 0.05}, {"lost_tilt", 0.52}}},
       {"physics", q->robot_settings().fields["physics"]}};
   const platform::RobotSettings old = q->read_robot_settings(old_robot, "config.json");
-  EXPECT_EQ(json(old.fields["sensors"]["lost_when"]), json({{"tilt_above", 0.52},
-                                                      {"upside_down", false},
-                                                      {"floor_contact", {{{"body", "torso"}}}}}));
+  EXPECT_EQ(json(old.fields["sensors"]["lost_when"]),
+            json({{"tilt_above", 0.52},
+                  {"upside_down", false},
+                  {"floor_contact", {{{"body", "torso"}}}}}));
   EXPECT_EQ(reading_of("quadruped", "lost-leg", &old).lost_reason,
             "tracking lost: body 'torso' touched the floor");
   // What a run records now reads back as itself.

@@ -516,10 +516,23 @@ TEST(RobotProtocolMessages, RoundTrip) {
   EXPECT_TRUE(back.resend);
   TrialAnswer lost;
   lost.trial_id = 3;
-  lost.measurement = {.lost_reason = "tracking lost", .duration = 13};
+  lost.measurement = {.lost_reason = "tracking lost",
+                      .duration = 13,
+                      .attitude = adaptation::Attitude{-0.25, 0.5, 0.75}};
   const TrialAnswer lost_back = decode_trial_answer(parse_message(encode(lost)));
   EXPECT_FALSE(lost_back.measurement.performance);
   EXPECT_EQ(lost_back.measurement.lost_reason, "tracking lost");
+  ASSERT_TRUE(lost_back.measurement.attitude);
+  EXPECT_EQ(lost_back.measurement.attitude->left, 0.5);
+  EXPECT_EQ(lost_back.measurement.attitude->up, 0.75);
+  TrialAnswer without;
+  without.trial_id = 4;
+  without.measurement = {.performance = 0.25, .duration = 13};
+  EXPECT_FALSE(decode_trial_answer(parse_message(encode(without))).measurement.attitude);
+  EXPECT_THROW(decode_trial_answer(parse_message(
+                   R"({"type":"result","trial_id":1,"performance":null,"lost_reason":"lost",)"
+                   R"("duration":1,"attitude":{"forward":0,"left":0}})")),
+               MessageError);
   const OneLegAction action{2, 4, {0.1, -0.2, 0.3}, 2.0, false};
   const OneLegAction action_back = decode_one_leg_action(parse_message(encode(action)));
   EXPECT_EQ(action_back.leg, 4);
