@@ -195,7 +195,7 @@ TEST(UpdateResume, ARunStoppedAfterItsModelMovedResumesToTheUninterruptedResult)
   harness::AdaptOptions o;
   o.algorithm = "t-resilience-update";
   o.damage = "D";
-  o.seed = 1;  // moves to lose:2 after trial 6 (measured)
+  o.seed = 1;  // moves to lose:2 after trial 3, then once more after trial 6 (measured)
   o.set("--population", 8);
   o.set("--generations", 40);
   o.set("--transfer-every", 4);
