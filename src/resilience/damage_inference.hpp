@@ -13,8 +13,9 @@
 // with P(lost | predicted lost) = lost_if_predicted_lost and P(lost | predicted tracked) =
 // lost_if_predicted_tracked; times, when the robot reported an attitude a (tracked or lost),
 // t(a - A; tracked_attitude or lost_attitude, as the model predicted) for each of its three
-// components. t is Student's density of a scale and degrees of freedom: its heavy tails let no
-// single trial the model explains badly decide alone. An inertial sensor keeps reading when the
+// components. t is Student's density of a scale and degrees of freedom: its heavy tails keep a
+// trial the model explains very badly from weighing much more than one it explains badly. An
+// inertial sensor keeps reading when the
 // odometry is lost, so a lost trial still says where the body leaned. A prediction that
 // diverged counts as predicted lost, with no F and a level attitude (a tracked trial then has
 // the density of a displacement of 0). The model in use has prior
