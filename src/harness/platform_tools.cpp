@@ -72,13 +72,6 @@ json attitude_or_null(const std::optional<adaptation::Attitude>& a) {
   return a ? json(adaptation::attitude_json(*a)) : json();
 }
 
-void print_attitude(const std::optional<adaptation::Attitude>& a, std::FILE* out) {
-  if (a)
-    fmt::print(
-        out, "  mean attitude   up in the body's axes: forward {:+.3f}, left {:+.3f}, up {:+.3f}\n",
-        a->forward, a->left, a->up);
-}
-
 // Which way a trial went, so that a description's forward axis can be checked on its
 // reference gait.
 std::string direction(double displacement) {
@@ -172,6 +165,13 @@ PlatformHelp platform_help(const std::string& name) {
   for (const platform::NamedCase& c : choice->named_cases())
     help.cases += (help.cases.empty() ? "" : ", ") + c.name;
   return help;
+}
+
+void print_attitude(const std::optional<adaptation::Attitude>& a, std::FILE* out) {
+  if (a)
+    fmt::print(
+        out, "  mean attitude   up in the body's axes: forward {:+.3f}, left {:+.3f}, up {:+.3f}\n",
+        a->forward, a->left, a->up);
 }
 
 void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out) {

@@ -4,6 +4,7 @@
 // --platform other than the hexapod).
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "adaptation/robot.hpp"
@@ -43,6 +44,8 @@ struct PlatformEvalOptions {
   bool table = false;  // the reference controller in every named case, self-model and robot
 };
 void eval_on_platform(const PlatformEvalOptions& o, std::FILE* out = stdout);
+// The "mean attitude" line of `tres eval`'s text, every platform's; nothing when there is none.
+void print_attitude(const std::optional<adaptation::Attitude>& attitude, std::FILE* out = stdout);
 
 // `tres render --platform`: the controller next to the reference controller on the damaged
 // simulated robot, drawn by the platform into `directory` (render.mp4, render.png).

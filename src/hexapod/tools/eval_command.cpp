@@ -67,8 +67,7 @@ void print_rollout(const Rollout& r) {
              r.fell() ? "yes" : "no", degrees(r.max_tilt), r.body_touched_ground ? "yes" : "no");
   fmt::print("  final pose      x {:+.3f} m  y {:+.3f} m  yaw {}\n", r.trajectory.back().x,
              r.trajectory.back().y, degrees(r.trajectory.back().yaw));
-  fmt::print("  mean attitude   up in the body's axes: forward {:+.3f}, left {:+.3f}, up {:+.3f}\n",
-             r.mean_up[0], r.mean_up[1], r.mean_up[2]);
+  harness::print_attitude(attitude(r.mean_up));
 }
 
 const Rollout& rollout_or_throw(const RolloutOutcome& outcome, const char* engine) {
