@@ -441,6 +441,34 @@ TEST(DescribedRobot, TheUnitreeA1LoadsWithItsTwoStandInMeshes) {
   EXPECT_GT(radius, 0.4);  // 0.6 m long with its legs: the camera stands back
 }
 
+TEST_F(DescribedRobotTest, AStartPoseMustBeOneOfTheModelsKeyframes) {
+  says(refusal(edited([](json& d) { d["trial"]["start_pose"] = "home"; })),
+       "field 'trial.start_pose': the model has no keyframe 'home'; its keyframes are: (none");
+  says(refusal(edited([](json& d) { d["trial"]["start_pose"] = 3; })), "trial.start_pose");
+}
+
+// The A1 described with its start pose, and without: MuJoCo Menagerie's "home" keyframe (legs
+// bent, trunk at 0.27 m) or the model's default pose (legs straight, trunk at 0.43 m). With
+// its front right leg lost and every joint held still, it stands from "home" and comes down
+// from the default pose hard enough to tip into the missing corner and turn over.
+TEST_F(DescribedRobotTest, TheA1WithALegLostStandsFromItsStartPoseAndNotFromTheDefaultOne) {
+  const auto standing_still = [&](bool start_pose) {
+    json d = json::parse(read_text(kRobots / "unitree-a1" / "unitree-a1.json"));
+    d["model"] = (kRobots / "unitree-a1" / "scene.xml").string();
+    if (!start_pose) d["trial"].erase("start_pose");
+    std::ofstream(root_ / "a1.json") << d.dump(2);
+    const platforms::Choice p = platforms::choose((root_ / "a1.json").string());
+    const platform::RobotSpec spec{p->parse_damage("lost-leg"), 1, p->robot_settings()};
+    const std::vector<double> still(p->parameter_count(), 0.0);
+    return p->simulated_robot(spec).robot->trial(still, 0);
+  };
+  const auto from_home = standing_still(true);
+  EXPECT_TRUE(from_home.performance) << from_home.lost_reason;
+  const auto from_default = standing_still(false);
+  EXPECT_FALSE(from_default.performance);
+  says(from_default.lost_reason, "upside down");
+}
+
 // The design target of the A1's controller (docs/bring-your-own-robot.md): undamaged, the
 // reference trot walks forward with the robot's sensors tracking it, and most random
 // controllers keep tracking (the description that copied the quadruped's amplitudes lost 22

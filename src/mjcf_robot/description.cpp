@@ -164,6 +164,8 @@ TrialSpec read_trial(const Reader& r) {
   t.duration = r.number("trial.duration", kDuration);
   t.settle_time = r.number("trial.settle_time", kSettleTime);
   t.reset_time = r.number("trial.reset_time", kResetTime);
+  if (r.object_at("trial").contains("start_pose"))
+    t.start_pose = r.get<std::string>("trial.start_pose");
   t.sensors.odometry.noise_sd = r.number("trial.sensors.noise_sd", kNoise);
   t.sensors.odometry.relative_noise_sd = r.number("trial.sensors.relative_noise_sd", kNoise);
   if (r.object_at("trial.sensors").contains("lost_tilt"))

@@ -82,6 +82,9 @@ struct TrialSpec {
   double duration = 3.0;     // [s], a whole number of control steps
   double settle_time = 0.5;  // joints go to their t = 0 targets, the robot comes to rest [s]
   double reset_time = 10.0;  // putting the robot back between trials [s]
+  // The model's keyframe the robot is put in before the settle; without it, the model's
+  // default pose (qpos0).
+  std::optional<std::string> start_pose;
   SensorSpec sensors;
 };
 

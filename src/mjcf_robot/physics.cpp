@@ -284,6 +284,7 @@ class Simulation {
     if (!d_) throw std::runtime_error("MuJoCo: cannot allocate simulation data");
     foot_contact_.assign(machine.layout.feet.size(), 0);
     floor_contact_.assign(m_->ngeom, 0);
+    if (machine.layout.start_key) mj_resetDataKeyframe(m_, d_, *machine.layout.start_key);
     mj_forward(m_, d_);
   }
   ~Simulation() { mj_deleteData(d_); }
@@ -516,6 +517,9 @@ Layout Layout::of(const Description& robot, const mjModel_& model) {
   l.root_dof = m.jnt_dofadr[free];
   l.floor_geom = in_file(
       [&] { return find_id(m, mjOBJ_GEOM, robot.floor_geom, "floor_geom", "geom", m.ngeom); });
+  if (const auto& pose = robot.trial.start_pose)
+    l.start_key = in_file(
+        [&] { return find_id(m, mjOBJ_KEY, *pose, "trial.start_pose", "keyframe", m.nkey); });
   for (std::size_t f = 0; f < robot.feet.size(); ++f)
     l.feet.push_back(in_file(
         [&] { return part_geoms(m, robot.feet[f], l.root_body, fmt::format("feet[{}]", f)); }));

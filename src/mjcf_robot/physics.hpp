@@ -47,6 +47,7 @@ struct ServoJoint {
 // naming the field and the names the model has).
 struct Layout {
   int root_body = -1, root_qpos = -1, root_dof = -1, floor_geom = -1;
+  std::optional<int> start_key;        // the keyframe of trial.start_pose
   std::vector<std::vector<int>> feet;  // the geoms of each foot
   std::vector<ServoJoint> joints;      // every driven joint, once, in the order first driven
   // drives[o]: (index into `joints`, sign * scale) of oscillator o's joints.
