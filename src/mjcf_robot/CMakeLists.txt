@@ -3,6 +3,9 @@ add_library(tres_mjcf_robot STATIC
   damage.cpp
   description.cpp
   file_platform.cpp
+  layout.cpp
+  machine.cpp
+  model_file.cpp
   physics.cpp
   render.cpp
   tracking.cpp
