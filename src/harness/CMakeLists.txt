@@ -6,10 +6,12 @@ add_library(tres_harness STATIC
   adapt.cpp
   adapt_algorithms.cpp
   ${TRES_ALGORITHM_FILES}
+  ground_truth.cpp
   ite_map_file.cpp
   platform_tools.cpp
   progress.cpp
   robots.cpp
+  run_config.cpp
   run_directory.cpp
   run_format.cpp
 )
