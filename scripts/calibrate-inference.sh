@@ -1,22 +1,24 @@
 #!/usr/bin/env bash
 # The self-model update's evidence model (src/resilience/damage_inference.hpp), measured where
-# the self-model is right: controllers on the undamaged hexapod, in the self-model and on the
-# simulated robot. Prints the rms of measured - predicted displacement among the tracked
+# the self-model is right: controllers on the hexapod with damage DAMAGE (default A, undamaged),
+# in the self-model with that damage put in and on the simulated robot with it. Prints the rms of measured - predicted displacement among the tracked
 # trials, how often the robot lost track when the self-model predicted it would (tilt past
 # 0.52 rad or the body on the floor, its sensors' conditions) and when it predicted it would
 # not, and the rms of measured - predicted mean attitude (each component, every trial).
 #   usage: scripts/calibrate-inference.sh [N] [RUN_DIR ...]
 # N random controllers (default 200; 0: none), then every trial of each RUN_DIR's trials.jsonl
-# (runs on the undamaged robot, e.g. `tres adapt --damage A`: the gaits a search makes).
+# (e.g. runs of `tres adapt --damage A`: the gaits a search makes). DAMAGE=D calibrates where
+# the damaged self-model is right: the robot with D against the candidate D.
 # About 2 minutes on one core per 200 controllers.
 set -euo pipefail
 n=${1:-200}
 shift || true
 tres=${TRES:-build/tres}
-python3 - "$tres" "$n" "$@" <<'PY'
+damage=${DAMAGE:-A}
+python3 - "$tres" "$damage" "$n" "$@" <<'PY'
 import json, math, subprocess, sys
 
-tres, n, runs = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
+tres, damage, n, runs = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]
 
 def evaluate(controller, *where):
     out = subprocess.run([tres, "eval", "--controller", controller, *where, "--json"],
@@ -42,8 +44,8 @@ def calibrate(name, controllers):
     counts = {True: [0, 0], False: [0, 0]}  # predicted lost -> [trials, lost on the robot]
     gaps, attitude = [], {True: [], False: []}  # predicted lost -> residuals
     for c in controllers:
-        s = evaluate(c)
-        r = evaluate(c, "--on", "robot", "--damage", "A")
+        s = evaluate(c, "--damage", damage)
+        r = evaluate(c, "--on", "robot", "--damage", damage)
         predicted_lost = s["body_touched_ground"] or s["max_tilt"] > 0.52
         lost = r["displacement"] is None
         counts[predicted_lost][0] += 1
@@ -53,7 +55,7 @@ def calibrate(name, controllers):
         for axis in ("forward", "left", "up"):
             attitude[predicted_lost].append(r["attitude"][axis] - s["attitude"][axis])
     rms = lambda xs: math.sqrt(sum(x * x for x in xs) / len(xs))
-    print(f"{name}: {len(controllers)} controllers")
+    print(f"{name}: {len(controllers)} controllers, damage {damage}")
     scale, dof = fit_t(gaps)
     print(f"  gap_sd: rms of measured - predicted over {len(gaps)} tracked trials: {rms(gaps):.3f} m;"
           f" Student-t fit: scale {scale:.3f} m, {dof} degrees of freedom")
