@@ -3,8 +3,8 @@
 
     PYTHONPATH=build/python python3 examples/python/python_robot.py --out runs/mine
 
-Your robot is any object with a method trial(controller) -> (displacement or None, duration);
-the places a hardware user fills in are marked HARDWARE. This one stands in for hardware with
+Your robot is any object with a method trial(controller) -> (displacement or None, duration),
+or (displacement or None, duration, why it was lost or "", the body's mean attitude); the places a hardware user fills in are marked HARDWARE. This one stands in for hardware with
 tres's simulated hexapod, damaged as in case C. Stop it with Ctrl-C and continue it with
 --resume DIR: the journal keeps the trials already run."""
 import argparse
@@ -21,11 +21,11 @@ class MyRobot:
 
     def trial(self, controller, trial_id):
         """HARDWARE: run the 24-parameter controller for 3 s, measure how far the robot went
-        forward with its own sensors, put it back. None when the measurement was lost."""
-        displacement, duration, lost_reason = self.simulated.trial(controller, trial_id)
-        if displacement is None:
-            return None, duration, lost_reason
-        return displacement, duration
+        forward with its own sensors, put it back. None when the measurement was lost. The
+        attitude, world up in the body's axes (forward, left, up) averaged over the trial, is
+        what an IMU's gravity reading gives; return None in its place without one."""
+        displacement, duration, lost_reason, attitude = self.simulated.trial(controller, trial_id)
+        return displacement, duration, lost_reason, attitude
 
 
 def main():

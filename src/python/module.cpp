@@ -196,6 +196,11 @@ py::object adapt(const py::dict& options, const py::dict& algorithm_options, py:
   return answer;
 }
 
+// (forward, left, up), or None: the form a robot of your own returns it in.
+py::object attitude_tuple(const std::optional<adaptation::Attitude>& a) {
+  return a ? py::object(py::make_tuple(a->forward, a->left, a->up)) : py::none();
+}
+
 // A platform as Python sees it: its controller, damage, self-model and simulated robot.
 class Platform {
  public:
@@ -221,19 +226,26 @@ class Platform {
   }
   std::string damage(const std::string& text) const { return choice_->parse_damage(text).text; }
 
-  // The undamaged self-model's prediction: F_self and the behaviour descriptor (numpy); None
-  // when the simulation diverged.
-  py::object self_model_trial(const std::vector<double>& controller) const {
+  // The self-model's prediction, with `damage` put in (as the self-model update's candidates
+  // are; "none": the algorithms' undamaged self-model): F_self, the behaviour descriptor
+  // (numpy), whether the robot's sensors would keep tracking, the mean attitude (or None).
+  // None when the simulation diverged.
+  py::object self_model_trial(const std::vector<double>& controller,
+                              const std::string& damage) const {
     choice_->check_controller(controller);
+    std::optional<platform::Damage> put_in;  // none: exactly the algorithms' self-model
+    if (damage != "none") put_in = choice_->parse_damage(damage);
     std::optional<adaptation::Prediction> prediction;
     {
       py::gil_scoped_release released;
-      prediction = choice_->self_model(choice_->self_model_settings())->predict(controller);
+      prediction = choice_->self_model(choice_->self_model_settings(), put_in)->predict(controller);
     }
     if (!prediction) return py::none();
     py::dict answer;
     answer["displacement"] = prediction->performance;
     answer["descriptor"] = descriptor_array(prediction->descriptor);
+    answer["tracked"] = prediction->tracked;
+    answer["attitude"] = attitude_tuple(prediction->attitude);
     return answer;
   }
 
@@ -273,7 +285,7 @@ class SimulatedRobot {
       m = robot_.robot->trial(controller, trial_id);
     }
     return py::make_tuple(m.performance ? py::cast(*m.performance) : py::none(), m.duration,
-                          m.lost_reason);
+                          m.lost_reason, attitude_tuple(m.attitude));
   }
   // Ground truth of the same trial on a fresh robot (what motion capture saw).
   py::object true_displacement(const std::vector<double>& controller, std::uint64_t trial_id) {
@@ -327,7 +339,8 @@ PYBIND11_MODULE(_tres, m) {
       .def("reference_controller", &Platform::reference_controller)
       .def("damage_cases", &Platform::damage_cases)
       .def("damage", &Platform::damage, py::arg("text"))
-      .def("self_model_trial", &Platform::self_model_trial, py::arg("controller"))
+      .def("self_model_trial", &Platform::self_model_trial, py::arg("controller"),
+           py::arg("damage") = "none")
       .def(
           "simulated_robot",
           [](const Platform& p, const std::string& damage, std::uint64_t seed) {

@@ -35,9 +35,7 @@ class Wrapped:
         if trial_id == self.interrupt_at:
             os.kill(os.getpid(), signal.SIGINT)  # as Ctrl-C would
             time.sleep(0.5)  # the main thread sees it before the next trial
-        displacement, duration, lost_reason = self.robot.trial(controller, trial_id)
-        return (displacement, duration) if displacement is not None else (None, duration,
-                                                                         lost_reason)
+        return self.robot.trial(controller, trial_id)  # the form a robot of your own returns
 
 
 def test_platform_gives_its_controller_damage_cases_and_self_model():
@@ -52,6 +50,13 @@ def test_platform_gives_its_controller_damage_cases_and_self_model():
     assert trial["displacement"] > 0.1  # the tripod gait walks in the self-model
     assert trial["descriptor"].shape == (6, 100)  # feet x control steps, contacts 0 or 1
     assert set(trial["descriptor"].flatten()) == {0.0, 1.0}
+    assert trial["tracked"] and trial["attitude"][2] > 0.9  # upright
+    # With a leg lost put in, the self-model goes less far and leans.
+    lost = hexapod.self_model_trial(reference, damage="lose:4")
+    assert lost["displacement"] < trial["displacement"] - 0.05
+    assert lost["attitude"] != trial["attitude"]
+    assert hexapod.self_model_trial(reference, damage="none")["displacement"] == \
+        trial["displacement"]
     assert "quadruped" in tres.platforms() and "ite" in tres.algorithms()
 
 
@@ -80,6 +85,8 @@ def test_python_robot_gives_the_built_in_robots_result(run_dir):
     assert mine["measured_displacement"] == built_in["measured_displacement"]
     assert [t["performance"] for t in trials_of(mine["directory"])] == \
         [t["performance"] for t in trials_of(built_in["directory"])]
+    assert [t.get("attitude") for t in trials_of(mine["directory"])] == \
+        [t.get("attitude") for t in trials_of(built_in["directory"])]
     assert built_in["true_displacement"] is not None
     assert mine["true_displacement"] is None  # the harness cannot simulate your robot
     config = json.loads(pathlib.Path(mine["directory"], "config.json").read_text())

@@ -8,7 +8,9 @@
     hexapod.self_model_trial(hexapod.reference_controller())     # {"displacement": ..., ...}
 
 A robot of your own is any object with a method ``trial(controller)`` returning
-``(displacement or None, duration)`` (or ``(None, duration, why it was lost)``); it may also take
+``(displacement or None, duration)`` (or ``(None, duration, why it was lost)``, or
+``(displacement or None, duration, why or "", (forward, left, up))`` with the body's mean
+attitude); it may also take
 ``trial_id=``, the trial's number, 1, 2, ..., the same on a resume. ``tres.adapt(robot=...)``
 runs on it instead of the built-in simulated robot, with the same journal: a stopped run
 (an exception, Ctrl-C) continues with ``tres.adapt(resume=DIRECTORY, robot=...)``.
