@@ -2,7 +2,8 @@
 """The self-model update's evidence model (src/resilience/damage_inference.hpp), measured where
 the self-model is right: controllers in the self-model with a damage put in and on the
 simulated robot with that damage (by default none: the undamaged robot and the algorithms' own
-self-model; with --damage D, the robot with D against the candidate D).
+self-model; with --damage D, the robot with D against the candidate D; with --damage of-run,
+each run's trials with that run's own damage).
 
     PYTHONPATH=build/python scripts/calibrate-inference.py [--platform P] [--damage D]
         [--random N] [RUN_DIR ...]
@@ -44,13 +45,16 @@ def rms(xs):
     return math.sqrt(sum(x * x for x in xs) / len(xs))
 
 
-def calibrate(platform, damage, name, controllers):
-    robot = platform.simulated_robot(damage=damage, seed=1)
+def calibrate(platform, name, trials):
+    """trials: (damage, controller) pairs."""
+    robots = {}
     counts = {True: [0, 0], False: [0, 0]}  # predicted lost -> [trials, lost on the robot]
     gaps, attitude = [], {True: [], False: []}  # predicted lost -> residuals
-    for c in controllers:
+    for damage, c in trials:
+        if damage not in robots:
+            robots[damage] = platform.simulated_robot(damage=damage, seed=1)
         predicted = platform.self_model_trial(c, damage=damage)
-        measured, _, _, measured_attitude = robot.trial(c, 0)
+        measured, _, _, measured_attitude = robots[damage].trial(c, 0)
         if predicted is None:
             continue  # the self-model diverged: no prediction to compare
         predicted_lost = not predicted["tracked"]
@@ -61,7 +65,7 @@ def calibrate(platform, damage, name, controllers):
         if measured_attitude is not None and predicted["attitude"] is not None:
             attitude[predicted_lost] += [m - p for m, p in
                                          zip(measured_attitude, predicted["attitude"])]
-    print(f"{name}: {len(controllers)} controllers, {platform.name}, damage {damage}")
+    print(f"{name}: {len(trials)} controllers, {platform.name}, damage {', '.join(robots)}")
     if gaps:
         scale, dof = fit_t(gaps)
         print(f"  gap: rms of measured - predicted over {len(gaps)} tracked trials: "
@@ -96,20 +100,27 @@ def random_controllers(platform, n):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--platform", default="hexapod")
-    parser.add_argument("--damage", default="none")
+    parser.add_argument("--damage", default="none", help="a damage, or of-run [none]")
     parser.add_argument("--random", type=int, default=0, metavar="N",
                         help="random controllers (needs the program: TRES, default build/tres)")
     parser.add_argument("runs", nargs="*", metavar="RUN_DIR")
     a = parser.parse_args()
     platform = tres.platform(a.platform)
     if a.random > 0:
-        calibrate(platform, a.damage, "random controllers", random_controllers(a.platform, a.random))
+        if a.damage == "of-run":
+            parser.error("--damage of-run takes the damage of each RUN_DIR; give one for --random")
+        calibrate(platform, "random controllers",
+                  [(a.damage, c) for c in random_controllers(a.platform, a.random)])
     trials = []
     for run in a.runs:
+        damage = a.damage
+        if damage == "of-run":
+            with open(os.path.join(run, "config.json")) as config:
+                damage = json.load(config)["damage"]
         with open(os.path.join(run, "trials.jsonl")) as lines:
-            trials += [json.loads(line)["parameters"] for line in lines]
+            trials += [(damage, json.loads(line)["parameters"]) for line in lines]
     if trials:
-        calibrate(platform, a.damage, f"the trials of {len(a.runs)} runs", trials)
+        calibrate(platform, f"the trials of {len(a.runs)} runs", trials)
 
 
 if __name__ == "__main__":
