@@ -193,11 +193,12 @@ std::vector<FigureStatus> write_figure_data(const Campaign& campaign, const Anal
   write_atomically(figures / "plot.py", kFiguresScript);
   const std::vector<std::tuple<const char*, ordered_json, std::string>> data = {
       {"fig9_trajectories", trajectories_json(a),
-       "no run has a ground_truth.json with trajectories"},
+       "no T-Resilience run (t-resilience) has a ground_truth.json with trajectories"},
       {"fig10_distances", distances_json(a), "no run has a ground-truth distance"},
       {"fig11_predefined", predefined_json(a), "no predefined-controller runs"},
       {"fig12_time", durations_json(a), "no runs of the compared algorithms"},
-      {"pareto_fronts", pareto_json(campaign, a), "no T-Resilience run has a pareto.json"},
+      {"pareto_fronts", pareto_json(campaign, a),
+       "no T-Resilience run (t-resilience) has a pareto.json"},
       {"trials_to_quality", trial_curves_json(a),
        "no run records its best controller trial by trial (best_so_far)"}};
   std::vector<FigureStatus> status;

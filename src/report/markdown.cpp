@@ -462,7 +462,8 @@ std::string trials_to_quality(const Analysis& a, const std::vector<FigureStatus>
       "earlier keeps its result; before its first measured trial, or when the physics "
       "diverged, a run counts 0 m. The table gives the fewest trials whose median reaches the "
       "paper's T-Resilience median after {} trials in the same case (\u2014: not within {}; "
-      "no target: that median is not above 0 m, its trials measured nothing).\n\n",
+      "no target: no T-Resilience runs in the case, or their median is not above 0 m, their "
+      "trials measured nothing).\n\n",
       kCurveTrials, kCurveTrials, kCurveTrials);
   text += figure_block(figures, "trials_to_quality", "Ground truth against robot trials");
   Rows rows;
