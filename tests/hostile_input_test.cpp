@@ -406,6 +406,22 @@ TEST(HostileInput, ControllersWithATrailingCommaOrHexFloatsAreRefused) {
   EXPECT_EQ(parse_controller_list(reference), hexapod::reference_gait());
 }
 
+// nlohmann's parser alone keeps the last of a key given twice, so a damage file's "leg" written
+// twice would silently name one of the two legs.
+TEST(HostileInput, AKeyGivenTwiceInOneObjectIsRefusedNamingIt) {
+  const fs::path file = temp_path("twice-damage.json");
+  std::ofstream(file, std::ios::trunc)
+      << R"({"items": [{"type": "lose", "leg": 1, "leg": 2}]})";
+  const std::string message = message_of([&] { hexapod::parse_damage(file.string()); });
+  EXPECT_NE(message.find("gives the key 'leg' twice in one object"), std::string::npos) << message;
+  EXPECT_NE(message.find(file.filename().string()), std::string::npos) << message;
+  fs::remove(file);
+  // The same key in different objects, or nested within itself, is no repeat.
+  const json ok = core::parse_json(R"({"a": {"a": 1}, "b": [{"a": 2}, {"a": 3}]})", "a test");
+  EXPECT_EQ(ok["b"][1]["a"], 3);
+  EXPECT_THROW(core::parse_json(R"({"a": 1, "b": {"c": 2}, "a": 1})", "a test"), core::JsonError);
+}
+
 TEST(HostileInput, JournalLinesGoThroughTheReader) {
   const fs::path journal = temp_path("deep-trials.jsonl");
   std::ofstream(journal, std::ios::trunc)

@@ -1,18 +1,22 @@
 #pragma once
 // The one reader of JSON that comes from outside (files, the network, journals): it limits
-// size and nesting depth, refuses invalid UTF-8, and throws core::InputError naming what was
-// being read, with the problem in words rather than the JSON library's exception text.
+// size and nesting depth, refuses invalid UTF-8 and a key given twice in one object, and throws
+// core::InputError naming what was being read, with the problem in words rather than the JSON
+// library's exception text.
 //
 // Why a reader of our own: nlohmann's parser accepts any depth, and deeply nested input
 // (a 200 KB line of '[') overflows the stack of the code that walks the result; and its
 // error messages quote the offending bytes raw, so an error reply that echoes them is
-// itself invalid UTF-8 and cannot be encoded.
+// itself invalid UTF-8 and cannot be encoded; and it keeps the last of a key given twice
+// without a word, so a field written twice in a hand-edited file would silently lose one.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -135,6 +139,31 @@ inline std::string describe(const nlohmann::json::exception& e) {
   return text;
 }
 
+// The keys of each object being parsed, innermost last: a key met twice in one is refused.
+// Keys are plain text once parsed, so the message may name one (UTF-8 was checked first).
+template <class Json>
+class DuplicateKeys {
+ public:
+  explicit DuplicateKeys(const std::string& what) : what_(&what) {}
+  bool operator()(int, typename Json::parse_event_t event, Json& parsed) {
+    using Event = typename Json::parse_event_t;
+    if (event == Event::object_start) {
+      open_.emplace_back();
+    } else if (event == Event::object_end) {
+      open_.pop_back();
+    } else if (event == Event::key &&
+               !open_.back().insert(parsed.template get<std::string>()).second) {
+      throw JsonError(*what_, fmt::format("gives the key '{}' twice in one object",
+                                          parsed.template get<std::string>().substr(0, 80)));
+    }
+    return true;
+  }
+
+ private:
+  const std::string* what_;
+  std::vector<std::set<std::string>> open_;
+};
+
 }  // namespace json_detail
 
 // Parses `text` as one JSON document. `what` names it for the user, e.g. "damage file
@@ -149,7 +178,7 @@ Json parse_json(std::string_view text, const std::string& what, const JsonLimits
   if (auto problem = json_detail::depth_problem(text, limits.max_depth))
     throw JsonError(what, *problem);
   try {
-    return Json::parse(text.begin(), text.end());
+    return Json::parse(text.begin(), text.end(), json_detail::DuplicateKeys<Json>(what));
   } catch (const nlohmann::json::exception& e) {
     throw JsonError(what, "is not valid JSON: " + json_detail::describe(e));
   }
