@@ -410,8 +410,7 @@ TEST(HostileInput, ControllersWithATrailingCommaOrHexFloatsAreRefused) {
 // twice would silently name one of the two legs.
 TEST(HostileInput, AKeyGivenTwiceInOneObjectIsRefusedNamingIt) {
   const fs::path file = temp_path("twice-damage.json");
-  std::ofstream(file, std::ios::trunc)
-      << R"({"items": [{"type": "lose", "leg": 1, "leg": 2}]})";
+  std::ofstream(file, std::ios::trunc) << R"({"items": [{"type": "lose", "leg": 1, "leg": 2}]})";
   const std::string message = message_of([&] { hexapod::parse_damage(file.string()); });
   EXPECT_NE(message.find("gives the key 'leg' twice in one object"), std::string::npos) << message;
   EXPECT_NE(message.find(file.filename().string()), std::string::npos) << message;
