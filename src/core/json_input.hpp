@@ -151,10 +151,11 @@ class DuplicateKeys {
       open_.emplace_back();
     } else if (event == Event::object_end) {
       open_.pop_back();
-    } else if (event == Event::key &&
-               !open_.back().insert(parsed.template get<std::string>()).second) {
-      throw JsonError(*what_, fmt::format("gives the key '{}' twice in one object",
-                                          parsed.template get<std::string>().substr(0, 80)));
+    } else if (event == Event::key) {
+      const auto& key = parsed.template get_ref<const std::string&>();
+      if (!open_.back().insert(key).second)
+        throw JsonError(*what_,
+                        fmt::format("gives the key '{}' twice in one object", key.substr(0, 80)));
     }
     return true;
   }
