@@ -225,6 +225,10 @@ class Platform {
     return cases;
   }
   std::string damage(const std::string& text) const { return choice_->parse_damage(text).text; }
+  // The damage items the self-model update's candidates add, one at a time ("lose:2", ...).
+  std::vector<std::string> candidate_damage_items() const {
+    return choice_->candidate_damage_items();
+  }
 
   // The self-model's prediction, with `damage` put in (as the self-model update's candidates
   // are; "none": the algorithms' undamaged self-model): F_self, the behaviour descriptor
@@ -312,6 +316,10 @@ PYBIND11_MODULE(_tres, m) {
   using namespace tres::python;
   m.doc() = "tres's C++ core: use the package tres";
   py::register_exception<tres::core::InputError>(m, "InputError", PyExc_ValueError);
+  // pybind11 imports numpy's C API lazily, inside a function-local static whose import lets
+  // go of the GIL: the first descriptors made from two threads at once deadlocked there. Made
+  // here, once, while the module is imported.
+  py::array_t<double> numpy_api_loaded(0);
 
   py::class_<StopFlag>(m, "StopFlag")
       .def(py::init<>())
@@ -339,6 +347,7 @@ PYBIND11_MODULE(_tres, m) {
       .def("reference_controller", &Platform::reference_controller)
       .def("damage_cases", &Platform::damage_cases)
       .def("damage", &Platform::damage, py::arg("text"))
+      .def("candidate_damage_items", &Platform::candidate_damage_items)
       .def("self_model_trial", &Platform::self_model_trial, py::arg("controller"),
            py::arg("damage") = "none")
       .def(

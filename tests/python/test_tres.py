@@ -60,6 +60,27 @@ def test_platform_gives_its_controller_damage_cases_and_self_model():
     assert "quadruped" in tres.platforms() and "ite" in tres.algorithms()
 
 
+def test_the_self_model_answers_two_threads_at_once_from_a_fresh_import():
+    # A fresh interpreter: the first self-model trials of the process, from two threads (they
+    # deadlocked once, in the lazy import of numpy's C API).
+    code = ("import concurrent.futures, tres\n"
+            "h = tres.platform('hexapod'); c = h.reference_controller()\n"
+            "with concurrent.futures.ThreadPoolExecutor(2) as pool:\n"
+            "    r = list(pool.map(lambda d: h.self_model_trial(c, damage=d), ['none', 'lose:1']))\n"
+            "print(r[0]['displacement'] > r[1]['displacement'])\n")
+    out = subprocess.run([os.sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=30, check=True).stdout
+    assert out.strip() == "True"
+
+
+def test_the_candidate_damage_items_are_the_platforms_vocabulary():
+    hexapod, quadruped = tres.platform("hexapod"), tres.platform("quadruped")
+    items = hexapod.candidate_damage_items()
+    assert len(items) == 54 and "lose:2" in items and "block:4.j1" in items
+    assert all(hexapod.damage(item) for item in items)  # each one a damage the platform reads
+    assert "lose:fr_hip" in quadruped.candidate_damage_items()
+
+
 def test_errors_are_exceptions_with_the_commands_messages(program, run_dir):
     with pytest.raises(tres.InputError) as error:
         tres.adapt(damage="Z", out=run_dir("z"), quiet=True)

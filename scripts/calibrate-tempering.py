@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""How strongly the self-model update should weigh its evidence: the trials of runs whose damage
+is known, replayed through the update's evidence (src/resilience/damage_inference.hpp) with the
+summed log-likelihoods multiplied by a temperature tau, as `evidence_temperature` does.
+
+    PYTHONPATH=build/python scripts/calibrate-tempering.py --evidence-of UPDATE_RUN RUN_DIR ...
+
+Each RUN_DIR's journal (trials.jsonl: the measured displacement, or lost, and the attitude) is
+replayed twice, the trials in the order they were made:
+  from the right model: the model in use is the run's own damage, the candidates it with one
+    more item. Any move is spurious: the right model left for one with damage that is not there.
+  from the undamaged model (a damaged run only): the first move, and whether it names the
+    damaged leg.
+For each tau, the trial after which the first candidate's posterior reaches move_posterior
+(or - : none within the journal). The evidence's other numbers are those UPDATE_RUN's
+config.json recorded. Predictions are cached in --cache (a JSON file), so a second call with
+other temperatures costs nothing."""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+
+import tres
+
+
+def log_t(x, scale, dof):
+    return (math.lgamma((dof + 1) / 2) - math.lgamma(dof / 2) - 0.5 * math.log(dof * math.pi)
+            - math.log(scale) - (dof + 1) / 2 * math.log1p((x / scale) ** 2 / dof))
+
+
+def trial_log_likelihood(prediction, measured, attitude, p):
+    """damage_inference.cpp's trial_log_likelihood, the same densities."""
+    predicted_lost = prediction is None or not prediction["tracked"]
+    p_lost = p["lost_if_predicted_lost"] if predicted_lost else p["lost_if_predicted_tracked"]
+    ll = 0.0
+    if attitude is not None:
+        kind = "lost" if predicted_lost else "tracked"
+        scale, dof = p[f"{kind}_attitude_scale"], p[f"{kind}_attitude_dof"]
+        predicted = (prediction or {}).get("attitude") or (0.0, 0.0, 0.0)
+        ll += sum(log_t(a - b, scale, dof) for a, b in zip(attitude, predicted))
+    if measured is None:
+        return ll + math.log(p_lost)
+    f = prediction["displacement"] if prediction is not None else 0.0
+    return ll + math.log(1 - p_lost) + log_t(measured - f, p["gap_scale"], p["gap_dof"])
+
+
+def first_move(log_likelihoods, tau, p):
+    """log_likelihoods: per trial, [model in use, candidates...]. (trial, candidate) or None."""
+    n = len(log_likelihoods[0])
+    sums = [0.0] * n
+    log_prior = [math.log(p["current_prior"])] + [math.log((1 - p["current_prior"]) / (n - 1))] * (n - 1)
+    for t, row in enumerate(log_likelihoods, start=1):
+        sums = [s + v for s, v in zip(sums, row)]
+        joint = [tau * s + q for s, q in zip(sums, log_prior)]
+        top = max(joint)
+        weights = [math.exp(j - top) for j in joint]
+        total = sum(weights)
+        for k in range(1, n):
+            if weights[k] / total >= p["move_posterior"]:
+                return t, k - 1
+    return None
+
+
+class Predictions:
+    def __init__(self, platform, path):
+        self.platform, self.path = platform, path
+        self.cache = json.load(open(path)) if path and os.path.exists(path) else {}
+
+    def get(self, damage, controllers):
+        key = lambda c: f"{self.platform.name}|{damage}|{json.dumps(c)}"
+        missing = [c for c in controllers if key(c) not in self.cache]
+        with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count()) as pool:
+            for c, r in zip(missing, pool.map(lambda c: self.platform.self_model_trial(c, damage=damage), missing)):
+                self.cache[key(c)] = None if r is None else {
+                    "displacement": r["displacement"], "tracked": r["tracked"],
+                    "attitude": r["attitude"]}
+        return [self.cache[key(c)] for c in controllers]
+
+    def save(self):
+        if self.path:
+            with open(self.path, "w") as f:
+                json.dump(self.cache, f)
+
+
+def candidates(platform, items):
+    out = []
+    for item in platform.candidate_damage_items():
+        if item in items:
+            continue
+        extended = "+".join(items + [item])
+        try:
+            platform.damage(extended)
+        except tres.InputError:
+            continue  # does not combine (e.g. a lost leg's joint)
+        out.append(items + [item])
+    return out
+
+
+def replay(platform, predictions, trials, items, p):
+    """Per trial, the log-likelihood of [model of `items`, each candidate]."""
+    controllers = [t["parameters"] for t in trials]
+    models = [items] + candidates(platform, items)
+    columns = [predictions.get("+".join(m) or "none", controllers) for m in models]
+    rows = []
+    for i, t in enumerate(trials):
+        a = t.get("attitude")
+        attitude = None if a is None else (a["forward"], a["left"], a["up"])
+        rows.append([trial_log_likelihood(col[i], t["performance"], attitude, p) for col in columns])
+    return models, rows
+
+
+def leg_of(item):
+    return item.split(":")[1].split(".")[0].split("_")[0]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--evidence-of", required=True, metavar="UPDATE_RUN",
+                        help="a run of t-resilience-update: its config.json gives the evidence")
+    parser.add_argument("--temperatures", default="1,0.5,0.33,0.25,0.2,0.15,0.1")
+    parser.add_argument("--cache", default="", help="a JSON file of predictions, read and written")
+    parser.add_argument("runs", nargs="+", metavar="RUN_DIR")
+    a = parser.parse_args()
+    with open(os.path.join(a.evidence_of, "config.json")) as f:
+        p = json.load(f)["variant"]["self_model_update"]
+    taus = [float(x) for x in a.temperatures.split(",")]
+    print("run | damage | " + " | ".join(f"tau {t}: spurious; first (names the leg)" for t in taus))
+    for run in a.runs:
+        with open(os.path.join(run, "config.json")) as f:
+            config = json.load(f)
+        platform = tres.platform(config["platform"])
+        predictions = Predictions(platform, a.cache)
+        with open(os.path.join(run, "trials.jsonl")) as f:
+            trials = [json.loads(line) for line in f]
+        damage = config["damage"]
+        items = [] if damage == "none" else damage.split("+")
+        cells = []
+        right = replay(platform, predictions, trials, items, p) if len(items) < p["max_moves"] else None
+        undamaged = replay(platform, predictions, trials, [], p) if items else None
+        predictions.save()
+        for tau in taus:
+            cell = ""
+            if right:
+                m = first_move(right[1], tau, p)
+                cell += "-" if m is None else f"{m[0]} (+{right[0][m[1] + 1][-1]})"
+            else:
+                cell += "n/a"
+            if undamaged:
+                m = first_move(undamaged[1], tau, p)
+                if m is None:
+                    cell += "; -"
+                else:
+                    item = undamaged[0][m[1] + 1][-1]
+                    legs = {leg_of(i) for i in items if ":" in i}
+                    mark = "exact" if item in items else ("leg" if leg_of(item) in legs else "wrong")
+                    cell += f"; {m[0]} ({item}, {mark})"
+            cells.append(cell)
+        print(f"{os.path.basename(run.rstrip('/'))} | {damage} | " + " | ".join(cells), flush=True)
+
+
+if __name__ == "__main__":
+    main()
