@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "regression/gaussian_process.hpp"
 #include "resilience/damage_inference.hpp"
@@ -51,6 +52,14 @@ class ToyRobot final : public adaptation::Robot {
  private:
   ToyModel model_;
 };
+
+// The toy robot's gap is noise drawn afresh in each trial, nothing shared between trials, so
+// its evidence is weighed fully (a real robot's is discounted: evidence_weight).
+InferenceParams independent_trials() {
+  InferenceParams p;
+  p.evidence_weight = 1;
+  return p;
+}
 
 // Student's t of one degree of freedom is Cauchy's: log density -log(pi scale (1 + z^2)).
 double log_cauchy(double x, double scale) {
@@ -132,8 +141,28 @@ TEST(DamageInference, PriorHalfOnTheModelInUse) {
   EXPECT_EQ(candidate_to_move_to(clear, p), std::optional<std::size_t>(1));
 }
 
+// The weight multiplies each model's summed log-likelihood: the same posterior as a full weight
+// on log-likelihoods so many times smaller, so 5 trials weighed 0.2 count as 1 trial weighed 1.
+TEST(DamageInference, TheEvidenceWeightScalesTheLogLikelihoods) {
+  InferenceParams weighted, full;
+  weighted.evidence_weight = 0.2;
+  full.evidence_weight = 1;
+  const std::vector<double> log_likelihoods = {-50.0, -60.0, -40.0};
+  const std::vector<double> a = posterior(log_likelihoods, weighted),
+                            b = posterior(std::vector<double>{-10.0, -12.0, -8.0}, full);
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-12) << k;
+  // A difference of 10 nats moves at full weight, not at a fifth of it.
+  EXPECT_EQ(candidate_to_move_to(posterior(log_likelihoods, full), full),
+            std::optional<std::size_t>(1));
+  EXPECT_FALSE(candidate_to_move_to(a, weighted));
+  for (double bad : {0.0, -0.5, 1.5, std::nan("")}) {
+    weighted.evidence_weight = bad;
+    EXPECT_THROW(validate(weighted), core::InputError) << bad;
+  }
+}
+
 TEST(DamageInference, ScoringPicksTheTrueCandidate) {
-  const InferenceParams p;
+  const InferenceParams p = independent_trials();
   for (int truth = 0; truth < static_cast<int>(kParameters); ++truth) {
     ToyRobot robot(truth);
     std::vector<ToyModel> models = {ToyModel(-1)};
@@ -226,7 +255,7 @@ TEST(DamageInference, TResilienceMovesToTheRobotsOwnModel) {
   Variant v;
   v.chosen_transfers = true;
   v.learn_lost_trials = true;
-  v.self_model_update = InferenceParams{};
+  v.self_model_update = independent_trials();
   v.self_model_update->max_moves = 1;
   ToyModel undamaged(-1);
   ToyRobot robot(3);
@@ -244,7 +273,7 @@ TEST(DamageInference, AnUndamagedRobotKeepsItsModel) {
   Variant v;
   v.chosen_transfers = true;
   v.learn_lost_trials = true;
-  v.self_model_update = InferenceParams{};
+  v.self_model_update = independent_trials();
   ToyModel undamaged(-1);
   ToyRobot robot(-1);
   regression::GaussianProcess gp;

@@ -33,6 +33,8 @@ void validate(const InferenceParams& p) {
     refuse(fmt::format("current_prior is {}; it must be in (0, 1)", p.current_prior));
   if (!probability(p.move_posterior))
     refuse(fmt::format("move_posterior is {}; it must be in (0, 1)", p.move_posterior));
+  if (!(std::isfinite(p.evidence_weight) && p.evidence_weight > 0 && p.evidence_weight <= 1))
+    refuse(fmt::format("evidence_weight is {}; it must be in (0, 1]", p.evidence_weight));
   if (p.max_moves < 1) refuse("max_moves must be at least 1");
 }
 
@@ -82,7 +84,7 @@ std::vector<double> posterior(std::span<const double> log_likelihoods, const Inf
   std::vector<double> log_joint(n);
   const double candidates = static_cast<double>(n - 1);
   for (std::size_t k = 0; k < n; ++k)
-    log_joint[k] = log_likelihoods[k] + std::log(k == 0 ? (n == 1 ? 1.0 : p.current_prior)
+    log_joint[k] = p.evidence_weight * log_likelihoods[k] + std::log(k == 0 ? (n == 1 ? 1.0 : p.current_prior)
                                                         : (1 - p.current_prior) / candidates);
   const double top = *std::max_element(log_joint.begin(), log_joint.end());
   double sum = 0;

@@ -19,8 +19,9 @@
 // odometry is lost, so a lost trial still says where the body leaned. A prediction that
 // diverged counts as predicted lost, with no F and a level attitude (a tracked trial then has
 // the density of a displacement of 0). The model in use has prior
-// mass `current_prior`, the candidates share the rest equally; a candidate whose posterior
-// reaches `move_posterior` becomes the model in use.
+// mass `current_prior`, the candidates share the rest equally; a candidate whose posterior,
+// with each model's summed log-likelihood multiplied by `evidence_weight`, reaches
+// `move_posterior` becomes the model in use.
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -38,7 +39,7 @@ namespace tres::resilience {
 double log_student_t(double x, double scale, double dof);
 
 // The defaults were measured where the self-model is right, on the trials a search makes: the
-// 130 trials of five T-Resilience runs on the undamaged hexapod (scripts/calibrate-inference.sh;
+// 130 trials of five T-Resilience runs on the undamaged hexapod (scripts/calibrate-inference.py;
 // each Student t fitted by maximum likelihood): 36 of the 38 trials the model predicted lost were
 // lost, 3 of the 92 it predicted tracked (Laplace's rule: 37/40 and 4/94).
 struct InferenceParams {
@@ -51,6 +52,12 @@ struct InferenceParams {
   double lost_if_predicted_tracked = 0.043;  // in (0, 1)
   double current_prior = 0.5;                // in (0, 1): a damage is not yet evidence
   double move_posterior = 0.95;              // in (0, 1)
+  // In (0, 1]: what the summed log-likelihoods are multiplied by. The densities treat trials
+  // as independent, but the reality gap is the same robot's in every trial, so a wrong extra
+  // item that absorbs part of it gains in all of them. The value: the largest of 1, 1/2, 1/3,
+  // 1/4, 1/5 with which no development journal, replayed from its right model, moved away from
+  // it (scripts/calibrate-tempering.py; docs/loss-and-damage-models.md).
+  double evidence_weight = 0.2;
   std::size_t max_moves = 2;                 // damage items at most in the model in use
 };
 // core::InputError naming the bad field.

@@ -88,7 +88,9 @@ constexpr core::NumberField<InferenceParams> kInferenceFields[] = {
     {"lost_if_predicted_tracked", &InferenceParams::lost_if_predicted_tracked},
     {"current_prior", &InferenceParams::current_prior},
     {"move_posterior", &InferenceParams::move_posterior},
-    {"max_moves", &InferenceParams::max_moves}};
+    {"max_moves", &InferenceParams::max_moves},
+    // Runs made before the evidence was weighted weighed it fully.
+    {"evidence_weight", &InferenceParams::evidence_weight, 1}};
 
 // config.json's "variant": the fields of the table, then the loss model and the self-model
 // update only when set, so that the variants without them record what they did before these
