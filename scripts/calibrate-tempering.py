@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """How strongly the self-model update should weigh its evidence: the trials of runs whose damage
 is known, replayed through the update's evidence (src/resilience/damage_inference.hpp) with the
-summed log-likelihoods multiplied by a temperature tau, as `evidence_temperature` does.
+summed log-likelihoods multiplied by a temperature tau, as the update's `evidence_weight` does.
 
     PYTHONPATH=build/python scripts/calibrate-tempering.py --evidence-of UPDATE_RUN RUN_DIR ...
 
@@ -45,14 +45,15 @@ def trial_log_likelihood(prediction, measured, attitude, p):
     return ll + math.log(1 - p_lost) + log_t(measured - f, p["gap_scale"], p["gap_dof"])
 
 
-def first_move(log_likelihoods, tau, p):
-    """log_likelihoods: per trial, [model in use, candidates...]. (trial, candidate) or None."""
+def first_move(log_likelihoods, weight, p):
+    """log_likelihoods: per trial, [model in use, candidates...]; weight(n): the weight of the
+    summed log-likelihoods of n trials. (trial, candidate) or None."""
     n = len(log_likelihoods[0])
     sums = [0.0] * n
     log_prior = [math.log(p["current_prior"])] + [math.log((1 - p["current_prior"]) / (n - 1))] * (n - 1)
     for t, row in enumerate(log_likelihoods, start=1):
         sums = [s + v for s, v in zip(sums, row)]
-        joint = [tau * s + q for s, q in zip(sums, log_prior)]
+        joint = [weight(t) * s + q for s, q in zip(sums, log_prior)]
         top = max(joint)
         weights = [math.exp(j - top) for j in joint]
         total = sum(weights)
@@ -118,14 +119,19 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--evidence-of", required=True, metavar="UPDATE_RUN",
                         help="a run of t-resilience-update: its config.json gives the evidence")
-    parser.add_argument("--temperatures", default="1,0.5,0.33,0.25,0.2,0.15,0.1")
+    parser.add_argument("--temperatures", default="1,0.5,0.33,0.25,0.2,0.15,0.1",
+                        help="constant weights tau")
+    parser.add_argument("--correlations", default="",
+                        help="weights 1 / (1 + (n - 1) rho) of n trials correlated by rho")
     parser.add_argument("--cache", default="", help="a JSON file of predictions, read and written")
     parser.add_argument("runs", nargs="+", metavar="RUN_DIR")
     a = parser.parse_args()
     with open(os.path.join(a.evidence_of, "config.json")) as f:
         p = json.load(f)["variant"]["self_model_update"]
-    taus = [float(x) for x in a.temperatures.split(",")]
-    print("run | damage | " + " | ".join(f"tau {t}: spurious; first (names the leg)" for t in taus))
+    weights = [(f"tau {t}", lambda n, t=float(t): t) for t in a.temperatures.split(",") if t]
+    weights += [(f"rho {r}", lambda n, r=float(r): 1 / (1 + (n - 1) * r))
+                for r in a.correlations.split(",") if r]
+    print("run | damage | " + " | ".join(f"{w}: spurious; first (names the leg)" for w, _ in weights))
     for run in a.runs:
         with open(os.path.join(run, "config.json")) as f:
             config = json.load(f)
@@ -139,15 +145,15 @@ def main():
         right = replay(platform, predictions, trials, items, p) if len(items) < p["max_moves"] else None
         undamaged = replay(platform, predictions, trials, [], p) if items else None
         predictions.save()
-        for tau in taus:
+        for _, weight in weights:
             cell = ""
             if right:
-                m = first_move(right[1], tau, p)
+                m = first_move(right[1], weight, p)
                 cell += "-" if m is None else f"{m[0]} (+{right[0][m[1] + 1][-1]})"
             else:
                 cell += "n/a"
             if undamaged:
-                m = first_move(undamaged[1], tau, p)
+                m = first_move(undamaged[1], weight, p)
                 if m is None:
                     cell += "; -"
                 else:

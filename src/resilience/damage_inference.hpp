@@ -54,8 +54,8 @@ struct InferenceParams {
   double move_posterior = 0.95;              // in (0, 1)
   // In (0, 1]: what the summed log-likelihoods are multiplied by. The densities treat trials
   // as independent, but the reality gap is the same robot's in every trial, so a wrong extra
-  // item that absorbs part of it gains in all of them. The value: the largest of 1, 1/2, 1/3,
-  // 1/4, 1/5 with which no development journal, replayed from its right model, moved away from
+  // item that absorbs part of it gains in all of them. The value: the largest of 1, 0.5, 0.33,
+  // 0.25, 0.2 with which no development journal, replayed from its right model, moved away from
   // it (scripts/calibrate-tempering.py; docs/loss-and-damage-models.md).
   double evidence_weight = 0.2;
   std::size_t max_moves = 2;                 // damage items at most in the model in use
