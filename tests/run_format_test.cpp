@@ -162,6 +162,24 @@ TEST_F(RunFormatTest, ConfigReadsBackAsWritten) {
   EXPECT_EQ(read.damage, written.damage);
 }
 
+// The self-model update records its evidence weight, and reads back a configuration made
+// before the weight existed (none recorded) as weighing its evidence fully.
+TEST_F(RunFormatTest, TheUpdateRecordsItsEvidenceWeightAndOlderRunsWeighFully) {
+  AdaptOptions o;
+  o.algorithm = "t-resilience-update";
+  o.damage = "D";
+  o.set("--preset", std::string("quick"));
+  const nlohmann::ordered_json written = config_json(new_run_config(o));
+  const nlohmann::ordered_json& update = written["variant"]["self_model_update"];
+  EXPECT_DOUBLE_EQ(update["evidence_weight"].get<double>(), 0.2);
+  nlohmann::json older = nlohmann::json::parse(written.dump());
+  older["variant"]["self_model_update"].erase("evidence_weight");
+  const nlohmann::ordered_json read = config_json(config_from_json(older, "config.json"));
+  EXPECT_FALSE(read["variant"]["self_model_update"].contains("evidence_weight"));
+  older["variant"]["self_model_update"]["evidence_weight"] = 1.5;
+  EXPECT_THROW(config_from_json(older, "config.json"), core::InputError);
+}
+
 // Every committed run's config.json of the built-in platform (docs/results: every algorithm,
 // each as it is run) reads back into the configuration that writes it again field for field,
 // in its order: the runs resume as they were made. (A described robot's run names its

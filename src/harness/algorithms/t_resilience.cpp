@@ -98,8 +98,13 @@ constexpr core::NumberField<InferenceParams> kInferenceFields[] = {
 ordered_json variant_json(const resilience::Variant& v) {
   ordered_json j = core::numbers_json(v, kVariantFields);
   if (v.loss_model) j["loss_model"] = true;
-  if (v.self_model_update)
-    j["self_model_update"] = core::numbers_json(*v.self_model_update, kInferenceFields);
+  if (v.self_model_update) {
+    ordered_json& update = j["self_model_update"] =
+        core::numbers_json(*v.self_model_update, kInferenceFields);
+    // Runs made before the weight existed weighed their evidence fully and record no weight,
+    // so a full weight is written as they have it (and their configuration reads back as is).
+    if (v.self_model_update->evidence_weight == 1) update.erase("evidence_weight");
+  }
   return j;
 }
 
