@@ -83,9 +83,11 @@ std::vector<double> posterior(std::span<const double> log_likelihoods, const Inf
   if (n == 0) return {};
   std::vector<double> log_joint(n);
   const double candidates = static_cast<double>(n - 1);
-  for (std::size_t k = 0; k < n; ++k)
-    log_joint[k] = p.evidence_weight * log_likelihoods[k] + std::log(k == 0 ? (n == 1 ? 1.0 : p.current_prior)
-                                                        : (1 - p.current_prior) / candidates);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double prior =
+        k == 0 ? (n == 1 ? 1.0 : p.current_prior) : (1 - p.current_prior) / candidates;
+    log_joint[k] = p.evidence_weight * log_likelihoods[k] + std::log(prior);
+  }
   const double top = *std::max_element(log_joint.begin(), log_joint.end());
   double sum = 0;
   for (double& v : log_joint) sum += (v = std::exp(v - top));
