@@ -18,48 +18,20 @@ other temperatures costs nothing."""
 import argparse
 import concurrent.futures
 import json
-import math
 import os
 
 import tres
 
 
-def log_t(x, scale, dof):
-    return (math.lgamma((dof + 1) / 2) - math.lgamma(dof / 2) - 0.5 * math.log(dof * math.pi)
-            - math.log(scale) - (dof + 1) / 2 * math.log1p((x / scale) ** 2 / dof))
-
-
-def trial_log_likelihood(prediction, measured, attitude, p):
-    """damage_inference.cpp's trial_log_likelihood, the same densities."""
-    predicted_lost = prediction is None or not prediction["tracked"]
-    p_lost = p["lost_if_predicted_lost"] if predicted_lost else p["lost_if_predicted_tracked"]
-    ll = 0.0
-    if attitude is not None:
-        kind = "lost" if predicted_lost else "tracked"
-        scale, dof = p[f"{kind}_attitude_scale"], p[f"{kind}_attitude_dof"]
-        predicted = (prediction or {}).get("attitude") or (0.0, 0.0, 0.0)
-        ll += sum(log_t(a - b, scale, dof) for a, b in zip(attitude, predicted))
-    if measured is None:
-        return ll + math.log(p_lost)
-    f = prediction["displacement"] if prediction is not None else 0.0
-    return ll + math.log(1 - p_lost) + log_t(measured - f, p["gap_scale"], p["gap_dof"])
-
-
-def first_move(log_likelihoods, weight, p):
-    """log_likelihoods: per trial, [model in use, candidates...]; weight(n): the weight of the
-    summed log-likelihoods of n trials. (trial, candidate) or None."""
-    n = len(log_likelihoods[0])
-    sums = [0.0] * n
-    log_prior = [math.log(p["current_prior"])] + [math.log((1 - p["current_prior"]) / (n - 1))] * (n - 1)
+def first_move(log_likelihoods, weight, settings):
+    """log_likelihoods: per trial, [model in use, candidates...]; weight(n): the evidence weight
+    after n trials. (trial, candidate) of the first move, or None."""
+    sums = [0.0] * len(log_likelihoods[0])
     for t, row in enumerate(log_likelihoods, start=1):
         sums = [s + v for s, v in zip(sums, row)]
-        joint = [weight(t) * s + q for s, q in zip(sums, log_prior)]
-        top = max(joint)
-        weights = [math.exp(j - top) for j in joint]
-        total = sum(weights)
-        for k in range(1, n):
-            if weights[k] / total >= p["move_posterior"]:
-                return t, k - 1
+        k = tres.evidence_move(sums, dict(settings, evidence_weight=weight(t)))
+        if k is not None:
+            return t, k
     return None
 
 
@@ -98,7 +70,7 @@ def candidates(platform, items):
     return out
 
 
-def replay(platform, predictions, trials, items, p):
+def replay(platform, predictions, trials, items, settings):
     """Per trial, the log-likelihood of [model of `items`, each candidate]."""
     controllers = [t["parameters"] for t in trials]
     models = [items] + candidates(platform, items)
@@ -107,7 +79,8 @@ def replay(platform, predictions, trials, items, p):
     for i, t in enumerate(trials):
         a = t.get("attitude")
         attitude = None if a is None else (a["forward"], a["left"], a["up"])
-        rows.append([trial_log_likelihood(col[i], t["performance"], attitude, p) for col in columns])
+        rows.append([tres.evidence_log_likelihood(col[i], t["performance"], attitude, settings)
+                     for col in columns])
     return models, rows
 
 
@@ -127,7 +100,7 @@ def main():
     parser.add_argument("runs", nargs="+", metavar="RUN_DIR")
     a = parser.parse_args()
     with open(os.path.join(a.evidence_of, "config.json")) as f:
-        p = json.load(f)["variant"]["self_model_update"]
+        settings = json.load(f)["variant"]["self_model_update"]
     weights = [(f"tau {t}", lambda n, t=float(t): t) for t in a.temperatures.split(",") if t]
     weights += [(f"rho {r}", lambda n, r=float(r): 1 / (1 + (n - 1) * r))
                 for r in a.correlations.split(",") if r]
@@ -142,18 +115,18 @@ def main():
         damage = config["damage"]
         items = [] if damage == "none" else damage.split("+")
         cells = []
-        right = replay(platform, predictions, trials, items, p) if len(items) < p["max_moves"] else None
-        undamaged = replay(platform, predictions, trials, [], p) if items else None
+        right = replay(platform, predictions, trials, items, settings) if len(items) < settings["max_moves"] else None
+        undamaged = replay(platform, predictions, trials, [], settings) if items else None
         predictions.save()
         for _, weight in weights:
             cell = ""
             if right:
-                m = first_move(right[1], weight, p)
+                m = first_move(right[1], weight, settings)
                 cell += "-" if m is None else f"{m[0]} (+{right[0][m[1] + 1][-1]})"
             else:
                 cell += "n/a"
             if undamaged:
-                m = first_move(undamaged[1], weight, p)
+                m = first_move(undamaged[1], weight, settings)
                 if m is None:
                     cell += "; -"
                 else:

@@ -20,11 +20,14 @@
 
 #include "adaptation/robot.hpp"
 #include "core/error.hpp"
+#include "core/json_input.hpp"
 #include "harness/adapt.hpp"
 #include "harness/adapt_algorithms.hpp"
+#include "harness/algorithms/t_resilience.hpp"
 #include "platform/platform.hpp"
 #include "platforms/platforms.hpp"
 #include "platforms/shared_files.hpp"
+#include "resilience/damage_inference.hpp"
 
 namespace py = pybind11;
 
@@ -309,6 +312,37 @@ class SimulatedRobot {
   platform::SimulatedRobot robot_;
 };
 
+// The self-model update's evidence (resilience/damage_inference.hpp), for scripts that
+// calibrate it: `settings` is the JSON text of a config.json's "variant.self_model_update".
+double evidence_log_likelihood(const py::object& prediction, std::optional<double> measured,
+                               std::optional<std::array<double, 3>> attitude,
+                               const std::string& settings) {
+  std::optional<adaptation::Prediction> predicted;
+  if (!prediction.is_none()) {
+    const py::dict d = prediction.cast<py::dict>();
+    predicted = adaptation::Prediction{.performance = d["displacement"].cast<double>(),
+                                       .tracked = d["tracked"].cast<bool>()};
+    if (!d["attitude"].is_none()) {
+      const auto a = d["attitude"].cast<std::array<double, 3>>();
+      predicted->attitude = adaptation::Attitude{a[0], a[1], a[2]};
+    }
+  }
+  resilience::Observation observed{.measured = measured};
+  if (attitude)
+    observed.attitude = adaptation::Attitude{(*attitude)[0], (*attitude)[1], (*attitude)[2]};
+  return resilience::trial_log_likelihood(
+      predicted, observed, harness::read_self_model_update(core::parse_json(settings, "settings")));
+}
+
+// The candidate (index among the candidates) the update moves to, from the summed
+// log-likelihoods of [the model in use, the candidates...], or None.
+std::optional<std::size_t> evidence_move(const std::vector<double>& log_likelihoods,
+                                         const std::string& settings) {
+  const resilience::InferenceParams p =
+      harness::read_self_model_update(core::parse_json(settings, "settings"));
+  return resilience::candidate_to_move_to(resilience::posterior(log_likelihoods, p), p);
+}
+
 }  // namespace
 }  // namespace tres::python
 
@@ -336,6 +370,9 @@ PYBIND11_MODULE(_tres, m) {
     return flags;
   });
   m.def("shared_directory", [] { return tres::platforms::shared_directory().string(); });
+  m.def("evidence_log_likelihood", &evidence_log_likelihood, py::arg("prediction"),
+        py::arg("measured"), py::arg("attitude"), py::arg("settings"));
+  m.def("evidence_move", &evidence_move, py::arg("log_likelihoods"), py::arg("settings"));
 
   py::class_<Platform>(m, "Platform")
       .def(py::init<const std::string&>(), py::arg("name"))

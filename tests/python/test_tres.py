@@ -1,6 +1,7 @@
 """The Python module: platforms, runs of tres adapt, robots written in Python, resume,
 Ctrl-C, errors (tests/CMakeLists.txt runs it with the build's module on PYTHONPATH)."""
 import json
+import math
 import os
 import pathlib
 import signal
@@ -79,6 +80,25 @@ def test_the_candidate_damage_items_are_the_platforms_vocabulary():
     assert len(items) == 54 and "lose:2" in items and "block:4.j1" in items
     assert all(hexapod.damage(item) for item in items)  # each one a damage the platform reads
     assert "lose:fr_hip" in quadruped.candidate_damage_items()
+
+
+def test_the_update_s_evidence_is_the_one_runs_use():
+    settings = dict(gap_scale=0.05, gap_dof=1, tracked_attitude_scale=0.006,
+                    tracked_attitude_dof=2, lost_attitude_scale=0.021, lost_attitude_dof=1,
+                    lost_if_predicted_lost=0.9, lost_if_predicted_tracked=0.1,
+                    current_prior=0.5, move_posterior=0.95, max_moves=2, evidence_weight=1)
+    tracked = {"displacement": 0.3, "tracked": True, "attitude": None}
+    # Measured 0.4 where 0.3 was predicted: P(tracked) times Cauchy's density of 0.1 m.
+    cauchy = -math.log(math.pi * 0.05 * (1 + (0.1 / 0.05) ** 2))
+    assert tres.evidence_log_likelihood(tracked, 0.4, None, settings) == \
+        pytest.approx(math.log(0.9) + cauchy, abs=1e-12)
+    assert tres.evidence_log_likelihood(None, None, None, settings) == \
+        pytest.approx(math.log(0.9), abs=1e-12)  # diverged: predicted lost, and it was
+    # 10 nats for candidate 1 move the update at full weight, not at a fifth of it.
+    assert tres.evidence_move([-20.0, -30.0, -10.0], settings) == 1
+    assert tres.evidence_move([-20.0, -30.0, -10.0], dict(settings, evidence_weight=0.2)) is None
+    with pytest.raises(tres.InputError, match="evidence_weight"):
+        tres.evidence_move([0.0, 0.0], dict(settings, evidence_weight=2))
 
 
 def test_errors_are_exceptions_with_the_commands_messages(program, run_dir):

@@ -108,6 +108,17 @@ ordered_json variant_json(const resilience::Variant& v) {
   return j;
 }
 
+}  // namespace
+
+resilience::InferenceParams read_self_model_update(const nlohmann::json& recorded) {
+  const core::FieldReader r(recorded, "the self-model update's settings");
+  resilience::InferenceParams p = core::read_numbers(r, "", kInferenceFields);
+  resilience::validate(p);
+  return p;
+}
+
+namespace {
+
 resilience::Variant read_variant(const core::FieldReader& r) {
   resilience::Variant v = core::read_numbers(r, "variant.", kVariantFields);
   v.loss_model = r.find<bool>("variant.loss_model").value_or(false);

@@ -50,6 +50,10 @@ regression::GpParams transferability_gp();
 // robot with its own, right model (docs/algorithms.md, "The self-model updated").
 resilience::InferenceParams self_model_update_params();
 
+// The self-model update's settings as config.json records them (its
+// "variant.self_model_update" object), validated: core::InputError naming a bad field.
+resilience::InferenceParams read_self_model_update(const nlohmann::json& recorded);
+
 // A member of the family besides the paper's: its name and switches. Its entry has the
 // paper's options; config.json records its GP and switches ("regression", "variant").
 struct TResilienceVariant {

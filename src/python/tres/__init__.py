@@ -19,19 +19,35 @@ The computing is tres's C++ (the GIL is released meanwhile); errors arrive as
 ``tres.InputError`` (a ValueError: bad options or files) or RuntimeError, with the command's
 messages.
 """
+import json
 import threading
 
 from . import _tres
 from ._tres import InputError, Platform, SimulatedRobot
 
 __all__ = ["adapt", "platform", "algorithms", "platforms", "InputError", "Platform",
-           "SimulatedRobot"]
+           "SimulatedRobot", "evidence_log_likelihood", "evidence_move"]
 
 
 def platform(name="hexapod"):
     """A platform by name (as ``--platform``: hexapod, a description shipped under robots/,
     or a description file FILE.json)."""
     return Platform(name)
+
+
+def evidence_log_likelihood(prediction, measured, attitude, settings):
+    """The self-model update's log-likelihood of one trial under a model: ``prediction`` as
+    ``Platform.self_model_trial`` returns it (None: diverged), ``measured`` the robot's
+    displacement (None: lost), ``attitude`` its ``(forward, left, up)`` or None, ``settings``
+    the update's settings as a run's config.json records them (``variant.self_model_update``)."""
+    return _tres.evidence_log_likelihood(prediction, measured, attitude, json.dumps(settings))
+
+
+def evidence_move(log_likelihoods, settings):
+    """The candidate the update moves to (its index among the candidates) from the summed
+    log-likelihoods of ``[model in use, candidate 0, ...]``, or None: the posterior with its
+    prior and ``evidence_weight``, against ``move_posterior``."""
+    return _tres.evidence_move(list(log_likelihoods), json.dumps(settings))
 
 
 def algorithms():
