@@ -27,7 +27,6 @@
 #include "platform/platform.hpp"
 #include "platforms/platforms.hpp"
 #include "platforms/shared_files.hpp"
-#include "resilience/damage_inference.hpp"
 
 namespace py = pybind11;
 
@@ -312,7 +311,7 @@ class SimulatedRobot {
   platform::SimulatedRobot robot_;
 };
 
-// The self-model update's evidence (resilience/damage_inference.hpp), for scripts that
+// The self-model update's evidence (through the harness's settings), for scripts that
 // calibrate it: `settings` is the JSON text of a config.json's "variant.self_model_update".
 double evidence_log_likelihood(const py::object& prediction, std::optional<double> measured,
                                std::optional<std::array<double, 3>> attitude,
