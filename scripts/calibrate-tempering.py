@@ -56,24 +56,10 @@ class Predictions:
                 json.dump(self.cache, f)
 
 
-def candidates(platform, items):
-    out = []
-    for item in platform.candidate_damage_items():
-        if item in items:
-            continue
-        extended = "+".join(items + [item])
-        try:
-            platform.damage(extended)
-        except tres.InputError:
-            continue  # does not combine (e.g. a lost leg's joint)
-        out.append(items + [item])
-    return out
-
-
 def replay(platform, predictions, trials, items, settings):
     """Per trial, the log-likelihood of [model of `items`, each candidate]."""
     controllers = [t["parameters"] for t in trials]
-    models = [items] + candidates(platform, items)
+    models = [items] + platform.candidate_damages(items)
     columns = [predictions.get("+".join(m) or "none", controllers) for m in models]
     rows = []
     for i, t in enumerate(trials):

@@ -31,6 +31,9 @@ struct NumberField {
   // The values allowed besides being finite (a file's value outside is refused, naming them).
   double minimum = -std::numeric_limits<double>::max();
   double maximum = std::numeric_limits<double>::max();
+  // Written only when it differs from before_recorded, so that files made before the field
+  // existed read back as written.
+  bool written_only_when_changed = false;
 };
 
 template <class Spec, std::size_t N>
@@ -40,6 +43,10 @@ nlohmann::ordered_json numbers_json(const Spec& spec, const NumberField<Spec> (&
     std::visit(
         [&](auto member) {
           const auto& value = spec.*member;
+          if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>)
+            if (f.written_only_when_changed && f.before_recorded &&
+                static_cast<double>(value) == *f.before_recorded)
+              return;
           if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::optional<double>>)
             j[f.name] = value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
           else
@@ -54,11 +61,11 @@ template <class Spec>
 void check_range(const FieldReader& r, const std::string& name, const NumberField<Spec>& f,
                  double value) {
   if (std::isfinite(value) && value >= f.minimum && value <= f.maximum) return;
-  throw r.bad(name, f.minimum == -std::numeric_limits<double>::max() &&
-                            f.maximum == std::numeric_limits<double>::max()
-                        ? fmt::format("{}; it must be a finite number", value)
-                        : fmt::format("{}; it must be a number in [{}, {}]", value, f.minimum,
-                                      f.maximum));
+  throw r.bad(
+      name, f.minimum == -std::numeric_limits<double>::max() &&
+                    f.maximum == std::numeric_limits<double>::max()
+                ? fmt::format("{}; it must be a finite number", value)
+                : fmt::format("{}; it must be a number in [{}, {}]", value, f.minimum, f.maximum));
 }
 
 // `object` is the fields' dotted prefix ("physics."), or empty. Fields not in the table keep

@@ -231,6 +231,11 @@ class Platform {
   std::vector<std::string> candidate_damage_items() const {
     return choice_->candidate_damage_items();
   }
+  // The self-model update's candidates beyond a model of `items` (harness::candidate_damages).
+  std::vector<std::vector<std::string>> candidate_damages(
+      const std::vector<std::string>& items) const {
+    return harness::candidate_damages(*choice_, items);
+  }
 
   // The self-model's prediction, with `damage` put in (as the self-model update's candidates
   // are; "none": the algorithms' undamaged self-model): F_self, the behaviour descriptor
@@ -384,6 +389,7 @@ PYBIND11_MODULE(_tres, m) {
       .def("damage_cases", &Platform::damage_cases)
       .def("damage", &Platform::damage, py::arg("text"))
       .def("candidate_damage_items", &Platform::candidate_damage_items)
+      .def("candidate_damages", &Platform::candidate_damages, py::arg("items"))
       .def("self_model_trial", &Platform::self_model_trial, py::arg("controller"),
            py::arg("damage") = "none")
       .def(

@@ -82,6 +82,17 @@ def test_the_candidate_damage_items_are_the_platforms_vocabulary():
     assert "lose:fr_hip" in quadruped.candidate_damage_items()
 
 
+def test_the_candidates_beyond_a_lost_leg_leave_out_that_leg_s_joints():
+    hexapod = tres.platform("hexapod")
+    first = hexapod.candidate_damages([])
+    assert len(first) == 54 and ["lose:2"] in first
+    beyond = hexapod.candidate_damages(["lose:2"])
+    assert ["lose:2", "lose:1"] in beyond and ["lose:2", "lose:2"] not in beyond
+    assert not any(item.startswith("block:2.") or item.startswith("unpower:2.")
+                   for damage in beyond for item in damage[1:])
+    assert len(beyond) < len(first) - 1
+
+
 def test_the_update_s_evidence_is_the_one_runs_use():
     settings = dict(gap_scale=0.05, gap_dof=1, tracked_attitude_scale=0.006,
                     tracked_attitude_dof=2, lost_attitude_scale=0.021, lost_attitude_dof=1,

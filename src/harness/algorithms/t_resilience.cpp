@@ -89,8 +89,11 @@ constexpr core::NumberField<InferenceParams> kInferenceFields[] = {
     {"current_prior", &InferenceParams::current_prior},
     {"move_posterior", &InferenceParams::move_posterior},
     {"max_moves", &InferenceParams::max_moves},
-    // Runs made before the evidence was weighted weighed it fully.
-    {"evidence_weight", &InferenceParams::evidence_weight, 1}};
+    // Runs made before the evidence was weighted weighed it fully, and record no weight.
+    {.name = "evidence_weight",
+     .field = &InferenceParams::evidence_weight,
+     .before_recorded = 1,
+     .written_only_when_changed = true}};
 
 // config.json's "variant": the fields of the table, then the loss model and the self-model
 // update only when set, so that the variants without them record what they did before these
@@ -98,13 +101,8 @@ constexpr core::NumberField<InferenceParams> kInferenceFields[] = {
 ordered_json variant_json(const resilience::Variant& v) {
   ordered_json j = core::numbers_json(v, kVariantFields);
   if (v.loss_model) j["loss_model"] = true;
-  if (v.self_model_update) {
-    ordered_json& update = j["self_model_update"] =
-        core::numbers_json(*v.self_model_update, kInferenceFields);
-    // Runs made before the weight existed weighed their evidence fully and record no weight,
-    // so a full weight is written as they have it (and their configuration reads back as is).
-    if (v.self_model_update->evidence_weight == 1) update.erase("evidence_weight");
-  }
+  if (v.self_model_update)
+    j["self_model_update"] = core::numbers_json(*v.self_model_update, kInferenceFields);
   return j;
 }
 
@@ -305,23 +303,36 @@ std::vector<ParetoPoint> pareto_of(const resilience::Result& result) {
   return front;
 }
 
-// The candidate models of a self-model update: the platform's self-model with the damage of the
-// model in use and one more of the platform's candidate items (those that combine with it).
+}  // namespace
+
+std::vector<std::vector<std::string>> candidate_damages(const platform::Platform& platform,
+                                                        const std::vector<std::string>& items) {
+  std::vector<std::vector<std::string>> candidates;
+  for (const std::string& item : platform.candidate_damage_items()) {
+    if (std::find(items.begin(), items.end(), item) != items.end()) continue;
+    std::vector<std::string> extended = items;
+    extended.push_back(item);
+    try {
+      platform.parse_damage(resilience::damage_text(extended));
+    } catch (const core::InputError&) {
+      continue;  // does not combine with the items already there (e.g. a lost leg's joint)
+    }
+    candidates.push_back(std::move(extended));
+  }
+  return candidates;
+}
+
+namespace {
+
+// The candidate models of a self-model update: the platform's self-model with each of
+// candidate_damages put in.
 resilience::CandidateSource candidate_models(const platform::Platform& platform,
                                              const nlohmann::json& settings) {
   return [&platform, settings](const std::vector<std::string>& items) {
     std::vector<resilience::CandidateModel> candidates;
-    for (const std::string& item : platform.candidate_damage_items()) {
-      if (std::find(items.begin(), items.end(), item) != items.end()) continue;
-      std::vector<std::string> extended = items;
-      extended.push_back(item);
-      std::optional<platform::Damage> damage;
-      try {
-        damage = platform.parse_damage(resilience::damage_text(extended));
-      } catch (const core::InputError&) {
-        continue;  // does not combine with the items already there (e.g. a lost leg's joint)
-      }
-      candidates.push_back({extended, platform.self_model(settings, damage)});
+    for (std::vector<std::string>& damage : candidate_damages(platform, items)) {
+      const platform::Damage parsed = platform.parse_damage(resilience::damage_text(damage));
+      candidates.push_back({std::move(damage), platform.self_model(settings, parsed)});
     }
     return candidates;
   };

@@ -54,6 +54,12 @@ resilience::InferenceParams self_model_update_params();
 // "variant.self_model_update" object), validated: core::InputError naming a bad field.
 resilience::InferenceParams read_self_model_update(const nlohmann::json& recorded);
 
+// The damages the self-model update's candidates have, beyond the model in use's `items`: each
+// of the platform's candidate items not already there that combines with them (a lost leg's
+// joints do not), one at a time.
+std::vector<std::vector<std::string>> candidate_damages(const platform::Platform& platform,
+                                                        const std::vector<std::string>& items);
+
 // A member of the family besides the paper's: its name and switches. Its entry has the
 // paper's options; config.json records its GP and switches ("regression", "variant").
 struct TResilienceVariant {
