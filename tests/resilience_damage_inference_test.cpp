@@ -1,9 +1,11 @@
 // The self-model update (resilience/damage_inference.hpp): a trial's evidence by hand, the prior
 // split, the scoring that picks the true candidate on a robot made of one of the candidates,
 // and T-Resilience moving to that candidate; the loss model learning what the robot loses.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <utility>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -279,6 +281,81 @@ TEST(DamageInference, AnUndamagedRobotKeepsItsModel) {
   regression::GaussianProcess gp;
   const Result r = run_variant(small(), v, undamaged, robot, gp, 5, nullptr, toy_candidates());
   EXPECT_TRUE(r.model_updates.empty());
+}
+
+// A walker that every trial loses, as a quadruped with a leg lost: parameter `broken` gives no
+// progress, and the body leans toward its side, by how hard that parameter drives it.
+class LeaningWalker final : public adaptation::SelfModel {
+ public:
+  explicit LeaningWalker(int broken) : broken_(broken) {}
+  std::size_t parameter_count() const override { return kParameters; }
+  std::optional<adaptation::Prediction> predict(std::span<const double> p) const override {
+    std::optional<adaptation::Prediction> prediction = ToyModel(broken_).predict(p);
+    prediction->tracked = false;
+    prediction->attitude = LeaningModel(broken_).predict(p)->attitude;
+    return prediction;
+  }
+
+ private:
+  int broken_;
+};
+
+class LeaningRobot final : public adaptation::Robot {
+ public:
+  explicit LeaningRobot(int broken) : model_(broken) {}
+  adaptation::Measurement trial(std::span<const double> p, std::uint64_t id) override {
+    adaptation::Attitude a = *model_.predict(p)->attitude;
+    a.left += core::Rng(id).normal(0.0, 0.02);
+    return {.lost_reason = "lost", .duration = 13, .attitude = a};
+  }
+
+ private:
+  LeaningWalker model_;
+};
+
+CandidateSource leaning_candidates() {
+  return [](const std::vector<std::string>& items) {
+    std::vector<CandidateModel> out;
+    if (!items.empty()) return out;
+    for (std::size_t k = 0; k < kParameters; ++k)
+      out.push_back(
+          {{fmt::format("p{}", k)}, std::make_shared<LeaningWalker>(static_cast<int>(k))});
+    return out;
+  };
+}
+
+// Every trial lost: once the update has inferred the damage from how they lean, the model's
+// choice when blind takes the inferred model's best F_self; choosing by the discrepancies
+// learned (no progress in every trial) takes a gait that goes less far.
+TEST(DamageInference, WhenEveryTrialIsLostTheInferredModelChooses) {
+  auto final_choice = [](bool model_trusted_while_blind) {
+    Variant v;
+    v.chosen_transfers = true;
+    v.learn_lost_trials = true;
+    v.self_model_update = independent_trials();
+    v.model_trusted_while_blind = model_trusted_while_blind;
+    ToyModel undamaged(-1);
+    LeaningRobot robot(3);
+    regression::GaussianProcess gp;
+    const Result r =
+        run_variant(small(), v, undamaged, robot, gp, 5, nullptr, leaning_candidates());
+    EXPECT_FALSE(r.best_measured);
+    EXPECT_EQ(r.model_updates.size(), 1u);
+    if (!r.model_updates.empty()) {
+      EXPECT_EQ(r.model_updates[0].items, std::vector<std::string>{"p3"});
+    }
+    double best_self = -INFINITY;  // the inferred model's best on the final front
+    for (const ParetoEntry& e : r.pareto) best_self = std::max(best_self, e.self_performance);
+    EXPECT_TRUE(r.transfers.back().final_choice);
+    return std::pair(r.transfers.back().self_performance, best_self);
+  };
+  const auto [chosen, best] = final_choice(true);
+  EXPECT_EQ(chosen, best);
+  EXPECT_GT(chosen, 0.4);  // of 0.5, all parameters but the broken one at 1
+  EXPECT_LT(final_choice(false).first, chosen - 0.1);
+  Variant without_update;
+  without_update.model_trusted_while_blind = true;
+  EXPECT_THROW(validate(without_update), core::InputError);
 }
 
 TEST(DamageInference, LossModelTriesFewerLostGaits) {

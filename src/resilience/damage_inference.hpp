@@ -58,7 +58,7 @@ struct InferenceParams {
   // 0.25, 0.2 with which no development journal, replayed from its right model, moved away from
   // it (scripts/calibrate-tempering.py; docs/loss-and-damage-models.md).
   double evidence_weight = 0.2;
-  std::size_t max_moves = 2;                 // damage items at most in the model in use
+  std::size_t max_moves = 2;  // damage items at most in the model in use
 };
 // core::InputError naming the bad field.
 void validate(const InferenceParams& params);

@@ -123,9 +123,14 @@ class TResilience {
     });
   }
 
+  // Whether the regression has learned from trials in the model in use: after a move to a
+  // model that can simulate none of the trials made, the earlier fit (in the descriptors of the
+  // model left) no longer holds.
+  bool discrepancy_learned() const { return !rows_.empty() && regression_.fitted(); }
+
   // Empty until the regression has data: before any measurement nothing is known.
   std::optional<double> predicted_discrepancy(const adaptation::Prediction& prediction) const {
-    if (!regression_.fitted()) return std::nullopt;
+    if (!discrepancy_learned()) return std::nullopt;
     return regression_.predict(prediction.descriptor);
   }
 
@@ -165,10 +170,10 @@ class TResilience {
       valid.push_back(i);
       TransferCandidate c;
       c.self_performance = population[i].objectives[kSelfPerformance];
-      if (uncertain_->fitted())
+      if (discrepancy_learned())
         c.discrepancy = uncertain_->posterior(predict(population[i].genome)->descriptor);
       c.tried = tried_.contains(population[i].genome);
-      if (variant_.loss_model && tracking_.fitted())
+      if (variant_.loss_model && !tracking_rows_.empty() && tracking_.fitted())
         c.tracked_probability = tracking_.probability(predict(population[i].genome)->descriptor);
       candidates.push_back(c);
     }
@@ -233,18 +238,67 @@ class TResilience {
   }
 
   // Learns one trial's discrepancy (a lost trial's only in a variant that learns them) and, with
-  // a loss model, whether it was tracked; then re-predicts the population.
+  // a loss model, whether it was tracked; then re-predicts the population. The robot's first
+  // measurement, when the model was trusted while blind, learns the losses it left out.
   void learn(const adaptation::Prediction& prediction, const std::optional<double>& measured) {
+    if (measured && variant_.model_trusted_while_blind && measured_trials() == 1) {
+      std::vector<std::optional<adaptation::Prediction>> predictions;
+      for (const Observation& o : observations_)
+        predictions.push_back(self_model_->predict(o.parameters));
+      relearn(predictions);
+      rescore();
+      return;
+    }
     if (variant_.loss_model) {
       tracking_rows_.push_back(prediction.descriptor);
       tracked_.push_back(measured.has_value());
       tracking_.fit(tracking_rows_, tracked_);
     }
-    if (!measured && !variant_.learn_lost_trials) return;
+    if (!measured && !learns_loss(prediction)) return;
     rows_.push_back(prediction.descriptor);
     // A lost trial: the robot measured no progress.
     targets_.push_back(std::abs(prediction.performance - measured.value_or(0.0)));
     regression_.fit(rows_, targets_);
+    rescore();
+  }
+
+  // Whether a lost trial predicted as `prediction` is learned (as no progress). While the robot
+  // has measured nothing, a loss the model in use predicted is what the model says, not a gap
+  // in distance: it is left out when the model is trusted while blind.
+  bool learns_loss(const adaptation::Prediction& prediction) const {
+    if (!variant_.learn_lost_trials) return false;
+    return prediction.tracked || !variant_.model_trusted_while_blind || measured_trials() > 0;
+  }
+
+  std::size_t measured_trials() const {
+    return std::count_if(observations_.begin(), observations_.end(),
+                         [](const Observation& o) { return o.measured.has_value(); });
+  }
+
+  // Learns every trial made again, predicted as `predictions` (one per trial; empty: the model
+  // cannot simulate it, and it teaches nothing).
+  void relearn(const std::vector<std::optional<adaptation::Prediction>>& predictions) {
+    rows_.clear();
+    targets_.clear();
+    tracking_rows_.clear();
+    tracked_.clear();
+    for (std::size_t i = 0; i < observations_.size(); ++i) {
+      const std::optional<adaptation::Prediction>& prediction = predictions[i];
+      if (!prediction) continue;
+      const std::optional<double>& measured = observations_[i].measured;
+      if (variant_.loss_model) {
+        tracking_rows_.push_back(prediction->descriptor);
+        tracked_.push_back(measured.has_value());
+      }
+      if (!measured && !learns_loss(*prediction)) continue;
+      rows_.push_back(prediction->descriptor);
+      targets_.push_back(std::abs(prediction->performance - measured.value_or(0.0)));
+    }
+    if (!rows_.empty()) regression_.fit(rows_, targets_);
+    if (!tracking_rows_.empty()) tracking_.fit(tracking_rows_, tracked_);
+  }
+
+  void rescore() {
     optimizer_.rescore([this](const DiscreteGenome& genome, std::span<double> objectives) {
       objectives[kNegatedDiscrepancy] = -predicted_discrepancy(*predict(genome)).value_or(0.0);
     });
@@ -292,24 +346,7 @@ class TResilience {
     self_model_ = model_in_use_.get();
     current_log_likelihood_ = evidence.log_likelihood;
     cache_ = std::make_unique<Cache>();
-    rows_.clear();
-    targets_.clear();
-    tracking_rows_.clear();
-    tracked_.clear();
-    for (std::size_t i = 0; i < observations_.size(); ++i) {
-      const std::optional<adaptation::Prediction>& prediction = evidence.predictions[i];
-      if (!prediction) continue;  // the new model cannot simulate it: nothing to learn
-      if (variant_.loss_model) {
-        tracking_rows_.push_back(prediction->descriptor);
-        tracked_.push_back(observations_[i].measured.has_value());
-      }
-      if (!observations_[i].measured && !variant_.learn_lost_trials) continue;
-      rows_.push_back(prediction->descriptor);
-      targets_.push_back(
-          std::abs(prediction->performance - observations_[i].measured.value_or(0.0)));
-    }
-    if (!rows_.empty()) regression_.fit(rows_, targets_);
-    if (!tracking_rows_.empty()) tracking_.fit(tracking_rows_, tracked_);
+    relearn(evidence.predictions);
     optimizer_.reevaluate();
     keep_only_population_in_cache();
     const ModelUpdate update{trial_id, optimizer_.generation(), chosen.items, probability};
@@ -332,7 +369,7 @@ class TResilience {
       if (!individual.valid) continue;
       r.best_self_performance =
           std::max(r.best_self_performance, individual.objectives[kSelfPerformance]);
-      if (regression_.fitted()) {
+      if (discrepancy_learned()) {
         const double predicted = -individual.objectives[kNegatedDiscrepancy];
         r.best_predicted_discrepancy =
             std::min(r.best_predicted_discrepancy.value_or(predicted), predicted);
@@ -364,13 +401,17 @@ class TResilience {
   }
 
   // Among the front's solutions predicted to transfer (discrepancy <= threshold), the best
-  // F_self; when none is predicted to transfer, the one predicted to transfer best.
+  // F_self; when none is predicted to transfer, the one predicted to transfer best (the best
+  // F_self when the variant trusts the model after every trial was lost).
   std::size_t final_choice(const std::vector<std::size_t>& front) const {
     const auto& population = optimizer_.population();
     auto self = [&](std::size_t i) { return population[i].objectives[kSelfPerformance]; };
     auto discrepancy = [&](std::size_t i) {
       return -population[i].objectives[kNegatedDiscrepancy];
     };
+    if (variant_.model_trusted_while_blind && measured_trials() == 0)
+      return *std::max_element(front.begin(), front.end(),
+                               [&](std::size_t a, std::size_t b) { return self(a) < self(b); });
     std::optional<std::size_t> best;
     for (std::size_t i : front)
       if (discrepancy(i) <= params_.transferable_threshold && (!best || self(i) > self(*best)))
@@ -388,8 +429,8 @@ class TResilience {
       const auto& individual = optimizer_.population()[i];
       result.pareto.push_back(
           {variation_.to_unit_interval(individual.genome), individual.objectives[kSelfPerformance],
-           regression_.fitted() ? std::optional(-individual.objectives[kNegatedDiscrepancy])
-                                : std::nullopt});
+           discrepancy_learned() ? std::optional(-individual.objectives[kNegatedDiscrepancy])
+                                 : std::nullopt});
     }
     if (!stopped_early_) start_transfer(optimizer_.population()[final_choice(front)], true);
     result.stopped_early = stopped_early_;

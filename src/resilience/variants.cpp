@@ -18,6 +18,10 @@ void validate(const Variant& v) {
   if (v.loss_model && !v.chosen_transfers)
     throw core::InputError(
         "T-Resilience variant: a loss model weights chosen transfers; it needs chosen transfers");
+  if (v.model_trusted_while_blind && !v.self_model_update)
+    throw core::InputError(
+        "T-Resilience variant: trusting the model while blind trusts the damage inferred; it "
+        "needs the self-model update");
   if (v.self_model_update) validate(*v.self_model_update);
 }
 

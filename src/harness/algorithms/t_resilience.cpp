@@ -75,7 +75,12 @@ constexpr core::NumberField<resilience::Variant> kVariantFields[] = {
     {"chosen_transfers", &resilience::Variant::chosen_transfers},
     {"kappa", &resilience::Variant::kappa},
     {"learn_lost_trials", &resilience::Variant::learn_lost_trials},
-    {"stop_fraction", &resilience::Variant::stop_fraction}};
+    {"stop_fraction", &resilience::Variant::stop_fraction},
+    // Runs made before it existed did not trust the model while blind, and record none.
+    {.name = "model_trusted_while_blind",
+     .field = &resilience::Variant::model_trusted_while_blind,
+     .before_recorded = 0,
+     .written_only_when_changed = true}};
 using resilience::InferenceParams;
 constexpr core::NumberField<InferenceParams> kInferenceFields[] = {
     {"gap_scale", &InferenceParams::gap_scale},

@@ -22,8 +22,10 @@ std::vector<Algorithm> t_resilience_variant_entries() {
   loss.loss_model = true;
   resilience::Variant update = lost;
   update.self_model_update = self_model_update_params();
+  update.model_trusted_while_blind = true;
   resilience::Variant loss_update = loss;
   loss_update.self_model_update = self_model_update_params();
+  loss_update.model_trusted_while_blind = true;
   const TResilienceVariant ladder[] = {
       {.name = "t-resilience-gp",
        .title = "T-Resilience, GP transferability",
