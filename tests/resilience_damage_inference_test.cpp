@@ -358,6 +358,63 @@ TEST(DamageInference, WhenEveryTrialIsLostTheInferredModelChooses) {
   EXPECT_THROW(validate(without_update), core::InputError);
 }
 
+// A model that says parameter 2 drives the robot most and loses its tracking past 0.5; the
+// robot is that model, measured with noise when tracked.
+class TiltingModel final : public adaptation::SelfModel {
+ public:
+  std::size_t parameter_count() const override { return kParameters; }
+  std::optional<adaptation::Prediction> predict(std::span<const double> p) const override {
+    return adaptation::Prediction{
+        .performance = 0.1 * std::accumulate(p.begin(), p.end(), 0.0) + p[2],
+        .descriptor = {p.begin(), p.end()},
+        .tracked = p[2] <= 0.5};
+  }
+};
+
+class TiltingRobot final : public adaptation::Robot {
+ public:
+  adaptation::Measurement trial(std::span<const double> p, std::uint64_t id) override {
+    const adaptation::Prediction truth = *TiltingModel().predict(p);
+    if (!truth.tracked) return {.lost_reason = "lost", .duration = 13};
+    return {.performance = truth.performance + core::Rng(id).normal(0.0, 0.02), .duration = 13};
+  }
+};
+
+// The first trial (the best F_self) is lost as predicted. Trusted while blind, that loss is not
+// learned until a trial is measured; otherwise the next trial already has a discrepancy
+// predicted from it. A run whose first trial is measured is the same either way.
+TEST(DamageInference, ALossThatTheModelPredictedIsLearnedOnlyOnceTheRobotMeasures) {
+  auto run_on = [](adaptation::Robot& robot, const adaptation::SelfModel& model, bool trusted) {
+    Variant v;
+    v.chosen_transfers = true;
+    v.learn_lost_trials = true;
+    v.self_model_update = independent_trials();
+    v.model_trusted_while_blind = trusted;
+    regression::GaussianProcess gp;
+    const CandidateSource none = [](const std::vector<std::string>&) {
+      return std::vector<CandidateModel>{};
+    };
+    return run_variant(small(), v, model, robot, gp, 5, nullptr, none);
+  };
+  const TiltingModel tilting;
+  TiltingRobot robot_a, robot_b;
+  const Result trusted = run_on(robot_a, tilting, true), learned = run_on(robot_b, tilting, false);
+  ASSERT_FALSE(trusted.transfers[0].measurement.performance);
+  std::size_t first_measured = 0;
+  while (!trusted.transfers[first_measured].measurement.performance) ++first_measured;
+  for (std::size_t i = 1; i <= first_measured; ++i)
+    EXPECT_FALSE(trusted.transfers[i].predicted_discrepancy) << i;
+  EXPECT_TRUE(trusted.transfers[first_measured + 1].predicted_discrepancy);
+  EXPECT_TRUE(learned.transfers[1].predicted_discrepancy);
+  // Undamaged, every trial is predicted tracked and measured: nothing to leave out.
+  const ToyModel undamaged(-1);
+  ToyRobot robot_c(-1), robot_d(-1);
+  const Result a = run_on(robot_c, undamaged, true), b = run_on(robot_d, undamaged, false);
+  ASSERT_EQ(a.transfers.size(), b.transfers.size());
+  for (std::size_t i = 0; i < a.transfers.size(); ++i)
+    EXPECT_EQ(a.transfers[i].parameters, b.transfers[i].parameters) << i;
+}
+
 TEST(DamageInference, LossModelTriesFewerLostGaits) {
   // Lost trials over five seeds, with and without the loss model (measured: 17 and 22 of 65).
   auto lost_share = [](bool loss_model) {
