@@ -344,6 +344,12 @@ TEST(DamageInference, WhenEveryTrialIsLostTheInferredModelChooses) {
     if (!r.model_updates.empty()) {
       EXPECT_EQ(r.model_updates[0].items, std::vector<std::string>{"p3"});
     }
+    // After the move, the losses the inferred model predicts are not learned when it is
+    // trusted: nothing is left to predict a discrepancy from.
+    for (const Transfer& t : r.transfers)
+      if (!r.model_updates.empty() && t.trial_id > r.model_updates[0].after_trial) {
+        EXPECT_NE(t.predicted_discrepancy.has_value(), model_trusted_while_blind) << t.trial_id;
+      }
     double best_self = -INFINITY;  // the inferred model's best on the final front
     for (const ParetoEntry& e : r.pareto) best_self = std::max(best_self, e.self_performance);
     EXPECT_TRUE(r.transfers.back().final_choice);
@@ -358,8 +364,9 @@ TEST(DamageInference, WhenEveryTrialIsLostTheInferredModelChooses) {
   EXPECT_THROW(validate(without_update), core::InputError);
 }
 
-// A model that says parameter 2 drives the robot most and loses its tracking past 0.5; the
-// robot is that model, measured with noise when tracked.
+// A model that says parameter 2 drives the robot most and loses its tracking past 0.5 (as a
+// hexapod's self-model's best gaits slide on its belly); the robot is that model, measured with
+// noise when tracked.
 class TiltingModel final : public adaptation::SelfModel {
  public:
   std::size_t parameter_count() const override { return kParameters; }
@@ -380,11 +387,11 @@ class TiltingRobot final : public adaptation::Robot {
   }
 };
 
-// The first trial (the best F_self) is lost as predicted. Trusted while blind, that loss is not
-// learned until a trial is measured; otherwise the next trial already has a discrepancy
-// predicted from it. A run whose first trial is measured is the same either way.
-TEST(DamageInference, ALossThatTheModelPredictedIsLearnedOnlyOnceTheRobotMeasures) {
-  auto run_on = [](adaptation::Robot& robot, const adaptation::SelfModel& model, bool trusted) {
+// The undamaged model is never trusted so: its first trial (its best F_self) is lost as it
+// predicts, and is learned (the next trial has a discrepancy predicted from it) with or without
+// trust while blind, and the two runs are the same.
+TEST(DamageInference, TheUndamagedModelsPredictedLossesAreLearned) {
+  auto run_on = [](bool trusted) {
     Variant v;
     v.chosen_transfers = true;
     v.learn_lost_trials = true;
@@ -394,25 +401,16 @@ TEST(DamageInference, ALossThatTheModelPredictedIsLearnedOnlyOnceTheRobotMeasure
     const CandidateSource none = [](const std::vector<std::string>&) {
       return std::vector<CandidateModel>{};
     };
+    const TiltingModel model;
+    TiltingRobot robot;
     return run_variant(small(), v, model, robot, gp, 5, nullptr, none);
   };
-  const TiltingModel tilting;
-  TiltingRobot robot_a, robot_b;
-  const Result trusted = run_on(robot_a, tilting, true), learned = run_on(robot_b, tilting, false);
+  const Result trusted = run_on(true), learned = run_on(false);
   ASSERT_FALSE(trusted.transfers[0].measurement.performance);
-  std::size_t first_measured = 0;
-  while (!trusted.transfers[first_measured].measurement.performance) ++first_measured;
-  for (std::size_t i = 1; i <= first_measured; ++i)
-    EXPECT_FALSE(trusted.transfers[i].predicted_discrepancy) << i;
-  EXPECT_TRUE(trusted.transfers[first_measured + 1].predicted_discrepancy);
-  EXPECT_TRUE(learned.transfers[1].predicted_discrepancy);
-  // Undamaged, every trial is predicted tracked and measured: nothing to leave out.
-  const ToyModel undamaged(-1);
-  ToyRobot robot_c(-1), robot_d(-1);
-  const Result a = run_on(robot_c, undamaged, true), b = run_on(robot_d, undamaged, false);
-  ASSERT_EQ(a.transfers.size(), b.transfers.size());
-  for (std::size_t i = 0; i < a.transfers.size(); ++i)
-    EXPECT_EQ(a.transfers[i].parameters, b.transfers[i].parameters) << i;
+  EXPECT_TRUE(trusted.transfers[1].predicted_discrepancy);
+  ASSERT_EQ(trusted.transfers.size(), learned.transfers.size());
+  for (std::size_t i = 0; i < trusted.transfers.size(); ++i)
+    EXPECT_EQ(trusted.transfers[i].parameters, learned.transfers[i].parameters) << i;
 }
 
 TEST(DamageInference, LossModelTriesFewerLostGaits) {

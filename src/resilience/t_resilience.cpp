@@ -241,7 +241,8 @@ class TResilience {
   // a loss model, whether it was tracked; then re-predicts the population. The robot's first
   // measurement, when the model was trusted while blind, learns the losses it left out.
   void learn(const adaptation::Prediction& prediction, const std::optional<double>& measured) {
-    if (measured && variant_.model_trusted_while_blind && measured_trials() == 1) {
+    if (measured && variant_.model_trusted_while_blind && !model_updates_.empty() &&
+        measured_trials() == 1) {
       std::vector<std::optional<adaptation::Prediction>> predictions;
       for (const Observation& o : observations_)
         predictions.push_back(self_model_->predict(o.parameters));
@@ -262,12 +263,17 @@ class TResilience {
     rescore();
   }
 
-  // Whether a lost trial predicted as `prediction` is learned (as no progress). While the robot
-  // has measured nothing, a loss the model in use predicted is what the model says, not a gap
-  // in distance: it is left out when the model is trusted while blind.
+  // Whether a lost trial predicted as `prediction` is learned (as no progress): always, but for
+  // a loss that a model inferred from the trials predicted while the robot is blind.
   bool learns_loss(const adaptation::Prediction& prediction) const {
-    if (!variant_.learn_lost_trials) return false;
-    return prediction.tracked || !variant_.model_trusted_while_blind || measured_trials() > 0;
+    return variant_.learn_lost_trials && (prediction.tracked || !trusting_model_while_blind());
+  }
+
+  // Whether the model in use is trusted while the robot is blind (variants.hpp): it was
+  // inferred from the trials (the undamaged one is known wrong, the robot being damaged), and
+  // no trial has been measured.
+  bool trusting_model_while_blind() const {
+    return variant_.model_trusted_while_blind && !model_updates_.empty() && measured_trials() == 0;
   }
 
   std::size_t measured_trials() const {
@@ -346,11 +352,11 @@ class TResilience {
     self_model_ = model_in_use_.get();
     current_log_likelihood_ = evidence.log_likelihood;
     cache_ = std::make_unique<Cache>();
+    const ModelUpdate update{trial_id, optimizer_.generation(), chosen.items, probability};
+    model_updates_.push_back(update);  // before learning again: the model is now an inferred one
     relearn(evidence.predictions);
     optimizer_.reevaluate();
     keep_only_population_in_cache();
-    const ModelUpdate update{trial_id, optimizer_.generation(), chosen.items, probability};
-    model_updates_.push_back(update);
     if (observer_) observer_->on_model_update(update);
     if (model_updates_.size() < variant_.self_model_update->max_moves)
       use_candidates(candidate_source_(chosen.items));
@@ -409,7 +415,7 @@ class TResilience {
     auto discrepancy = [&](std::size_t i) {
       return -population[i].objectives[kNegatedDiscrepancy];
     };
-    if (variant_.model_trusted_while_blind && measured_trials() == 0)
+    if (trusting_model_while_blind())
       return *std::max_element(front.begin(), front.end(),
                                [&](std::size_t a, std::size_t b) { return self(a) < self(b); });
     std::optional<std::size_t> best;
