@@ -284,25 +284,27 @@ TEST(DamageInference, AnUndamagedRobotKeepsItsModel) {
 }
 
 // A walker that every trial loses, as a quadruped with a leg lost: parameter `broken` gives no
-// progress, and the body leans toward its side, by how hard that parameter drives it.
+// progress, and the body leans toward its side, by how hard that parameter drives it. As a
+// model it may say instead that a gait sparing the broken parameter (at 0) is tracked.
 class LeaningWalker final : public adaptation::SelfModel {
  public:
-  explicit LeaningWalker(int broken) : broken_(broken) {}
+  LeaningWalker(int broken, bool tracks_spared) : broken_(broken), tracks_spared_(tracks_spared) {}
   std::size_t parameter_count() const override { return kParameters; }
   std::optional<adaptation::Prediction> predict(std::span<const double> p) const override {
     std::optional<adaptation::Prediction> prediction = ToyModel(broken_).predict(p);
-    prediction->tracked = false;
+    prediction->tracked = tracks_spared_ && p[broken_] == 0;
     prediction->attitude = LeaningModel(broken_).predict(p)->attitude;
     return prediction;
   }
 
  private:
   int broken_;
+  bool tracks_spared_;
 };
 
 class LeaningRobot final : public adaptation::Robot {
  public:
-  explicit LeaningRobot(int broken) : model_(broken) {}
+  explicit LeaningRobot(int broken) : model_(broken, false) {}
   adaptation::Measurement trial(std::span<const double> p, std::uint64_t id) override {
     adaptation::Attitude a = *model_.predict(p)->attitude;
     a.left += core::Rng(id).normal(0.0, 0.02);
@@ -313,22 +315,23 @@ class LeaningRobot final : public adaptation::Robot {
   LeaningWalker model_;
 };
 
-CandidateSource leaning_candidates() {
-  return [](const std::vector<std::string>& items) {
+CandidateSource leaning_candidates(bool track_spared) {
+  return [track_spared](const std::vector<std::string>& items) {
     std::vector<CandidateModel> out;
     if (!items.empty()) return out;
     for (std::size_t k = 0; k < kParameters; ++k)
-      out.push_back(
-          {{fmt::format("p{}", k)}, std::make_shared<LeaningWalker>(static_cast<int>(k))});
+      out.push_back({{fmt::format("p{}", k)},
+                     std::make_shared<LeaningWalker>(static_cast<int>(k), track_spared)});
     return out;
   };
 }
 
 // Every trial lost: once the update has inferred the damage from how they lean, the model's
 // choice when blind takes the inferred model's best F_self; choosing by the discrepancies
-// learned (no progress in every trial) takes a gait that goes less far.
+// learned (no progress in every trial) takes a gait that goes less far. An inferred model that
+// predicts some gaits tracked is not trusted so: its losses are learned.
 TEST(DamageInference, WhenEveryTrialIsLostTheInferredModelChooses) {
-  auto final_choice = [](bool model_trusted_while_blind) {
+  auto final_choice = [](bool model_trusted_while_blind, bool tracks_spared = false) {
     Variant v;
     v.chosen_transfers = true;
     v.learn_lost_trials = true;
@@ -337,8 +340,8 @@ TEST(DamageInference, WhenEveryTrialIsLostTheInferredModelChooses) {
     ToyModel undamaged(-1);
     LeaningRobot robot(3);
     regression::GaussianProcess gp;
-    const Result r =
-        run_variant(small(), v, undamaged, robot, gp, 5, nullptr, leaning_candidates());
+    const Result r = run_variant(small(), v, undamaged, robot, gp, 5, nullptr,
+                                 leaning_candidates(tracks_spared));
     EXPECT_FALSE(r.best_measured);
     EXPECT_EQ(r.model_updates.size(), 1u);
     if (!r.model_updates.empty()) {
@@ -348,7 +351,8 @@ TEST(DamageInference, WhenEveryTrialIsLostTheInferredModelChooses) {
     // trusted: nothing is left to predict a discrepancy from.
     for (const Transfer& t : r.transfers)
       if (!r.model_updates.empty() && t.trial_id > r.model_updates[0].after_trial) {
-        EXPECT_NE(t.predicted_discrepancy.has_value(), model_trusted_while_blind) << t.trial_id;
+        EXPECT_NE(t.predicted_discrepancy.has_value(), model_trusted_while_blind && !tracks_spared)
+            << t.trial_id;
       }
     double best_self = -INFINITY;  // the inferred model's best on the final front
     for (const ParetoEntry& e : r.pareto) best_self = std::max(best_self, e.self_performance);
@@ -359,6 +363,7 @@ TEST(DamageInference, WhenEveryTrialIsLostTheInferredModelChooses) {
   EXPECT_EQ(chosen, best);
   EXPECT_GT(chosen, 0.4);  // of 0.5, all parameters but the broken one at 1
   EXPECT_LT(final_choice(false).first, chosen - 0.1);
+  final_choice(true, true);  // its losses learned after the move (checked inside)
   Variant without_update;
   without_update.model_trusted_while_blind = true;
   EXPECT_THROW(validate(without_update), core::InputError);

@@ -238,11 +238,12 @@ class TResilience {
   }
 
   // Learns one trial's discrepancy (a lost trial's only in a variant that learns them) and, with
-  // a loss model, whether it was tracked; then re-predicts the population. The robot's first
-  // measurement, when the model was trusted while blind, learns the losses it left out.
+  // a loss model, whether it was tracked; then re-predicts the population.
   void learn(const adaptation::Prediction& prediction, const std::optional<double>& measured) {
-    if (measured && variant_.model_trusted_while_blind && !model_updates_.empty() &&
-        measured_trials() == 1) {
+    // Until the robot's first measurement, which losses an inferred model leaves out depends on
+    // its whole population (trusting_model_while_blind): every trial is learned again.
+    if (variant_.model_trusted_while_blind && !model_updates_.empty() &&
+        measured_trials() == (measured ? 1u : 0u)) {
       std::vector<std::optional<adaptation::Prediction>> predictions;
       for (const Observation& o : observations_)
         predictions.push_back(self_model_->predict(o.parameters));
@@ -255,7 +256,7 @@ class TResilience {
       tracked_.push_back(measured.has_value());
       tracking_.fit(tracking_rows_, tracked_);
     }
-    if (!measured && !learns_loss(prediction)) return;
+    if (!measured && !learns_loss(prediction, trusting_model_while_blind())) return;
     rows_.push_back(prediction.descriptor);
     // A lost trial: the robot measured no progress.
     targets_.push_back(std::abs(prediction.performance - measured.value_or(0.0)));
@@ -264,16 +265,26 @@ class TResilience {
   }
 
   // Whether a lost trial predicted as `prediction` is learned (as no progress): always, but for
-  // a loss that a model inferred from the trials predicted while the robot is blind.
-  bool learns_loss(const adaptation::Prediction& prediction) const {
-    return variant_.learn_lost_trials && (prediction.tracked || !trusting_model_while_blind());
+  // a loss the model in use predicted while it is `trusted` (trusting_model_while_blind).
+  bool learns_loss(const adaptation::Prediction& prediction, bool trusted) const {
+    return variant_.learn_lost_trials && (prediction.tracked || !trusted);
   }
 
   // Whether the model in use is trusted while the robot is blind (variants.hpp): it was
-  // inferred from the trials (the undamaged one is known wrong, the robot being damaged), and
-  // no trial has been measured.
-  bool trusting_model_while_blind() const {
-    return variant_.model_trusted_while_blind && !model_updates_.empty() && measured_trials() == 0;
+  // inferred from the trials (the undamaged one is known wrong, the robot being damaged), no
+  // trial has been measured, and it predicts every gait of the population lost.
+  bool trusting_model_while_blind() {
+    return variant_.model_trusted_while_blind && !model_updates_.empty() &&
+           measured_trials() == 0 && population_predicted_lost();
+  }
+
+  bool population_predicted_lost() {
+    for (const auto& individual : optimizer_.population()) {
+      if (!individual.valid) continue;
+      const std::optional<adaptation::Prediction> prediction = predict(individual.genome);
+      if (prediction && prediction->tracked) return false;
+    }
+    return true;
   }
 
   std::size_t measured_trials() const {
@@ -288,6 +299,7 @@ class TResilience {
     targets_.clear();
     tracking_rows_.clear();
     tracked_.clear();
+    const bool trusted = trusting_model_while_blind();
     for (std::size_t i = 0; i < observations_.size(); ++i) {
       const std::optional<adaptation::Prediction>& prediction = predictions[i];
       if (!prediction) continue;
@@ -296,7 +308,7 @@ class TResilience {
         tracking_rows_.push_back(prediction->descriptor);
         tracked_.push_back(measured.has_value());
       }
-      if (!measured && !learns_loss(*prediction)) continue;
+      if (!measured && !learns_loss(*prediction, trusted)) continue;
       rows_.push_back(prediction->descriptor);
       targets_.push_back(std::abs(prediction->performance - measured.value_or(0.0)));
     }
@@ -409,7 +421,7 @@ class TResilience {
   // Among the front's solutions predicted to transfer (discrepancy <= threshold), the best
   // F_self; when none is predicted to transfer, the one predicted to transfer best (the best
   // F_self when the variant trusts the model after every trial was lost).
-  std::size_t final_choice(const std::vector<std::size_t>& front) const {
+  std::size_t final_choice(const std::vector<std::size_t>& front) {
     const auto& population = optimizer_.population();
     auto self = [&](std::size_t i) { return population[i].objectives[kSelfPerformance]; };
     auto discrepancy = [&](std::size_t i) {

@@ -28,14 +28,17 @@ struct Variant {
   // The self-model updated when the evidence for a damage is clear (damage_inference.hpp);
   // needs the candidate models of the robot.
   std::optional<InferenceParams> self_model_update;
-  // A model inferred by the self-model update trusted while the robot is blind (has measured
-  // no trial): a loss it predicted is not learned until the first measurement (it agrees with
-  // the model, and says nothing of the distance), and a run that measures none makes its final
-  // choice by the model's F_self alone. Where a damage makes every gait lost (a leg lost on a
-  // four-legged robot), the discrepancies learned from losses would otherwise choose the gait
-  // that goes least far. The undamaged model is never trusted so: the robot is damaged, and a
-  // self-model's best gaits are often ones it predicts lost (the hexapod's slide on its belly),
-  // which learning its losses steers away from. Needs the self-model update.
+  // A model inferred by the self-model update trusted while the robot is blind, when it says
+  // the robot must be: while no trial has been measured and the model predicts every gait of
+  // the population lost, a loss it predicted is not learned (it agrees with the model, and
+  // says nothing of the distance), and a run that measures nothing makes its final choice by
+  // the model's F_self alone. Where a damage makes every gait lost (a leg lost on a four-legged
+  // robot), the discrepancies learned from losses would otherwise choose the gait that goes
+  // least far. Where some gait is predicted tracked, losses are learned as no progress, which
+  // steers the search to gaits the robot can measure: a self-model's best gaits are often ones
+  // it predicts lost (the hexapod's slide on its belly or tilt), and trusting it there chose
+  // gaits that did not transfer. The undamaged model is never trusted so: the robot is
+  // damaged. Needs the self-model update.
   bool model_trusted_while_blind = false;
 };
 
