@@ -419,8 +419,8 @@ class TResilience {
   }
 
   // Among the front's solutions predicted to transfer (discrepancy <= threshold), the best
-  // F_self; when none is predicted to transfer, the one predicted to transfer best (the best
-  // F_self when the variant trusts the model after every trial was lost).
+  // F_self; when none is predicted to transfer, the one predicted to transfer best. The best
+  // F_self, whatever the discrepancies, while the model in use is trusted blind.
   std::size_t final_choice(const std::vector<std::size_t>& front) {
     const auto& population = optimizer_.population();
     auto self = [&](std::size_t i) { return population[i].objectives[kSelfPerformance]; };
