@@ -227,6 +227,7 @@ class TResilience {
       t.discrepancy = std::abs(t.self_performance - *t.measurement.performance);
     if (!t.final_choice) {
       observations_.push_back({t.parameters, t.measurement.performance, t.measurement.attitude});
+      predictions_in_use_.push_back(p.prediction);
       learn(p.prediction, t.measurement.performance);
       if (variant_.self_model_update) weigh_evidence(p.prediction, t.trial_id);
     }
@@ -244,10 +245,7 @@ class TResilience {
     // its whole population (trusting_model_while_blind): every trial is learned again.
     if (variant_.model_trusted_while_blind && !model_updates_.empty() &&
         measured_trials() == (measured ? 1u : 0u)) {
-      std::vector<std::optional<adaptation::Prediction>> predictions;
-      for (const Observation& o : observations_)
-        predictions.push_back(self_model_->predict(o.parameters));
-      relearn(predictions);
+      relearn(predictions_in_use_);
       rescore();
       return;
     }
@@ -366,7 +364,8 @@ class TResilience {
     cache_ = std::make_unique<Cache>();
     const ModelUpdate update{trial_id, optimizer_.generation(), chosen.items, probability};
     model_updates_.push_back(update);  // before learning again: the model is now an inferred one
-    relearn(evidence.predictions);
+    predictions_in_use_ = std::move(evidence.predictions);
+    relearn(predictions_in_use_);
     optimizer_.reevaluate();
     keep_only_population_in_cache();
     if (observer_) observer_->on_model_update(update);
@@ -500,6 +499,8 @@ class TResilience {
   std::set<DiscreteGenome> tried_;  // controllers already tried (or under way) on the robot
   bool stopped_early_ = false;
   std::vector<Observation> observations_;  // the trials learned from (not the final choice)
+  // Each of them as the model in use predicts it (empty: it cannot simulate it).
+  std::vector<std::optional<adaptation::Prediction>> predictions_in_use_;
   // The loss model and its data.
   regression::GpClassifier tracking_;
   std::vector<std::vector<double>> tracking_rows_;
