@@ -25,4 +25,7 @@ for seed in $seeds; do
     fi
   done
 done
-"$tres" summarize "$out"/*/
+# The runs only: OUT may also hold a report's figures/ and tables/.
+runs=()
+for dir in "$out"/*/; do [ -f "$dir/result.json" ] && runs+=("$dir"); done
+"$tres" summarize "${runs[@]}"
