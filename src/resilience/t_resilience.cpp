@@ -254,7 +254,9 @@ class TResilience {
       tracked_.push_back(measured.has_value());
       tracking_.fit(tracking_rows_, tracked_);
     }
-    if (!measured && !learns_loss(prediction, trusting_model_while_blind())) return;
+    // Past the blind phase no model is trusted blind (learns_loss): a loss is learned if the
+    // variant learns losses.
+    if (!measured && !variant_.learn_lost_trials) return;
     rows_.push_back(prediction.descriptor);
     // A lost trial: the robot measured no progress.
     targets_.push_back(std::abs(prediction.performance - measured.value_or(0.0)));
