@@ -61,6 +61,35 @@ TEST(TrialCurves, MedianOfTheBestSoFarAndTrialsToThePapersMedian) {
   EXPECT_FALSE(curve("local-search").trials_to_tresilience);
 }
 
+// The resampled fewest trials, by hand. Runs that all reach the target at trial 2: every
+// resample does, so the range is one number. One run of two reaching it at trial 1 and one
+// never: a resample's median reaches the target only when it draws the first run twice, a
+// quarter of the time, so the 5% quantile is 1 and the 95% not within 25 trials.
+TEST(TrialCurves, ResampledTrialsToThePapersMedian) {
+  Campaign campaign;
+  campaign.runs = {
+      run("t-resilience", 1, {{1, 0.3}}),  // the target: 0.3
+      run("ite", 1, {{2, 0.3}}),           run("ite", 2, {{2, 0.4}}),
+      run("ite", 3, {{1, 0.1}, {2, 0.5}}), run("local-search", 1, {{1, 0.4}}),
+      run("local-search", 2, {}),
+  };
+  const Analysis a = analyze(campaign);
+  for (const TrialCurve& c : a.trial_curves) {
+    ASSERT_TRUE(c.trials_to_spread) << c.variant.algorithm;
+    const TrialsToSpread& s = *c.trials_to_spread;
+    if (c.variant.algorithm == "ite") {
+      EXPECT_EQ(s.low, 2);
+      EXPECT_EQ(s.high, 2);
+      EXPECT_DOUBLE_EQ(s.within_early, 1.0);
+    } else if (c.variant.algorithm == "local-search") {
+      EXPECT_EQ(c.trials_to_tresilience, std::nullopt);  // the median of 0.4 and 0 is 0.2
+      EXPECT_EQ(s.low, 1);
+      EXPECT_EQ(s.high, std::nullopt);
+      EXPECT_NEAR(s.within_early, 0.25, 0.04);
+    }
+  }
+}
+
 // Where every trial of the paper's T-Resilience was lost, its median is 0 m, which every curve
 // starts at: there is no target to reach, rather than one reached after a single trial.
 TEST(TrialCurves, NoTargetWhereThePapersTrialsMeasuredNothing) {
@@ -72,6 +101,7 @@ TEST(TrialCurves, NoTargetWhereThePapersTrialsMeasuredNothing) {
   for (const TrialCurve& c : a.trial_curves) {
     EXPECT_FALSE(c.tresilience_target) << c.variant.algorithm;
     EXPECT_FALSE(c.trials_to_tresilience) << c.variant.algorithm;
+    EXPECT_FALSE(c.trials_to_spread) << c.variant.algorithm;
   }
 }
 

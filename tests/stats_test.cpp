@@ -2,14 +2,18 @@
 // fixed samples (ties, zeros, small and large) computed by Debian's python3-scipy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <span>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "stats/bootstrap.hpp"
 #include "stats/descriptive.hpp"
 #include "stats/rank_tests.hpp"
 
@@ -17,6 +21,36 @@ namespace tres::stats {
 namespace {
 
 using Sample = std::vector<double>;
+
+// Resamples draw with replacement: each index equally often over many resamples, repeats
+// within one (without replacement every resample would be a permutation), and a seed fixes them.
+TEST(Bootstrap, ResamplesDrawEachIndexEquallyWithReplacement) {
+  std::vector<std::size_t> counts(4, 0);
+  std::size_t with_repeats = 0, resamples = 0;
+  std::vector<std::vector<std::size_t>> first, again, other;
+  for_each_resample(4, 2000, 7, [&](std::span<const std::size_t> r) {
+    ASSERT_EQ(r.size(), 4u);
+    std::vector<std::size_t> seen(4, 0);
+    for (std::size_t i : r) {
+      ASSERT_LT(i, 4u);
+      ++counts[i];
+      ++seen[i];
+    }
+    with_repeats += std::any_of(seen.begin(), seen.end(), [](std::size_t c) { return c > 1; });
+    ++resamples;
+    first.emplace_back(r.begin(), r.end());
+  });
+  EXPECT_EQ(resamples, 2000u);
+  for (std::size_t c : counts) EXPECT_NEAR(static_cast<double>(c), 2000.0, 150.0);
+  // 1 - 4!/4^4 = 0.906 of resamples of 4 repeat an index.
+  EXPECT_NEAR(static_cast<double>(with_repeats) / 2000.0, 0.906, 0.03);
+  for_each_resample(4, 2000, 7, [&](auto r) { again.emplace_back(r.begin(), r.end()); });
+  for_each_resample(4, 2000, 8, [&](auto r) { other.emplace_back(r.begin(), r.end()); });
+  EXPECT_EQ(first, again);
+  EXPECT_NE(first, other);
+  EXPECT_THROW(for_each_resample(0, 10, 7, [](auto) {}), std::invalid_argument);
+  EXPECT_THROW(for_each_resample(3, 0, 7, [](auto) {}), std::invalid_argument);
+}
 
 TEST(Descriptive, QuantilesInterpolateLinearlyAsNumPy) {
   const Sample xs = {7, 1, 3, 5};  // sorted 1 3 5 7

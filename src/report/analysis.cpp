@@ -1,13 +1,17 @@
 #include "report/analysis.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <set>
+#include <span>
 #include <stdexcept>
 
 #include "harness/adapt_algorithms.hpp"
 #include "platforms/platforms.hpp"
+#include "stats/bootstrap.hpp"
 #include "stats/rank_tests.hpp"
 
 namespace tres::report {
@@ -335,30 +339,79 @@ double distance_after(const std::vector<BestSoFar>& records, int k) {
   return distance;
 }
 
+// runs[i][k - 1]: run i's ground truth after k trials.
+using DistanceTable = std::vector<std::array<double, kCurveTrials>>;
+
+DistanceTable distance_table(const std::vector<const RunRecord*>& members) {
+  DistanceTable runs(members.size());
+  for (std::size_t i = 0; i < members.size(); ++i)
+    for (int k = 1; k <= kCurveTrials; ++k)
+      runs[i][k - 1] = distance_after(*members[i]->best_so_far, k);
+  return runs;
+}
+
+// The fewest trials after which the median of the runs `members` reaches `target`.
+std::optional<int> trials_to(const DistanceTable& runs, std::span<const std::size_t> members,
+                             double target) {
+  std::vector<double> sample(members.size());
+  for (int k = 1; k <= kCurveTrials; ++k) {
+    for (std::size_t i = 0; i < members.size(); ++i) sample[i] = runs[members[i]][k - 1];
+    if (stats::median(sample) >= target) return k;
+  }
+  return std::nullopt;
+}
+
+// Fixed, so that a report made twice from the same runs is the same.
+constexpr std::uint64_t kTrialsToResampleSeed = 2013;
+
+TrialsToSpread trials_to_spread(const DistanceTable& runs, double target) {
+  std::vector<std::optional<int>> draws;
+  draws.reserve(kTrialsToResamples);
+  stats::for_each_resample(runs.size(), kTrialsToResamples, kTrialsToResampleSeed,
+                           [&](std::span<const std::size_t> resample) {
+                             draws.push_back(trials_to(runs, resample, target));
+                           });
+  // Not reached within kCurveTrials orders after every number of trials.
+  std::sort(draws.begin(), draws.end(),
+            [](const auto& a, const auto& b) { return a && (!b || *a < *b); });
+  const auto order_statistic = [&](double q) {
+    return draws[static_cast<std::size_t>(q * static_cast<double>(draws.size() - 1))];
+  };
+  const auto early = std::count_if(draws.begin(), draws.end(),
+                                   [](const auto& d) { return d && *d <= kEarlyTrials; });
+  return {order_statistic(0.05), order_statistic(0.95),
+          static_cast<double>(early) / static_cast<double>(draws.size())};
+}
+
 std::vector<TrialCurve> trial_curves(const Campaign& campaign, const Analysis& a) {
   std::map<std::pair<std::string, Variant>, std::vector<const RunRecord*>> runs;
   for (const RunRecord& run : campaign.runs)
     if (run.best_so_far) runs[{run.group, run.variant}].push_back(&run);
   std::vector<TrialCurve> curves;
+  std::vector<DistanceTable> tables;  // tables[i]: curves[i]'s runs
   for (const std::string& g : a.groups)
     for (const auto& [key, members] : runs) {
       if (key.first != g) continue;
-      TrialCurve curve{g, key.second, members.size(), {}, std::nullopt, std::nullopt};
+      TrialCurve curve{g, key.second, members.size(), {}, std::nullopt, std::nullopt, std::nullopt};
+      const DistanceTable& table = tables.emplace_back(distance_table(members));
       for (int k = 1; k <= kCurveTrials; ++k) {
         std::vector<double> sample;
-        for (const RunRecord* run : members) sample.push_back(distance_after(*run->best_so_far, k));
+        for (const auto& run : table) sample.push_back(run[k - 1]);
         curve.after.push_back(stats::quartiles(sample));
       }
       curves.push_back(std::move(curve));
     }
-  for (TrialCurve& curve : curves) {
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    TrialCurve& curve = curves[i];
     const auto paper = std::find_if(curves.begin(), curves.end(), [&](const TrialCurve& c) {
       return c.group == curve.group && c.variant == kTResilience;
     });
     if (paper == curves.end() || paper->after.back().median <= 0) continue;
     curve.tresilience_target = paper->after.back().median;
-    for (int k = 1; k <= kCurveTrials && !curve.trials_to_tresilience; ++k)
-      if (curve.after[k - 1].median >= *curve.tresilience_target) curve.trials_to_tresilience = k;
+    std::vector<std::size_t> every_run(tables[i].size());
+    std::iota(every_run.begin(), every_run.end(), std::size_t{0});
+    curve.trials_to_tresilience = trials_to(tables[i], every_run, *curve.tresilience_target);
+    curve.trials_to_spread = trials_to_spread(tables[i], *curve.tresilience_target);
   }
   return curves;
 }

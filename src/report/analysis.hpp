@@ -114,6 +114,15 @@ struct TrajectoryPanel {
 // that stopped before k trials keeps its result; before its first measured trial (all lost so
 // far) and when the physics diverged a run counts 0 m: it has no gait that walks.
 inline constexpr int kCurveTrials = 25;
+inline constexpr int kEarlyTrials = 12;  // the table's second look, half of kCurveTrials
+// How far "the fewest trials" can be trusted with a handful of runs: the runs resampled with
+// replacement (kTrialsToResamples times, the target held at the paper's measured median), the
+// trials to the target of each resample's median curve.
+inline constexpr std::size_t kTrialsToResamples = 2000;
+struct TrialsToSpread {
+  std::optional<int> low, high;  // its 5% and 95% quantiles; none: not within kCurveTrials
+  double within_early = 0;       // the share of resamples reaching it within kEarlyTrials
+};
 struct TrialCurve {
   std::string group;
   Variant variant;
@@ -126,6 +135,7 @@ struct TrialCurve {
   // The fewest trials whose median reaches that target; none: no target, or not within
   // kCurveTrials.
   std::optional<int> trials_to_tresilience;
+  std::optional<TrialsToSpread> trials_to_spread;  // none: no target
 };
 
 // Beyond the paper: one variant in one group against the paper's T-Resilience and the

@@ -454,29 +454,51 @@ std::string trials_to_target(const TrialCurve& c) {
                                  : std::string("\u2014");
 }
 
+std::string trials_text(const std::optional<int>& trials) {
+  return trials ? fmt::format("{}", *trials) : fmt::format("over {}", kCurveTrials);
+}
+
+std::string trials_to_spread(const TrialCurve& c) {
+  if (!c.trials_to_spread) return "\u2014";
+  const TrialsToSpread& s = *c.trials_to_spread;
+  return s.low == s.high ? trials_text(s.low)
+                         : fmt::format("{}\u2013{}", trials_text(s.low), trials_text(s.high));
+}
+
+std::string within_early(const TrialCurve& c) {
+  return c.trials_to_spread ? fmt::format("{:.0f}%", 100 * c.trials_to_spread->within_early)
+                            : std::string("\u2014");
+}
+
 std::string trials_to_quality(const Analysis& a, const std::vector<FigureStatus>& figures) {
   std::string text = fmt::format(
       "## Beyond the paper: trials to quality\n\n"
-      "The ground truth of each run's best measured controller after k robot trials, k = 1..{} "
+      "The ground truth of each run's best measured controller after k robot trials, k = 1..{0} "
       "(median and quartiles over the runs; `best_so_far` in result.json). A run that stopped "
       "earlier keeps its result; before its first measured trial, or when the physics "
       "diverged, a run counts 0 m. The table gives the fewest trials whose median reaches the "
-      "paper's T-Resilience median after {} trials in the same case (\u2014: not within {}; "
+      "paper's T-Resilience median after {0} trials in the same case (\u2014: not within {0}; "
       "no target: no T-Resilience runs in the case, or their median is not above 0 m, their "
-      "trials measured nothing).\n\n",
-      kCurveTrials, kCurveTrials, kCurveTrials);
+      "trials measured nothing). With a few runs a case that number moves by several trials "
+      "from one set of seeds to another, so beside it: the runs resampled with replacement "
+      "({1} resamples, the target held), the 5-95% range of the resamples' fewest trials, and "
+      "the share of resamples that reach the target within {2} trials.\n\n",
+      kCurveTrials, kTrialsToResamples, kEarlyTrials);
   text += figure_block(figures, "trials_to_quality", "Ground truth against robot trials");
   Rows rows;
   for (const TrialCurve& c : a.trial_curves)
     rows.push_back({c.group, variant_label(c.variant), fmt::format("{}", c.runs),
-                    fmt::format("{:.3f}", c.after[11].median),
-                    fmt::format("{:.3f}", c.after.back().median), trials_to_target(c)});
+                    fmt::format("{:.3f}", c.after[kEarlyTrials - 1].median),
+                    fmt::format("{:.3f}", c.after.back().median), trials_to_target(c),
+                    trials_to_spread(c), within_early(c)});
   if (rows.empty()) return text + "No run records its best controller trial by trial.\n\n";
   return text +
-         markdown_table({"case", "algorithm", "runs", "median after 12 trials (m)",
-                         fmt::format("median after {} trials (m)", kCurveTrials),
-                         "trials to T-Resilience's median"},
-                        rows) +
+         markdown_table(
+             {"case", "algorithm", "runs", fmt::format("median after {} trials (m)", kEarlyTrials),
+              fmt::format("median after {} trials (m)", kCurveTrials),
+              "trials to T-Resilience's median", "resampled, 5-95%",
+              fmt::format("resampled, within {} trials", kEarlyTrials)},
+             rows) +
          "\n";
 }
 

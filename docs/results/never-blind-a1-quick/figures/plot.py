@@ -31,6 +31,7 @@ plt.rcParams.update({
     "axes.spines.top": False,
     "axes.spines.right": False,
     "svg.fonttype": "none",
+    "svg.hashsalt": "tres",  # fixed element ids: the same data draws the same file
 })
 
 TRESILIENCE = "#c0392b"
@@ -47,9 +48,9 @@ def load(directory, name):
 
 
 def save(fig, directory, name):
-    for extension in ("png", "svg"):
+    for extension, metadata in (("png", {}), ("svg", {"Date": None})):
         fig.savefig(os.path.join(directory, name + "." + extension), dpi=150,
-                    bbox_inches="tight")
+                    bbox_inches="tight", metadata=metadata)
     plt.close(fig)
 
 
