@@ -243,8 +243,7 @@ class TResilience {
   void learn(const adaptation::Prediction& prediction, const std::optional<double>& measured) {
     // Until the robot's first measurement, which losses an inferred model leaves out depends on
     // its whole population (trusting_model_while_blind): every trial is learned again.
-    if (variant_.model_trusted_while_blind && !model_updates_.empty() &&
-        measured_trials() == (measured ? 1u : 0u)) {
+    if (blind_with_inferred_model(measured ? 1 : 0)) {
       relearn(predictions_in_use_);
       rescore();
       return;
@@ -274,8 +273,14 @@ class TResilience {
   // inferred from the trials (the undamaged one is known wrong, the robot being damaged), no
   // trial has been measured, and it predicts every gait of the population lost.
   bool trusting_model_while_blind() {
+    return blind_with_inferred_model() && population_predicted_lost();
+  }
+
+  // A variant that trusts inferred models blind has one in use, and the robot has measured no
+  // trial but `just_measured` (the one being learned): where that trust may apply.
+  bool blind_with_inferred_model(std::size_t just_measured = 0) const {
     return variant_.model_trusted_while_blind && !model_updates_.empty() &&
-           measured_trials() == 0 && population_predicted_lost();
+           measured_trials() == just_measured;
   }
 
   bool population_predicted_lost() {
