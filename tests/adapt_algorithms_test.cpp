@@ -336,7 +336,10 @@ TEST_F(AdaptAlgorithmsTest, BadOptionsAreClearErrors) {
   refused(o,
           "--population applies to --algorithm t-resilience, t-resilience-gp, "
           "t-resilience-chosen, t-resilience-lost, t-resilience-stop, t-resilience-loss, "
-          "t-resilience-update, t-resilience-loss-update only");
+          "t-resilience-update, t-resilience-ite, t-resilience-loss-update only");
+  o = options("t-resilience-update", "bad");
+  o.set("--map", std::string("data/ite-map-hexapod.json"));
+  refused(o, "--map applies to --algorithm ite, t-resilience-ite only");
   o = options("t-resilience", "bad");
   o.set("--trials", 20);
   refused(o, "--trials applies to --algorithm local-search only");

@@ -156,6 +156,24 @@ TEST(Mboa, RunsToItsTrialLimitWhenNothingReachesTheFraction) {
   EXPECT_THROW(ite::mboa({}, {}, robot), core::InputError);
 }
 
+// One trial at a time, as an opening runs it: the same proposals as the loop's, none once it
+// stopped, and a trial learned after that is a programming error.
+TEST(Mboa, OneTrialAtATimeProposesWhatTheLoopTries) {
+  const auto map = line_map();
+  const std::vector<double> performance = {0.1, 0.2, 0.3, 0.0, 0.0};
+  ite::Mboa search({}, map);
+  EXPECT_FALSE(search.stopped());
+  std::vector<std::size_t> proposed;
+  while (const std::optional<ite::MboaTrial> t = search.next()) {
+    proposed.push_back(t->entry);
+    search.learn({.performance = performance[t->entry], .duration = 1.0});
+  }
+  EXPECT_EQ(proposed, (std::vector<std::size_t>{4, 1}));
+  EXPECT_EQ(search.stopped(), ite::StopReason::reached_fraction);
+  EXPECT_EQ(search.trials().size(), 2u);
+  EXPECT_THROW(search.learn({.performance = 0.1, .duration = 1.0}), std::logic_error);
+}
+
 class IteAdaptTest : public ::testing::Test {
  protected:
   void SetUp() override {

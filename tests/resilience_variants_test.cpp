@@ -7,12 +7,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <set>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "harness/adapt.hpp"
 #include "regression/gaussian_process.hpp"
 #include "resilience/t_resilience.hpp"
@@ -119,6 +121,49 @@ TEST(TResilienceVariants, EarlyStopEndsTheRunByItsRule) {
   EXPECT_GT(longer.transfers.size(), 1u);
 }
 
+// An opening of three fixed controllers: they are the first trials, each answer reaches it, and
+// T-Resilience's own choices make the rest of the same budget.
+class ScriptedOpening final : public Opening {
+ public:
+  std::vector<adaptation::Parameters> controllers;
+  std::vector<adaptation::Measurement> learned;
+  std::optional<adaptation::Parameters> next() override {
+    if (learned.size() >= controllers.size()) return std::nullopt;
+    return controllers[learned.size()];
+  }
+  void learn(const adaptation::Measurement& m) override { learned.push_back(m); }
+};
+
+TEST(TResilienceVariants, AnOpeningChoosesTheFirstTrialsThenTheSearchGoesOn) {
+  ScriptedOpening opening;
+  opening.controllers = {{0, 0, 0, 0, 0, 0}, {1, 0, 0.25, 0, 0, 1}, {0.5, 0.5, 0.5, 0.5, 0, 0}};
+  Variant v;
+  v.chosen_transfers = true;
+  v.learn_lost_trials = true;
+  ToySelfModel self_model;
+  ToyRobot robot;
+  regression::GaussianProcess gp;
+  const Result r = run_variant(small(), v, self_model, robot, gp, 3, nullptr, {}, &opening);
+  ASSERT_EQ(r.transfers.size(), planned_trials(small()));
+  ASSERT_EQ(opening.learned.size(), 3u);
+  for (std::size_t i = 0; i < r.transfers.size(); ++i) {
+    const Transfer& t = r.transfers[i];
+    EXPECT_EQ(t.opening, i < 3) << i;
+    if (i >= 3) continue;
+    EXPECT_EQ(t.parameters, opening.controllers[i]);
+    EXPECT_EQ(opening.learned[i].performance, t.measurement.performance);
+  }
+  // The search learned the opening's trials: the first of its own has a predicted discrepancy.
+  EXPECT_TRUE(r.transfers[3].predicted_discrepancy);
+  // A controller off the grid of levels (0, 0.25, ..., 1) is refused, saying so.
+  ScriptedOpening off_grid;
+  off_grid.controllers = {{0.3, 0, 0, 0, 0, 0}};
+  ToyRobot other;
+  regression::GaussianProcess gp2;
+  EXPECT_THROW(run_variant(small(), v, self_model, other, gp2, 3, nullptr, {}, &off_grid),
+               core::InputError);
+}
+
 class CrashingRobot final : public adaptation::Robot {
  public:
   CrashingRobot(adaptation::Robot& inner, std::size_t limit) : inner_(&inner), limit_(limit) {}
@@ -206,9 +251,46 @@ TEST(UpdateResume, ARunStoppedAfterItsModelMovedResumesToTheUninterruptedResult)
   std::filesystem::remove_all(root);
 }
 
+std::vector<nlohmann::json> journal_trials(const std::filesystem::path& run) {
+  std::ifstream in(run / "trials.jsonl");
+  std::vector<nlohmann::json> trials;
+  for (std::string line; std::getline(in, line);) trials.push_back(nlohmann::json::parse(line));
+  return trials;
+}
+
+// t-resilience-ite's first trials are the ones IT&E makes on the same robot, as many as IT&E
+// makes before its stop rule; the search's own follow, to the same budget.
+TEST(IteOpening, TheFirstTrialsAreThoseOfIte) {
+  const std::filesystem::path root = fresh_directory("ite-opening");
+  harness::AdaptHooks quiet;
+  quiet.progress = nullptr;
+  harness::AdaptOptions o;
+  o.damage = "E";
+  o.seed = 4;
+  o.algorithm = "ite";
+  o.out = (root / "ite").string();
+  const harness::AdaptOutcome ite = harness::run_adapt(o, quiet);
+  o.algorithm = "t-resilience-ite";
+  o.out = (root / "opened").string();
+  o.set("--population", 8);
+  o.set("--generations", 40);
+  o.set("--transfer-every", 4);
+  const harness::AdaptOutcome opened = harness::run_adapt(o, quiet);
+  const std::size_t ite_trials = ite.result["trials"].get<std::size_t>();
+  ASSERT_EQ(opened.result["opening_trials"].get<std::size_t>(), ite_trials);
+  EXPECT_EQ(opened.result["trials"], 11u);
+  const std::vector<nlohmann::json> a = journal_trials(root / "ite"),
+                                    b = journal_trials(root / "opened");
+  ASSERT_EQ(a.size(), ite_trials);
+  for (std::size_t i = 0; i < ite_trials; ++i)
+    EXPECT_EQ(a[i]["parameters"], b[i]["parameters"]) << i;
+  EXPECT_EQ(b.size(), 11u);
+  std::filesystem::remove_all(root);
+}
+
 INSTANTIATE_TEST_SUITE_P(TResilienceVariants, VariantResume,
                          ::testing::Values("t-resilience-lost", "t-resilience-update",
-                                           "t-resilience-loss-update"),
+                                           "t-resilience-loss-update", "t-resilience-ite"),
                          [](const auto& info) {
                            std::string name = info.param;
                            std::replace(name.begin(), name.end(), '-', '_');

@@ -80,24 +80,72 @@ double largest_prediction(const std::vector<MapEntry>& map, const regression::Ga
 
 }  // namespace
 
-MboaResult mboa(const MboaParams& params, const std::vector<MapEntry>& map,
-                adaptation::Robot& robot, MboaObserver* observer) {
-  validate(params);
-  if (map.empty()) throw core::InputError("M-BOA: the map has no entry");
-  regression::GaussianProcess gp = map_prior_gp(params, map);
+struct Mboa::State {
+  MboaParams params;
+  const std::vector<MapEntry>* map;
+  regression::GaussianProcess gp;
   std::vector<regression::Row> rows;
   std::vector<double> observed;
+  std::vector<MboaTrial> trials;
+  std::optional<double> best_measured;
+  std::optional<StopReason> stopped;
+};
+
+Mboa::Mboa(const MboaParams& params, const std::vector<MapEntry>& map) {
+  validate(params);
+  if (map.empty()) throw core::InputError("M-BOA: the map has no entry");
+  state_ = std::make_unique<State>(
+      State{params, &map, map_prior_gp(params, map), {}, {}, {}, std::nullopt, std::nullopt});
+}
+Mboa::Mboa(Mboa&&) noexcept = default;
+Mboa::~Mboa() = default;
+
+std::optional<MboaTrial> Mboa::next() const {
+  if (state_->stopped) return std::nullopt;
+  const std::vector<MapEntry>& map = *state_->map;
+  const Choice choice = next_entry(state_->params, map, state_->gp);
+  MboaTrial t;
+  t.trial_id = state_->trials.size() + 1;
+  t.entry = choice.entry;
+  t.parameters = map[choice.entry].parameters;
+  t.map_performance = map[choice.entry].performance;
+  t.predicted = choice.posterior.mean;
+  t.variance = choice.posterior.variance;
+  return t;
+}
+
+void Mboa::learn(const adaptation::Measurement& measurement) {
+  State& s = *state_;
+  std::optional<MboaTrial> t = next();
+  if (!t) throw std::logic_error("M-BOA: a trial learned after the search stopped");
+  t->measurement = measurement;
+  const std::optional<double>& measured = measurement.performance;
+  if (measured && (!s.best_measured || *measured > *s.best_measured)) s.best_measured = measured;
+  s.rows.push_back((*s.map)[t->entry].descriptor);
+  s.observed.push_back(measured.value_or(0.0));
+  s.gp.fit(s.rows, s.observed);
+  s.trials.push_back(std::move(*t));
+  if (s.best_measured &&
+      *s.best_measured >= s.params.stop_fraction * largest_prediction(*s.map, s.gp))
+    s.stopped = StopReason::reached_fraction;
+  else if (s.trials.size() >= s.params.max_trials)
+    s.stopped = StopReason::max_trials;
+}
+
+std::optional<StopReason> Mboa::stopped() const {
+  return state_->stopped;
+}
+const std::vector<MboaTrial>& Mboa::trials() const {
+  return state_->trials;
+}
+
+MboaResult mboa(const MboaParams& params, const std::vector<MapEntry>& map,
+                adaptation::Robot& robot, MboaObserver* observer) {
+  Mboa search(params, map);
   MboaResult result;
-  while (result.trials.size() < params.max_trials) {
-    const Choice choice = next_entry(params, map, gp);
-    MboaTrial t;
-    t.trial_id = result.trials.size() + 1;
-    t.entry = choice.entry;
-    t.parameters = map[choice.entry].parameters;
-    t.map_performance = map[choice.entry].performance;
-    t.predicted = choice.posterior.mean;
-    t.variance = choice.posterior.variance;
-    t.measurement = robot.trial(t.parameters, t.trial_id);
+  while (const std::optional<MboaTrial> proposed = search.next()) {
+    search.learn(robot.trial(proposed->parameters, proposed->trial_id));
+    const MboaTrial& t = search.trials().back();
     result.robot_time += t.measurement.duration;
     const std::optional<double>& measured = t.measurement.performance;
     if (measured && (!result.best_measured || *measured > *result.best_measured)) {
@@ -105,17 +153,10 @@ MboaResult mboa(const MboaParams& params, const std::vector<MapEntry>& map,
       result.best = t.parameters;
       result.best_trial = t.trial_id;
     }
-    rows.push_back(map[choice.entry].descriptor);
-    observed.push_back(measured.value_or(0.0));
-    gp.fit(rows, observed);
-    result.trials.push_back(t);
     if (observer) observer->on_trial(t);
-    if (result.best_measured &&
-        *result.best_measured >= params.stop_fraction * largest_prediction(map, gp)) {
-      result.stopped = StopReason::reached_fraction;
-      break;
-    }
   }
+  result.trials = search.trials();
+  result.stopped = *search.stopped();
   if (!result.best_measured) {  // every trial lost: keep the last one tried
     result.best = result.trials.back().parameters;
     result.best_trial = result.trials.back().trial_id;

@@ -11,6 +11,7 @@
 // Generic: it knows a Robot and a list of map entries, nothing of what they control.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,6 +56,27 @@ class MboaObserver {
  public:
   virtual ~MboaObserver() = default;
   virtual void on_trial(const MboaTrial&) {}
+};
+
+// M-BOA one trial at a time, for a search that makes its trials itself (mboa() below is this
+// loop with a robot): next() proposes, learn() takes the robot's answer to it.
+class Mboa {
+ public:
+  // Validates the parameters; core::InputError for an empty map. The map must outlive it.
+  Mboa(const MboaParams& params, const std::vector<MapEntry>& map);
+  Mboa(Mboa&&) noexcept;
+  ~Mboa();
+
+  // The next trial (its trial_id, entry, parameters, map performance and the GP's prediction;
+  // no measurement), once the previous one was learned; empty once the search has stopped.
+  std::optional<MboaTrial> next() const;
+  void learn(const adaptation::Measurement& measurement);  // of the trial next() proposed
+  std::optional<StopReason> stopped() const;               // empty while it goes on
+  const std::vector<MboaTrial>& trials() const;            // learned, in order
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
 };
 
 // Deterministic: ties go to the lowest entry index. A trial whose tracking was lost is learned

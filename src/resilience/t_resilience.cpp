@@ -63,7 +63,7 @@ class TResilience {
   TResilience(const Params& params, const Variant& variant, const adaptation::SelfModel& self_model,
               adaptation::Robot& robot, regression::Regressor& regression,
               const regression::UncertainRegressor* uncertain, std::uint64_t seed,
-              Observer* observer, const CandidateSource& candidates)
+              Observer* observer, const CandidateSource& candidates, Opening* opening)
       : params_(params),
         variant_(variant),
         uncertain_(uncertain),
@@ -72,6 +72,7 @@ class TResilience {
         robot_(robot),
         regression_(regression),
         observer_(observer),
+        opening_(opening),
         variation_({self_model.parameter_count(), params.levels, params.mutation_probability}),
         optimizer_({params.population}, variation_, problem(), core::derive_seed(seed, 0)),
         pick_(core::derive_seed(seed, 1)) {}
@@ -84,7 +85,8 @@ class TResilience {
       if (generation % params_.transfer_every == 0) {
         if (pending_) complete_transfer();
         if (stopped_early_) break;
-        start_transfer(next_transfer(), false);
+        const auto [genome, from_opening] = next_transfer();
+        start_transfer(genome, false, from_opening);
         if (stopped_early_) break;  // completed at once (not overlapping)
       }
       optimizer_.step();
@@ -155,8 +157,43 @@ class TResilience {
     return population[valid[pick_.below(valid.size())]];
   }
 
-  const optimizer::Individual<DiscreteGenome>& next_transfer() {
-    return variant_.chosen_transfers ? chosen_individual() : random_valid_individual();
+  // The next trial's controller and whether the opening chose it.
+  std::pair<DiscreteGenome, bool> next_transfer() {
+    if (std::optional<DiscreteGenome> genome = opening_transfer())
+      return {std::move(*genome), true};
+    return {(variant_.chosen_transfers ? chosen_individual() : random_valid_individual()).genome,
+            false};
+  }
+
+  // The opening's next controller, while it goes on. One the model in use cannot simulate ends
+  // it: such a trial would teach the discrepancy nothing.
+  std::optional<DiscreteGenome> opening_transfer() {
+    if (!opening_) return std::nullopt;
+    std::optional<adaptation::Parameters> parameters = opening_->next();
+    std::optional<DiscreteGenome> genome;
+    if (parameters) genome = on_the_grid(*parameters);
+    if (!genome || !predict(*genome)) {
+      opening_ = nullptr;
+      return std::nullopt;
+    }
+    return genome;
+  }
+
+  DiscreteGenome on_the_grid(const adaptation::Parameters& parameters) const {
+    const double steps = params_.levels - 1;
+    const auto off_grid = [&](double value) {
+      const double level = std::round(value * steps);
+      return std::abs(level - value * steps) > 1e-9 || level < 0 || level > steps;
+    };
+    if (parameters.size() != variation_.params().genes ||
+        std::any_of(parameters.begin(), parameters.end(), off_grid))
+      throw core::InputError(fmt::format(
+          "T-Resilience: the opening's controller ({} parameters) is not on the grid of {} "
+          "parameters of {} levels; make its map with the same levels",
+          parameters.size(), variation_.params().genes, params_.levels));
+    DiscreteGenome genome;
+    for (double value : parameters) genome.push_back(static_cast<int>(std::round(value * steps)));
+    return genome;
   }
 
   // Chosen transfers: the untried valid individual of largest UCB (acquisition.hpp); when every
@@ -193,17 +230,18 @@ class TResilience {
 
   // Starts a trial of `individual`: on another thread when overlapping (but never the final
   // choice, which nothing follows), otherwise completed at once.
-  void start_transfer(const optimizer::Individual<DiscreteGenome>& individual, bool final_choice) {
+  void start_transfer(const DiscreteGenome& genome, bool final_choice, bool from_opening) {
     Pending p;
-    p.prediction = *predict(individual.genome);
-    tried_.insert(individual.genome);
+    p.prediction = *predict(genome);
+    tried_.insert(genome);
     Transfer& t = p.transfer;
     t.trial_id = transfers_.size() + 1;
     t.generation = optimizer_.generation();
-    t.parameters = variation_.to_unit_interval(individual.genome);
+    t.parameters = variation_.to_unit_interval(genome);
     t.self_performance = p.prediction.performance;
     t.predicted_discrepancy = predicted_discrepancy(p.prediction);
     t.final_choice = final_choice;
+    t.opening = from_opening;
     const bool in_background = params_.overlap && !final_choice;
     p.measurement = std::async(in_background ? std::launch::async : std::launch::deferred,
                                [this, parameters = t.parameters, id = t.trial_id] {
@@ -225,6 +263,7 @@ class TResilience {
     t.learned_at = optimizer_.generation();
     if (t.measurement.performance)
       t.discrepancy = std::abs(t.self_performance - *t.measurement.performance);
+    if (t.opening && opening_) opening_->learn(t.measurement);
     if (!t.final_choice) {
       observations_.push_back({t.parameters, t.measurement.performance, t.measurement.attitude});
       predictions_in_use_.push_back(p.prediction);
@@ -456,7 +495,8 @@ class TResilience {
            discrepancy_learned() ? std::optional(-individual.objectives[kNegatedDiscrepancy])
                                  : std::nullopt});
     }
-    if (!stopped_early_) start_transfer(optimizer_.population()[final_choice(front)], true);
+    if (!stopped_early_)
+      start_transfer(optimizer_.population()[final_choice(front)].genome, true, false);
     result.stopped_early = stopped_early_;
     result.model_updates = model_updates_;
     result.transfers = transfers_;
@@ -487,6 +527,7 @@ class TResilience {
   adaptation::Robot& robot_;
   regression::Regressor& regression_;
   Observer* observer_;
+  Opening* opening_;  // until it is over (null: none, or over)
   DiscreteMutation variation_;
   std::unique_ptr<Cache> cache_ = std::make_unique<Cache>();
   std::atomic<std::size_t> simulations_{0};
@@ -531,14 +572,15 @@ Result run(const Params& params, const adaptation::SelfModel& self_model, adapta
   validate(params);
   if (self_model.parameter_count() == 0)
     throw core::InputError("T-Resilience: the self-model has no parameters");
-  return TResilience(params, Variant{}, self_model, robot, regression, nullptr, seed, observer, {})
+  return TResilience(params, Variant{}, self_model, robot, regression, nullptr, seed, observer, {},
+                     nullptr)
       .run();
 }
 
 Result run_variant(const Params& params, const Variant& variant,
                    const adaptation::SelfModel& self_model, adaptation::Robot& robot,
                    regression::UncertainRegressor& regression, std::uint64_t seed,
-                   Observer* observer, const CandidateSource& candidates) {
+                   Observer* observer, const CandidateSource& candidates, Opening* opening) {
   validate(params);
   validate(variant);
   if (self_model.parameter_count() == 0)
@@ -546,7 +588,7 @@ Result run_variant(const Params& params, const Variant& variant,
   if (variant.self_model_update && !candidates)
     throw std::invalid_argument("T-Resilience: a self-model update needs candidate models");
   return TResilience(params, variant, self_model, robot, regression, &regression, seed, observer,
-                     candidates)
+                     candidates, opening)
       .run();
 }
 

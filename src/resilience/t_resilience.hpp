@@ -21,6 +21,7 @@
 #include "adaptation/robot.hpp"
 #include "regression/regressor.hpp"
 #include "regression/uncertain_regressor.hpp"
+#include "resilience/opening.hpp"
 #include "resilience/variants.hpp"
 
 namespace tres::resilience {
@@ -52,6 +53,7 @@ struct Transfer {
   adaptation::Measurement measurement;
   std::optional<double> discrepancy;  // |F_self - F_robot|; empty when the robot lost track
   bool final_choice = false;          // the last trial, chosen on the final Pareto front
+  bool opening = false;               // chosen by the variant's opening (opening.hpp)
 };
 
 struct GenerationReport {
@@ -106,12 +108,14 @@ struct Result {
 Result run(const Params& params, const adaptation::SelfModel& self_model, adaptation::Robot& robot,
            regression::Regressor& regression, std::uint64_t seed, Observer* observer = nullptr);
 
-// A named variant (variants.hpp), with a regressor that also gives a predictive variance, and
-// (for a self-model update) the candidate models of the robot. run() above is the paper's
+// A named variant (variants.hpp), with a regressor that also gives a predictive variance,
+// (for a self-model update) the candidate models of the robot, and an opening that chooses the
+// first trials (opening.hpp; none: T-Resilience chooses them all). run() above is the paper's
 // algorithm and stays as it is: Variant{} here behaves like it.
 Result run_variant(const Params& params, const Variant& variant,
                    const adaptation::SelfModel& self_model, adaptation::Robot& robot,
                    regression::UncertainRegressor& regression, std::uint64_t seed,
-                   Observer* observer = nullptr, const CandidateSource& candidates = {});
+                   Observer* observer = nullptr, const CandidateSource& candidates = {},
+                   Opening* opening = nullptr);
 
 }  // namespace tres::resilience

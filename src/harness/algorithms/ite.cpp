@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "core/number_fields.hpp"
 #include "harness/adapt_algorithms.hpp"
-#include "harness/ite_map_file.hpp"
+#include "harness/algorithms/ite_search.hpp"
 #include "harness/progress.hpp"
 #include "ite/mboa.hpp"
 
@@ -16,23 +16,6 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 
 namespace {
-
-constexpr const char* kMapOption = "--map";
-
-struct IteSettings {
-  std::string map;              // the behaviour map file
-  std::string map_fingerprint;  // its bytes' hash (harness/ite_map_file.hpp)
-  ite::MboaParams params;
-};
-
-// M-BOA's parameters as config.json's "params" records them.
-constexpr core::NumberField<ite::MboaParams> kMboaFields[] = {
-    {"kappa", &ite::MboaParams::kappa},
-    {"stop_fraction", &ite::MboaParams::stop_fraction},
-    {"length_scale", &ite::MboaParams::length_scale},
-    {"signal_variance", &ite::MboaParams::signal_variance},
-    {"noise_variance", &ite::MboaParams::noise_variance},
-    {"max_trials", &ite::MboaParams::max_trials}};
 
 class MboaPrinter final : public ite::MboaObserver {
  public:
@@ -59,16 +42,10 @@ class MboaPrinter final : public ite::MboaObserver {
 };
 
 struct Ite {
-  using Settings = IteSettings;
+  using Settings = IteSearchSettings;
 
   static Settings configure(const AdaptOptions& o, const AdaptConfig& c) {
-    const platform::Platform& platform = *c.platform;
-    Settings s;
-    s.map = o.text(kMapOption).value_or(default_ite_map_path(platform.name()));
-    read_ite_map(s.map, platform);  // a bad map is refused now, not at the first trial
-    s.map_fingerprint = file_fingerprint(s.map);
-    ite::validate(s.params);
-    return s;
+    return configure_ite_search(o, *c.platform);
   }
 
   static std::size_t planned_trials(const Settings& s) {
@@ -76,36 +53,19 @@ struct Ite {
   }
 
   static ordered_json config_head(const AdaptConfig&, const Settings& s) {
-    ordered_json j;
-    j["map"] = s.map;
-    j["map_fingerprint"] = s.map_fingerprint;
-    j["params"] = core::numbers_json(s.params, kMboaFields);
-    return j;
+    return ite_search_json(s);
   }
 
   static Settings read_config(const core::FieldReader& r, const AdaptConfig&) {
-    Settings s;
-    s.map = r.get<std::string>("map");
-    s.map_fingerprint = r.get<std::string>("map_fingerprint");
-    s.params = core::read_numbers(r, "params.", kMboaFields);
-    ite::validate(s.params);
-    return s;
+    return read_ite_search(r, "");
   }
 
   static std::string header(const AdaptConfig&, const Settings& s) {
-    return fmt::format(
-        "\n  M-BOA on the map {}: UCB (kappa {}), stops at {} of the best prediction or after {} "
-        "trials",
-        s.map, s.params.kappa, s.params.stop_fraction, s.params.max_trials);
+    return "\n  " + ite_search_header(s);
   }
 
   static AlgorithmOutcome run(RunContext& run, const Settings& s) {
-    if (file_fingerprint(s.map) != s.map_fingerprint)
-      throw core::InputError(fmt::format(
-          "the IT&E map {} has changed since this run started (fingerprint {} recorded): restore "
-          "it to resume",
-          s.map, s.map_fingerprint));
-    const IteMapFile map = read_ite_map(s.map, run.platform);
+    const IteMapFile map = open_ite_map(s, run.platform);
     MboaPrinter printer(run, s.params.max_trials);
     const ite::MboaResult r = ite::mboa(s.params, map.entries, run.robot, &printer);
     AlgorithmOutcome outcome;
@@ -139,8 +99,7 @@ Algorithm ite_entry() {
           .title = "Intelligent Trial and Error (Cully et al. 2015)",
           .label = "IT&E",
           .campaign = {.seed_stream = 6},
-          .options = {{kMapOption, "the behaviour map (tres ite-map) [data/ite-map-PLATFORM.json]",
-                       true}},
+          .options = {kMapOption},
           .adapter = adapter_of<Ite>()};
 }
 

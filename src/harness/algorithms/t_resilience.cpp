@@ -215,6 +215,7 @@ class Harness final : public resilience::Observer {
     line["lost_reason"] = t.measurement.lost_reason;
     line["discrepancy"] = optional_json(t.discrepancy);
     line["final_choice"] = t.final_choice;
+    if (t.opening) line["opening"] = true;
     transfers_.add(line.dump());
     // Once the journal has confirmed every trial it held, this is the run it belongs to.
     commit();
@@ -231,6 +232,7 @@ class Harness final : public resilience::Observer {
                           *t.discrepancy);
     else
       text += fmt::format("  lost: {}", t.measurement.lost_reason);
+    if (t.opening) text += "  (IT&E)";
     if (replayed) text += "  (from journal)";
     if (tty_ && drawn_) {
       fmt::print(out_, "\r{}\x1b[K\n", text);
@@ -386,6 +388,7 @@ struct TResilience {
       j["regression"] = {{"type", "gaussian-process"}, {"kernel", "matern-5/2"}};
       j["regression"].update(core::numbers_json(gp->gp, kGpFields));
       j["variant"] = variant_json(gp->variant);
+      if (s.opening) j["opening"] = ite_search_json(*s.opening);
       return j;
     }
     j["regression"] = {{"type", "linear-nu-svr"}, {"descriptor", c.platform->descriptor_text()}};
@@ -399,6 +402,12 @@ struct TResilience {
   }
 
   static std::string header(const AdaptConfig&, const TResilienceSettings& s) {
+    std::string text = plan_text(s);
+    if (s.opening) text += "\n  the first trials: " + ite_search_header(*s.opening);
+    return text;
+  }
+
+  static std::string plan_text(const TResilienceSettings& s) {
     const std::size_t planned = resilience::planned_trials(s.params);
     const resilience::Params preset = preset_params(s.preset);
     const bool resized = preset.population != s.params.population ||
@@ -421,10 +430,13 @@ struct TResilience {
       if (gp) {
         regression::GaussianProcess transferability(gp->gp);
         const auto& update = gp->variant.self_model_update;
+        std::optional<MboaOpening> opening;
+        if (s.opening) opening.emplace(s.opening->params, open_ite_map(*s.opening, run.platform));
         result = resilience::run_variant(
             s.params, gp->variant, *self_model, run.robot, transferability, run.config.seed,
             &harness,
-            update ? candidate_models(run.platform, s.self_model) : resilience::CandidateSource{});
+            update ? candidate_models(run.platform, s.self_model) : resilience::CandidateSource{},
+            opening ? &*opening : nullptr);
       } else {
         regression::LinearNuSvr regression(std::get<regression::NuSvrParams>(s.transferability));
         result = resilience::run(s.params, *self_model, run.robot, regression, run.config.seed,
@@ -469,6 +481,10 @@ struct TResilience {
           result.model_updates.empty() ? "none"
                                        : resilience::damage_text(result.model_updates.back().items);
     }
+    if (s.opening)
+      outcome.details["opening_trials"] =
+          std::count_if(result.transfers.begin(), result.transfers.end(),
+                        [](const resilience::Transfer& t) { return t.opening; });
     outcome.details["pareto_size"] = result.pareto.size();
     outcome.details["evaluations"] = result.evaluations;
     outcome.details["cache_hits"] = result.cache_hits;
@@ -478,13 +494,30 @@ struct TResilience {
 };
 
 Algorithm family_entry(const char* name, const char* title, const char* label,
-                       CampaignIdentity campaign, ErasedAdapter adapter) {
+                       CampaignIdentity campaign, ErasedAdapter adapter,
+                       std::vector<AlgorithmOption> own = {}) {
+  std::vector<AlgorithmOption> last = {kOverlapOption};
+  last.insert(last.end(), own.begin(), own.end());
   return {.name = name,
           .title = title,
           .label = label,
           .campaign = campaign,
-          .options = options_of({kPresetOption}, kSizeOptions, {kOverlapOption}),
+          .options = options_of({kPresetOption}, kSizeOptions, last),
           .adapter = std::move(adapter)};
+}
+
+// IT&E's search as the opening of a run of T-Resilience: its controllers must be on the run's
+// grid.
+IteSearchSettings configure_opening(const AdaptOptions& o, const AdaptConfig& c,
+                                    const resilience::Params& params) {
+  IteSearchSettings opening = configure_ite_search(o, *c.platform);
+  const IteMapFile map = read_ite_map(opening.map, *c.platform);
+  if (map.params.levels != params.levels)
+    throw core::InputError(fmt::format(
+        "the IT&E map {} holds controllers of {} levels a parameter, T-Resilience's are of {}: "
+        "make a map of {} levels with tres ite-map",
+        opening.map, map.params.levels, params.levels, params.levels));
+  return opening;
 }
 
 }  // namespace
@@ -496,21 +529,25 @@ Algorithm t_resilience_entry() {
 
 Algorithm t_resilience_variant_entry(const TResilienceVariant& v) {
   ErasedAdapter adapter = adapter_of<TResilience>();
-  adapter.configure = [switches = v.variant](const AdaptOptions& o, const AdaptConfig& c) {
+  adapter.configure = [switches = v.variant, ite = v.ite_opening](const AdaptOptions& o,
+                                                                  const AdaptConfig& c) {
     TResilienceSettings s = TResilience::configure(o, c);
     s.transferability = GpTransferability{transferability_gp(), switches};
+    if (ite) s.opening = configure_opening(o, c, s.params);
     return AlgorithmSettings(s);
   };
-  adapter.read_config = [](const core::FieldReader& r, const AdaptConfig& c) {
+  adapter.read_config = [ite = v.ite_opening](const core::FieldReader& r, const AdaptConfig& c) {
     TResilienceSettings s = read_family_config(r, c);
     GpTransferability gp;
     gp.gp = core::read_numbers(r, "regression.", kGpFields, transferability_gp());
     regression::validate(gp.gp);
     gp.variant = read_variant(r);
     s.transferability = gp;
+    if (ite) s.opening = read_ite_search(r, "opening.");
     return AlgorithmSettings(s);
   };
-  return family_entry(v.name, v.title, v.label, v.campaign, std::move(adapter));
+  return family_entry(v.name, v.title, v.label, v.campaign, std::move(adapter),
+                      v.ite_opening ? std::vector{kMapOption} : std::vector<AlgorithmOption>{});
 }
 
 }  // namespace tres::harness

@@ -2,12 +2,14 @@
 // `tres adapt --algorithm t-resilience`: the paper's algorithm (src/resilience), and its family:
 // named variants (t_resilience_variants.cpp) with the paper's options, presets, config fields
 // and progress, a Gaussian-process transferability and switches of their own.
+#include <optional>
 #include <string>
 #include <variant>
 
 #include <nlohmann/json.hpp>
 
 #include "harness/adapt_algorithms.hpp"
+#include "harness/algorithms/ite_search.hpp"
 #include "regression/gaussian_process.hpp"
 #include "regression/linear_nu_svr.hpp"
 #include "resilience/damage_inference.hpp"
@@ -33,6 +35,7 @@ struct TResilienceSettings {
   nlohmann::ordered_json self_model;  // the platform's self-model settings
   // The paper's linear nu-SVR, or a variant's Gaussian process.
   std::variant<regression::NuSvrParams, GpTransferability> transferability;
+  std::optional<IteSearchSettings> opening;  // a variant's: IT&E chooses the first trials
 };
 
 // The settings of a run of the family (std::logic_error for another algorithm's run).
@@ -68,6 +71,7 @@ struct TResilienceVariant {
   const char* label;  // the report's
   CampaignIdentity campaign;
   resilience::Variant variant;
+  bool ite_opening = false;  // IT&E on the map of --map chooses the first trials
 };
 Algorithm t_resilience_variant_entry(const TResilienceVariant& variant);
 

@@ -57,6 +57,13 @@ std::vector<Algorithm> t_resilience_variant_entries() {
        .label = "T-R + lost + self-model update",
        .campaign = {.seed_stream = 12},
        .variant = update},
+      {.name = "t-resilience-ite",
+       .title = "T-Resilience, GP, chosen transfers, lost trials learned, self-model update, "
+                "IT&E's first trials",
+       .label = "IT&E, then T-R + lost + update",
+       .campaign = {.seed_stream = 14},
+       .variant = update,
+       .ite_opening = true},
       {.name = "t-resilience-loss-update",
        .title =
            "T-Resilience, GP, chosen transfers, lost trials learned, loss model, self-model update",
