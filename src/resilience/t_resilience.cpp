@@ -228,7 +228,7 @@ class TResilience {
     return best;
   }
 
-  // Starts a trial of `individual`: on another thread when overlapping (but never the final
+  // Starts a trial of `genome`: on another thread when overlapping (but never the final
   // choice, which nothing follows), otherwise completed at once.
   void start_transfer(const DiscreteGenome& genome, bool final_choice, bool from_opening) {
     Pending p;
