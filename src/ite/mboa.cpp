@@ -89,19 +89,28 @@ struct Mboa::State {
   std::vector<MboaTrial> trials;
   std::optional<double> best_measured;
   std::optional<StopReason> stopped;
+  std::optional<MboaTrial> proposed;  // by next(), not yet learned: the choice is made once
 };
 
 Mboa::Mboa(const MboaParams& params, const std::vector<MapEntry>& map) {
   validate(params);
   if (map.empty()) throw core::InputError("M-BOA: the map has no entry");
-  state_ = std::make_unique<State>(
-      State{params, &map, map_prior_gp(params, map), {}, {}, {}, std::nullopt, std::nullopt});
+  state_ = std::make_unique<State>(State{params,
+                                         &map,
+                                         map_prior_gp(params, map),
+                                         {},
+                                         {},
+                                         {},
+                                         std::nullopt,
+                                         std::nullopt,
+                                         std::nullopt});
 }
 Mboa::Mboa(Mboa&&) noexcept = default;
 Mboa::~Mboa() = default;
 
-std::optional<MboaTrial> Mboa::next() const {
+std::optional<MboaTrial> Mboa::next() {
   if (state_->stopped) return std::nullopt;
+  if (state_->proposed) return state_->proposed;
   const std::vector<MapEntry>& map = *state_->map;
   const Choice choice = next_entry(state_->params, map, state_->gp);
   MboaTrial t;
@@ -111,6 +120,7 @@ std::optional<MboaTrial> Mboa::next() const {
   t.map_performance = map[choice.entry].performance;
   t.predicted = choice.posterior.mean;
   t.variance = choice.posterior.variance;
+  state_->proposed = t;
   return t;
 }
 
@@ -118,6 +128,7 @@ void Mboa::learn(const adaptation::Measurement& measurement) {
   State& s = *state_;
   std::optional<MboaTrial> t = next();
   if (!t) throw std::logic_error("M-BOA: a trial learned after the search stopped");
+  s.proposed.reset();
   t->measurement = measurement;
   const std::optional<double>& measured = measurement.performance;
   if (measured && (!s.best_measured || *measured > *s.best_measured)) s.best_measured = measured;

@@ -69,7 +69,7 @@ class Mboa {
 
   // The next trial (its trial_id, entry, parameters, map performance and the GP's prediction;
   // no measurement), once the previous one was learned; empty once the search has stopped.
-  std::optional<MboaTrial> next() const;
+  std::optional<MboaTrial> next();                         // the same until it is learned
   void learn(const adaptation::Measurement& measurement);  // of the trial next() proposed
   std::optional<StopReason> stopped() const;               // empty while it goes on
   const std::vector<MboaTrial>& trials() const;            // learned, in order
