@@ -84,26 +84,19 @@ struct Mboa::State {
   MboaParams params;
   const std::vector<MapEntry>* map;
   regression::GaussianProcess gp;
-  std::vector<regression::Row> rows;
-  std::vector<double> observed;
-  std::vector<MboaTrial> trials;
-  std::optional<double> best_measured;
-  std::optional<StopReason> stopped;
-  std::optional<MboaTrial> proposed;  // by next(), not yet learned: the choice is made once
+  std::vector<regression::Row> rows = {};
+  std::vector<double> observed = {};
+  std::vector<MboaTrial> trials = {};
+  std::optional<double> best_measured = {};
+  std::optional<StopReason> stopped = {};
+  std::optional<MboaTrial> proposed = {};  // by next(), not yet learned: the choice is made once
 };
 
 Mboa::Mboa(const MboaParams& params, const std::vector<MapEntry>& map) {
   validate(params);
   if (map.empty()) throw core::InputError("M-BOA: the map has no entry");
-  state_ = std::make_unique<State>(State{params,
-                                         &map,
-                                         map_prior_gp(params, map),
-                                         {},
-                                         {},
-                                         {},
-                                         std::nullopt,
-                                         std::nullopt,
-                                         std::nullopt});
+  state_ = std::make_unique<State>(
+      State{.params = params, .map = &map, .gp = map_prior_gp(params, map)});
 }
 Mboa::Mboa(Mboa&&) noexcept = default;
 Mboa::~Mboa() = default;
